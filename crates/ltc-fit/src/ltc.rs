@@ -1,0 +1,101 @@
+//! The isotropic linearly transformed cosine (Heitz et al. 2016; chapter Eqs. 12–18, 25).
+
+use glam::DVec3;
+use std::f64::consts::PI;
+
+/// An isotropic LTC, stored as its inverse matrix M⁻¹ in the form of Eq. 13, normalized so that
+/// the middle element is 1:
+///
+/// ```text
+///        | m00  0  m02 |
+/// M⁻¹ =  |  0   1   0  |      acting on column vectors in the frame n = +z, v = (sinθ, 0, cosθ).
+///        | m20  0  m22 |
+/// ```
+///
+/// M⁻¹ is scale invariant (kM⁻¹ is the same lobe), so this normalization loses nothing.
+///
+/// ```
+/// use ltc_fit::Ltc;
+/// use glam::DVec3;
+/// // The identity is the clamped cosine D_c(ω) = max(0, z)/π (Eq. 12).
+/// let d = Ltc::IDENTITY.eval(DVec3::Z);
+/// assert!((d - 1.0 / std::f64::consts::PI).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ltc {
+    /// Row 0, column 0 of M⁻¹.
+    pub m00: f64,
+    /// Row 0, column 2 of M⁻¹.
+    pub m02: f64,
+    /// Row 2, column 0 of M⁻¹.
+    pub m20: f64,
+    /// Row 2, column 2 of M⁻¹.
+    pub m22: f64,
+}
+
+impl Ltc {
+    /// M⁻¹ = I: the clamped cosine itself.
+    pub const IDENTITY: Ltc = Ltc { m00: 1.0, m02: 0.0, m20: 0.0, m22: 1.0 };
+
+    /// The nine entries of M⁻¹, row-major: `[m00, m01, m02, m10, m11, m12, m20, m21, m22]`.
+    ///
+    /// ```
+    /// assert_eq!(ltc_fit::Ltc::IDENTITY.inverse_rows()[4], 1.0);
+    /// ```
+    pub fn inverse_rows(&self) -> [f64; 9] {
+        [self.m00, 0.0, self.m02, 0.0, 1.0, 0.0, self.m20, 0.0, self.m22]
+    }
+
+    /// |M⁻¹|, the Jacobian factor of Eq. 18.
+    ///
+    /// ```
+    /// assert_eq!(ltc_fit::Ltc::IDENTITY.det_inverse(), 1.0);
+    /// ```
+    pub fn det_inverse(&self) -> f64 {
+        self.m00 * self.m22 - self.m02 * self.m20
+    }
+
+    /// Whether M⁻¹ is a valid, orientation-preserving, finite transform.
+    pub fn is_valid(&self) -> bool {
+        let d = self.det_inverse();
+        d.is_finite() && d > 0.0 && [self.m00, self.m02, self.m20, self.m22].iter().all(|x| x.is_finite())
+    }
+
+    /// w = M⁻¹ ω.
+    pub fn transform_inverse(&self, w: DVec3) -> DVec3 {
+        DVec3::new(self.m00 * w.x + self.m02 * w.z, w.y, self.m20 * w.x + self.m22 * w.z)
+    }
+
+    /// The point-light LTC lobe of Eq. 25 with the 1/π that Eq. 23 drops (NOTES.md):
+    /// D_o(ω) = max(0, w.z) · |M⁻¹| / (π (w·w)²), w = M⁻¹ω, for a unit direction ω.
+    /// It integrates to 1 over the sphere.
+    ///
+    /// ```
+    /// use ltc_fit::Ltc;
+    /// let ltc = Ltc { m00: 2.0, m02: 0.3, m20: -0.1, m22: 0.5 };
+    /// assert_eq!(ltc.eval(glam::DVec3::NEG_Z), 0.0);
+    /// ```
+    pub fn eval(&self, omega: DVec3) -> f64 {
+        let w = self.transform_inverse(omega);
+        if w.z <= 0.0 {
+            return 0.0;
+        }
+        let ww = w.length_squared();
+        w.z * self.det_inverse() / (PI * ww * ww)
+    }
+
+    /// ω = normalize(M ω_c): maps a direction of the clamped cosine to the lobe (Eq. 16).
+    pub fn transform_forward(&self, wc: DVec3) -> DVec3 {
+        let det = self.det_inverse();
+        // Inverse of the xz block [[m00, m02], [m20, m22]]; the y row of M is 1.
+        let x = (self.m22 * wc.x - self.m02 * wc.z) / det;
+        let z = (-self.m20 * wc.x + self.m00 * wc.z) / det;
+        DVec3::new(x, wc.y, z).normalize_or_zero()
+    }
+
+    /// Max of `eval` over directions in the plane of incidence (y = 0), by a grid and a
+    /// golden-section refinement: the peak of the lobe, used by the accuracy report.
+    pub fn peak_in_plane(&self) -> f64 {
+        crate::report::peak_in_plane(|l| self.eval(l))
+    }
+}
