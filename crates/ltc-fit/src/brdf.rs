@@ -270,3 +270,123 @@ pub fn local_view(cos_theta: f64) -> DVec3 {
     let c = cos_theta.clamp(0.0, 1.0);
     DVec3::new((1.0 - c * c).max(0.0).sqrt(), 0.0, c)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fit::Target;
+    use crate::table::Lobe;
+
+    const ROUGHNESS: [f64; 8] = [0.0, 0.01, 0.05, 0.1, 0.25, 0.5, 0.75, 1.0];
+
+    fn dir(theta: f64, phi: f64) -> DVec3 {
+        DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos())
+    }
+
+    /// ∫ D(h)(n·h) dω_h over the hemisphere, by a midpoint rule in θh remapped so the grid
+    /// follows the lobe (θh = atan(α tan(sπ/2))).
+    fn projected_ndf_integral(alpha: f64) -> f64 {
+        let n = 20000;
+        let mut sum = 0.0;
+        for i in 0..n {
+            let s = (i as f64 + 0.5) / n as f64;
+            let ts = (s * std::f64::consts::FRAC_PI_2).tan();
+            let th = (alpha * ts).atan();
+            let dth = alpha * std::f64::consts::FRAC_PI_2 * (1.0 + ts * ts) / (1.0 + alpha * alpha * ts * ts) / n as f64;
+            sum += d_ggx(th.cos(), alpha) * th.cos() * th.sin() * dth * 2.0 * PI;
+        }
+        sum
+    }
+
+    #[test]
+    fn ggx_ndf_is_normalized() {
+        for alpha in [ALPHA_MIN, 1e-3, 0.01, 0.1, 0.3, 0.6, 1.0] {
+            let i = projected_ndf_integral(alpha);
+            assert!((i - 1.0).abs() < 1e-4, "∫D(h)(n·h)dh = {i} for α = {alpha}");
+        }
+    }
+
+    #[test]
+    fn rough_albedo_at_normal_incidence_is_one_minus_ln2() {
+        let t = Target::new(Lobe::Specular, 1.0, 1.0, ALPHA_MIN);
+        let (quadrature, _) = crate::report::magnitudes_by_quadrature(&t, 1024);
+        let (sampled, _) = t.magnitudes(65536);
+        let exact = 1.0 - 2f64.ln();
+        assert!((quadrature - exact).abs() < 0.002, "quadrature albedo {quadrature} vs {exact}");
+        assert!((sampled - exact).abs() < 0.002, "sampled albedo {sampled} vs {exact}");
+    }
+
+    #[test]
+    fn brdf_is_reciprocal() {
+        for &r in &ROUGHNESS {
+            for metallic in [0.0, 0.5, 1.0] {
+                let m = Material { base_color: DVec3::new(0.9, 0.5, 0.2), metallic, roughness: r };
+                for i in 0..40 {
+                    let v = dir(0.03 + 1.5 * (i as f64 / 40.0), 0.7 * i as f64);
+                    let l = dir(1.5 * ((i * 7 % 40) as f64 / 40.0) + 0.02, 2.1 * i as f64 + 0.3);
+                    let (a, b) = (brdf(DVec3::Z, v, l, &m), brdf(DVec3::Z, l, v, &m));
+                    let tol = 1e-9 * a.max_element().max(1.0);
+                    assert!((a - b).abs().max_element() <= tol, "f(l,v) = {a} ≠ f(v,l) = {b} at r = {r}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn g2_is_at_most_one() {
+        for &r in &ROUGHNESS {
+            let a = alpha_from_roughness(r);
+            for i in 0..=100 {
+                for j in 0..=100 {
+                    let g = smith_g2_height_correlated(i as f64 / 100.0, j as f64 / 100.0, a);
+                    assert!((0.0..=1.0).contains(&g), "G2 = {g}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn specular_albedo_is_at_most_one_everywhere() {
+        for &r in &ROUGHNESS {
+            for t in 0..=18 {
+                let c = (t as f64 * 5.0).to_radians().cos().max(1e-3);
+                let target = Target::new(Lobe::Specular, r, c, ALPHA_MIN);
+                let (albedo, fresnel) = crate::report::magnitudes_by_quadrature(&target, 512);
+                assert!(albedo <= 1.0 + 1e-3, "specular albedo {albedo} > 1 at r = {r}, θ = {}°", t * 5);
+                assert!(fresnel <= albedo, "f_D > n_D");
+            }
+        }
+    }
+
+    #[test]
+    fn no_nan_or_infinity_on_the_domain() {
+        let angles: Vec<f64> = (0..=36).map(|i| (i as f64 * 2.5).to_radians()).collect();
+        for &r in &ROUGHNESS {
+            let a = alpha_from_roughness(r);
+            for &tv in &angles {
+                for &tl in &angles {
+                    let (v, l) = (dir(tv, 0.0), dir(tl, 2.0));
+                    let m = Material { base_color: DVec3::ONE, metallic: 0.5, roughness: r };
+                    let values = [
+                        d_ggx(l.z, a),
+                        smith_lambda(v.z, a).min(1e300),
+                        smith_g2_height_correlated(v.z, l.z, a),
+                        visibility_smith_ggx_correlated(v.z, l.z, a),
+                        diffuse_burley(v.z, l.z, v.dot(l).abs(), r),
+                        specular_lobe(v, l, a),
+                        diffuse_lobe(v, l, r),
+                    ];
+                    assert!(values.iter().all(|x| x.is_finite()), "non-finite term at r={r} θv={tv} θl={tl}");
+                    let f = brdf(DVec3::Z, v, l, &m);
+                    assert!(f.is_finite(), "f_r non-finite at r={r} θv={tv} θl={tl}");
+                }
+            }
+        }
+        // Exactly on the horizon, and the mirror direction of a grazing view at r = 0.
+        let h = DVec3::X;
+        assert_eq!(specular_lobe(h, DVec3::Z, ALPHA_MIN), 0.0);
+        assert_eq!(brdf(DVec3::Z, DVec3::Z, h, &Material { base_color: DVec3::ONE, metallic: 0.0, roughness: 0.0 }), DVec3::ZERO);
+        let v = dir(89.9f64.to_radians(), 0.0);
+        assert!(specular_lobe(v, DVec3::new(-v.x, 0.0, v.z), ALPHA_MIN).is_finite());
+    }
+}

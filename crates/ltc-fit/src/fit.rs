@@ -115,27 +115,22 @@ impl Target {
         }
     }
 
-    /// Magnitude and Fresnel integrals over the upper hemisphere, by importance sampling:
-    /// (∫B, ∫B·(1 − v·h)⁵) for specular, (∫(f_d/c)(n·l), 0) for diffuse.
+    /// Magnitude and Fresnel integrals over the upper hemisphere, by importance sampling of the
+    /// lobe mixed with uniform directions (which keep the estimate converging at grazing views,
+    /// where reflected directions pile up at the horizon): (∫B, ∫B·(1 − v·h)⁵) for specular,
+    /// (∫(f_d/c)(n·l), 0) for diffuse.
     pub fn magnitudes(&self, n: u32) -> (f64, f64) {
+        let set = SampleSet::new(self, n);
         let (mut m, mut f) = (0.0, 0.0);
-        for i in 0..n {
-            let l = self.sample(hammersley(i, n, (0.0, 0.0)));
-            if l.z <= 0.0 {
-                continue;
-            }
-            let p = self.pdf(l);
-            if p <= 0.0 {
-                continue;
-            }
-            let b = self.eval(l) / p;
+        for i in 0..set.x.len() {
+            let b = set.weight[i] * set.target[i];
             m += b;
             if self.lobe == Lobe::Specular {
-                let h = (self.view + l).normalize_or_zero();
-                f += b * pow5_one_minus(self.view.dot(h));
+                let l = DVec3::new(set.x[i], set.y2[i].sqrt(), set.z[i]);
+                f += b * pow5_one_minus(self.view.dot((self.view + l).normalize_or_zero()));
             }
         }
-        (m / f64::from(n), f / f64::from(n))
+        (m, f)
     }
 }
 

@@ -1,0 +1,71 @@
+// Per-frame data and the G-buffer as the lighting passes read it (group 0).
+
+struct Frame {
+    inv_view_proj: mat4x4<f32>,
+    camera_pos: vec4<f32>,
+    // width, height, 0, 0
+    size: vec4<u32>,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(0) @binding(1) var gbuf_normal_roughness: texture_2d<f32>;
+@group(0) @binding(2) var gbuf_base_metallic: texture_2d<f32>;
+@group(0) @binding(3) var gbuf_emissive: texture_2d<f32>;
+@group(0) @binding(4) var gbuf_distance: texture_2d<f32>;
+
+struct Surface {
+    covered: bool,
+    position: vec3<f32>,
+    normal: vec3<f32>,
+    view: vec3<f32>,
+    roughness: f32,
+    base_color: vec3<f32>,
+    metallic: f32,
+    emissive: vec3<f32>,
+}
+
+// World-space direction of the camera ray through the centre of pixel p.
+fn pixel_ray(p: vec2<u32>) -> vec3<f32> {
+    let size = vec2<f32>(frame.size.xy);
+    let ndc = vec2<f32>((f32(p.x) + 0.5) / size.x * 2.0 - 1.0, 1.0 - (f32(p.y) + 0.5) / size.y * 2.0);
+    let far = frame.inv_view_proj * vec4<f32>(ndc, 1.0, 1.0);
+    return normalize(far.xyz / far.w - frame.camera_pos.xyz);
+}
+
+fn load_surface(p: vec2<u32>) -> Surface {
+    var s: Surface;
+    let t = textureLoad(gbuf_distance, p, 0).x;
+    s.covered = t > 0.0;
+    let ray = pixel_ray(p);
+    s.position = frame.camera_pos.xyz + ray * t;
+    s.view = -ray;
+    let nr = textureLoad(gbuf_normal_roughness, p, 0);
+    let n_len2 = dot(nr.xyz, nr.xyz);
+    s.normal = select(s.view, nr.xyz * inverseSqrt(n_len2), n_len2 > 1e-12);
+    s.roughness = clamp(nr.w, 0.0, 1.0);
+    let bm = textureLoad(gbuf_base_metallic, p, 0);
+    s.base_color = bm.xyz;
+    s.metallic = clamp(bm.w, 0.0, 1.0);
+    s.emissive = textureLoad(gbuf_emissive, p, 0).xyz;
+    return s;
+}
+
+// n.v as every shading path uses it: clamped away from 0, so grazing views and normals facing
+// away from the viewer stay finite.
+fn shading_n_dot_v(s: Surface) -> f32 {
+    return clamp(dot(s.normal, s.view), 1e-4, 1.0);
+}
+
+// The local frame of NOTES.md: t1 = normalize(v - n (n.v)), t2 = n x t1. Where v is along n,
+// any unit t1 orthogonal to n (Duff et al. 2017).
+fn tangent_t1(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let t = v - n * dot(n, v);
+    let len2 = dot(t, t);
+    if len2 > 1e-10 {
+        return t * inverseSqrt(len2);
+    }
+    let sign = select(-1.0, 1.0, n.z >= 0.0);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    return vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+}

@@ -1,0 +1,75 @@
+// The resolve pass (full-screen): turns the per-pixel sums into radiance.
+// Composed after frame.wgsl, ltc.wgsl and tonemap.wgsl.
+//
+// LTC mode (Eq. 27): L = (F0 n_D + (1 - F0) f_D) |M_s^-1|/pi S_spec + c n_d |M_d^-1|/pi S_diff.
+// BRDF mode (Eq. 28): L = S_spec + c S_diff.  Floor: L = S_diff.
+// Emissive is added, then exposure and the tone map for the display target.
+
+const MODE_LTC: u32 = 0u;
+const MODE_BRDF: u32 = 1u;
+const MODE_FLOOR: u32 = 2u;
+const VIEW_FULL: u32 = 0u;
+const VIEW_SPECULAR: u32 = 1u;
+const VIEW_DIFFUSE: u32 = 2u;
+
+struct Resolve {
+    // mode, view, tone map, 0
+    flags: vec4<u32>,
+    // exposure (a linear scale), 0, 0, 0
+    params: vec4<f32>,
+}
+
+@group(2) @binding(0) var<storage, read> sums: array<vec4<f32>>;
+@group(2) @binding(1) var<uniform> resolve: Resolve;
+
+struct VertexOut {
+    @builtin(position) position: vec4<f32>,
+}
+
+@vertex
+fn vs_fullscreen(@builtin(vertex_index) i: u32) -> VertexOut {
+    let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    return VertexOut(vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0));
+}
+
+struct Targets {
+    @location(0) radiance: vec4<f32>,
+    @location(1) display: vec4<f32>,
+}
+
+// Specular and diffuse radiance of a pixel from its sums.
+fn resolve_lobes(s: Surface, spec_sum: vec3<f32>, diff_sum: vec3<f32>, mode: u32) -> array<vec3<f32>, 2> {
+    let c = s.base_color * (1.0 - s.metallic);
+    if mode == MODE_BRDF {
+        return array<vec3<f32>, 2>(spec_sum, c * diff_sum);
+    }
+    if mode == MODE_FLOOR {
+        return array<vec3<f32>, 2>(vec3<f32>(0.0), diff_sum);
+    }
+    let nv = shading_n_dot_v(s);
+    let ls = ltc_specular(s.roughness, nv);
+    let ld = ltc_diffuse(s.roughness, nv);
+    let f0 = mix(vec3<f32>(0.04), s.base_color, s.metallic);
+    let scale = f0 * ls.magnitude + (vec3<f32>(1.0) - f0) * ls.fresnel;
+    let spec = scale * (ltc_det(ls) / PI) * spec_sum;
+    let diff = c * (ld.magnitude * ltc_det(ld) / PI) * diff_sum;
+    return array<vec3<f32>, 2>(spec, diff);
+}
+
+@fragment
+fn fs_resolve(in: VertexOut) -> Targets {
+    let p = vec2<u32>(in.position.xy);
+    let s = load_surface(p);
+    var radiance = vec3<f32>(0.0);
+    if s.covered {
+        let o = 2u * (p.x + p.y * frame.size.x);
+        let lobes = resolve_lobes(s, sums[o].xyz, sums[o + 1u].xyz, resolve.flags.x);
+        switch resolve.flags.y {
+            case 1u: { radiance = lobes[0]; }
+            case 2u: { radiance = lobes[1]; }
+            default: { radiance = lobes[0] + lobes[1] + s.emissive; }
+        }
+    }
+    let display = tonemap(radiance * resolve.params.x, resolve.flags.z);
+    return Targets(vec4<f32>(radiance, 1.0), vec4<f32>(display, 1.0));
+}

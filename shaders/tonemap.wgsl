@@ -1,0 +1,28 @@
+// Named tone maps for the display target.
+
+const TONEMAP_CLAMP: u32 = 0u;
+const TONEMAP_REINHARD: u32 = 1u;
+const TONEMAP_ACES: u32 = 2u;
+
+// Reinhard 2002, x / (1 + x), per channel.
+fn tonemap_reinhard(x: vec3<f32>) -> vec3<f32> {
+    return x / (vec3<f32>(1.0) + x);
+}
+
+// Narkowicz 2015's fit of the ACES filmic curve.
+fn tonemap_aces(x: vec3<f32>) -> vec3<f32> {
+    let a = 2.51;
+    let b = 0.03;
+    let c = 2.43;
+    let d = 0.59;
+    let e = 0.14;
+    return clamp((x * (a * x + b)) / (x * (c * x + d) + e), vec3<f32>(0.0), vec3<f32>(1.0));
+}
+
+fn tonemap(x: vec3<f32>, op: u32) -> vec3<f32> {
+    switch op {
+        case 1u: { return tonemap_reinhard(x); }
+        case 2u: { return tonemap_aces(x); }
+        default: { return clamp(x, vec3<f32>(0.0), vec3<f32>(1.0)); }
+    }
+}
