@@ -1,8 +1,11 @@
 // Per-frame data and the G-buffer as the lighting passes read it (group 0).
 
 struct Frame {
-    inv_view_proj: mat4x4<f32>,
     camera_pos: vec4<f32>,
+    // Camera basis: the ray through NDC (x, y) is forward + x * right + y * up.
+    forward: vec4<f32>,
+    right: vec4<f32>,
+    up: vec4<f32>,
     // width, height, 0, 0
     size: vec4<u32>,
 }
@@ -28,8 +31,7 @@ struct Surface {
 fn pixel_ray(p: vec2<u32>) -> vec3<f32> {
     let size = vec2<f32>(frame.size.xy);
     let ndc = vec2<f32>((f32(p.x) + 0.5) / size.x * 2.0 - 1.0, 1.0 - (f32(p.y) + 0.5) / size.y * 2.0);
-    let far = frame.inv_view_proj * vec4<f32>(ndc, 1.0, 1.0);
-    return normalize(far.xyz / far.w - frame.camera_pos.xyz);
+    return normalize(frame.forward.xyz + ndc.x * frame.right.xyz + ndc.y * frame.up.xyz);
 }
 
 fn load_surface(p: vec2<u32>) -> Surface {

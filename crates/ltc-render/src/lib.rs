@@ -1,1 +1,50 @@
+//! # ltc-render
+//!
+//! A wgpu renderer that shades many point lights with Linearly Transformed Cosines
+//! (Heitz et al. 2016, as the source chapter applies them to point lights, Eq. 27), and, in the
+//! same pipeline, with the exact microfacet BRDF (Eq. 28), so both can be compared pixel for
+//! pixel and timed side by side.
+//!
+//! A frame is three passes ([`passes`]), each a struct that owns its pipelines:
+//! 1. [`GBufferPass`] (fragment): normal, roughness, base colour, metallic, emissive, distance.
+//! 2. [`AccumulatePass`] (compute): the per-light sums, in batches, into a storage buffer.
+//! 3. [`ResolvePass`] (fragment, full screen): sums → radiance, emissive, exposure, tone map.
+//!
+//! [`Renderer`] ties them together for one view; library users with their own device call
+//! [`Renderer::new`] with it and record frames into their own encoder. [`cpu`] is the CPU twin
+//! of the lighting, used by the tests.
+//!
+//! ```no_run
+//! use ltc_render::{GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode};
+//! let gpu = GpuContext::new()?; // follows WGPU_BACKEND / WGPU_ADAPTER_NAME
+//! let scene = Scene::sphere_grid();
+//! let mut renderer = Renderer::new(&gpu.device, &gpu.queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb)?;
+//! renderer.set_lights(&gpu.device, &scene.random_lights(42, 1000))?;
+//! let gpu_scene = GpuScene::new(&gpu.device, &scene);
+//! renderer.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &ResolveSettings::default());
+//! let pixels = renderer.read_display(&gpu.device, &gpu.queue)?;
+//! # Ok::<(), ltc_render::RenderError>(())
+//! ```
 
+pub mod compare;
+pub mod cpu;
+mod error;
+mod gpu;
+mod lights;
+pub mod output;
+pub mod passes;
+pub mod readback;
+mod renderer;
+mod scene;
+pub mod shaders;
+mod tables;
+pub mod timing;
+
+pub use error::RenderError;
+pub use gpu::GpuContext;
+pub use lights::{random_lights, GpuPointLight, PointLight, SplitMix64};
+pub use passes::{AccumulatePass, GBufferPass, ResolvePass, ResolveSettings, ShadingMode, ToneMap, View};
+pub use renderer::Renderer;
+pub use scene::{Camera, GpuScene, Instance, Material, Mesh, Scene, Vertex, GRID_METALLIC, GRID_ROUGHNESS};
+pub use tables::LtcGpuTables;
+pub use timing::PassTimes;

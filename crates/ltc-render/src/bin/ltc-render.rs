@@ -1,0 +1,165 @@
+//! `ltc-render`: render one frame headless and write PNG, EXR and JSON.
+
+use anyhow::{bail, Context, Result};
+use clap::{Parser, ValueEnum};
+use ltc_render::output::{write_exr, write_json, write_png, ExrLayer, FrameRecord};
+use ltc_render::{GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode, ToneMap, View};
+use std::path::PathBuf;
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Mode {
+    Ltc,
+    Brdf,
+    Floor,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Tone {
+    Clamp,
+    Reinhard,
+    Aces,
+}
+
+/// Render one frame of the built-in sphere-grid scene.
+#[derive(Parser)]
+#[command(name = "ltc-render", version)]
+struct Args {
+    /// Shading mode.
+    #[arg(long, value_enum, default_value_t = Mode::Ltc)]
+    mode: Mode,
+    /// Width in pixels.
+    #[arg(long, default_value_t = 256)]
+    width: u32,
+    /// Height in pixels.
+    #[arg(long, default_value_t = 256)]
+    height: u32,
+    /// Number of random point lights.
+    #[arg(long, default_value_t = 100)]
+    lights: usize,
+    /// Seed of the light set.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Linear exposure before the tone map.
+    #[arg(long, default_value_t = 1.0)]
+    exposure: f32,
+    /// Tone map of the PNG.
+    #[arg(long, value_enum, default_value_t = Tone::Aces)]
+    tonemap: Tone,
+    /// Output prefix: writes PREFIX.png, PREFIX.exr and PREFIX.json.
+    #[arg(long, default_value = "frame")]
+    out: PathBuf,
+    /// Instead of one frame, render LTC and BRDF, print relL1 between them (total, specular,
+    /// diffuse) and write PREFIX-ltc.png, PREFIX-brdf.png and PREFIX-difference.png.
+    #[arg(long)]
+    compare: bool,
+}
+
+fn main() {
+    if let Err(e) = run(Args::parse()) {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}
+
+fn run(a: Args) -> Result<()> {
+    if a.lights > 1 << 24 {
+        bail!("--lights must be at most 16777216");
+    }
+    let gpu = GpuContext::new()?;
+    let scene = Scene::sphere_grid();
+    let gpu_scene = GpuScene::new(&gpu.device, &scene);
+    let mut r = Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
+    r.set_lights(&gpu.device, &scene.random_lights(a.seed, a.lights))?;
+    let mode = match a.mode {
+        Mode::Ltc => ShadingMode::Ltc,
+        Mode::Brdf => ShadingMode::Brdf,
+        Mode::Floor => ShadingMode::Floor,
+    };
+    let tone_map = match a.tonemap {
+        Tone::Clamp => ToneMap::Clamp,
+        Tone::Reinhard => ToneMap::Reinhard,
+        Tone::Aces => ToneMap::Aces,
+    };
+    let mut settings = ResolveSettings { mode, view: View::Full, tone_map, exposure: a.exposure };
+    if a.compare {
+        let c = ltc_render::compare::compare_modes(&gpu, &r, &gpu_scene, &scene.camera, &settings)?;
+        println!(
+            "{} {}x{} {} lights: relL1 LTC vs BRDF = {:.4} (specular {:.4}, diffuse {:.4})",
+            gpu.adapter_name(),
+            a.width,
+            a.height,
+            a.lights,
+            c.rel_l1,
+            c.rel_l1_specular,
+            c.rel_l1_diffuse
+        );
+        let name = |s: &str| PathBuf::from(format!("{}-{s}.png", a.out.display()));
+        write_png(&name("ltc"), a.width, a.height, &c.ltc_display)?;
+        write_png(&name("brdf"), a.width, a.height, &c.brdf_display)?;
+        write_png(&name("difference"), a.width, a.height, &c.difference_image(4.0))?;
+        gpu.check()?;
+        return Ok(());
+    }
+    r.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &settings);
+    let times = r.pass_times(&gpu.device).transpose()?;
+    let radiance = r.read_radiance(&gpu.device, &gpu.queue)?;
+    let display = r.read_display(&gpu.device, &gpu.queue)?;
+    let g = r.read_gbuffer(&gpu.device, &gpu.queue)?;
+    let mut lobes = vec![];
+    for view in [View::Specular, View::Diffuse] {
+        settings.view = view;
+        r.resolve_again(&gpu.device, &gpu.queue, &settings);
+        lobes.push(r.read_radiance(&gpu.device, &gpu.queue)?);
+    }
+    gpu.check()?;
+    let positions: Vec<[f32; 3]> = (0..a.height)
+        .flat_map(|y| (0..a.width).map(move |x| (x, y)))
+        .map(|(x, y)| g.surface(x, y, &scene.camera).map(|s| s.position.as_vec3().to_array()).unwrap_or([0.0; 3]))
+        .collect();
+    let rgb = |v: &Vec<[f32; 4]>| v.iter().map(|p| [p[0], p[1], p[2]]).collect::<Vec<_>>();
+    let png = a.out.with_extension("png");
+    let exr = a.out.with_extension("exr");
+    let json = a.out.with_extension("json");
+    write_png(&png, a.width, a.height, &display)?;
+    write_exr(
+        &exr,
+        a.width,
+        a.height,
+        vec![
+            ExrLayer::from_pixels("radiance", ["R", "G", "B"], rgb(&radiance).into_iter()),
+            ExrLayer::from_pixels("position", ["X", "Y", "Z"], positions.into_iter()),
+            ExrLayer::from_pixels("normal", ["X", "Y", "Z"], g.normal_roughness.iter().map(|p| [p[0], p[1], p[2]])),
+            ExrLayer::from_pixels("base_color", ["R", "G", "B"], g.base_metallic.iter().map(|p| [p[0], p[1], p[2]])),
+            ExrLayer::from_pixels("metallic", ["Y"], g.base_metallic.iter().map(|p| [p[3]])),
+            ExrLayer::from_pixels("roughness", ["Y"], g.normal_roughness.iter().map(|p| [p[3]])),
+            ExrLayer::from_pixels("specular", ["R", "G", "B"], rgb(&lobes[0]).into_iter()),
+            ExrLayer::from_pixels("diffuse", ["R", "G", "B"], rgb(&lobes[1]).into_iter()),
+        ],
+    )?;
+    let c = scene.camera;
+    write_json(
+        &json,
+        &FrameRecord {
+            adapter: gpu.adapter_name(),
+            mode,
+            resolution: [a.width, a.height],
+            camera_position: c.position.to_array(),
+            camera_target: c.target.to_array(),
+            fov_y_degrees: c.fov_y.to_degrees(),
+            lights: r.lights(),
+            gpu_times: times,
+        },
+    )
+    .context("writing the JSON sidecar")?;
+    if let Some(t) = times {
+        eprintln!(
+            "{}: g-buffer {:.3} ms, accumulate {:.3} ms, resolve {:.3} ms",
+            gpu.adapter_name(),
+            t.gbuffer * 1e3,
+            t.accumulate * 1e3,
+            t.resolve * 1e3
+        );
+    }
+    eprintln!("wrote {}, {}, {}", png.display(), exr.display(), json.display());
+    Ok(())
+}

@@ -1,0 +1,176 @@
+//! The CPU twin of the lighting passes: shades a read-back G-buffer with `ltc-fit`'s functions
+//! and table lookup, in f64, so tests can compare it with the GPU pixel by pixel.
+//!
+//! It mirrors the shaders' conventions (pixel rays, n·v clamp, local frame) but evaluates the
+//! LTC in its textbook form, E·D_o(ω) with D_o from [`ltc_fit::Ltc::eval`], rather than the
+//! shaders' unnormalized-vector algebra, so the two check each other.
+
+use crate::{Camera, PointLight, ShadingMode};
+use glam::DVec3;
+use ltc_fit::brdf::{alpha_from_roughness, d_ggx, diffuse_burley, fresnel_schlick, visibility_smith_ggx_correlated, Material};
+use ltc_fit::LtcTable;
+
+/// A G-buffer read back from the GPU, decoded to f32.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GBufferData {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Normal and roughness per pixel.
+    pub normal_roughness: Vec<[f32; 4]>,
+    /// Linear base colour and metallic per pixel.
+    pub base_metallic: Vec<[f32; 4]>,
+    /// Emissive per pixel.
+    pub emissive: Vec<[f32; 4]>,
+    /// Distance along the camera ray (0: background).
+    pub distance: Vec<f32>,
+}
+
+
+/// A shaded surface point, as the shaders build it.
+#[derive(Clone, Copy, Debug)]
+pub struct SurfacePoint {
+    /// World position.
+    pub position: DVec3,
+    /// Unit normal.
+    pub normal: DVec3,
+    /// Unit direction to the eye.
+    pub view: DVec3,
+    /// Material.
+    pub material: Material,
+    /// Emissive radiance.
+    pub emissive: DVec3,
+}
+
+impl GBufferData {
+    /// The surface at pixel (x, y), or `None` for background.
+    pub fn surface(&self, x: u32, y: u32, cam: &Camera) -> Option<SurfacePoint> {
+        let i = (x + y * self.width) as usize;
+        if self.distance[i] <= 0.0 {
+            return None;
+        }
+        // The ray and position exactly as `pixel_ray` / `load_surface` build them, in f32: a sharp
+        // lobe turns a 1e-6 offset of the inputs into a 1e-3 change of radiance, so the twin
+        // starts from the same inputs as the GPU.
+        let [f, r, u] = cam.ray_basis(self.width as f32 / self.height as f32);
+        let ndc = (
+            (x as f32 + 0.5) / self.width as f32 * 2.0 - 1.0,
+            1.0 - (y as f32 + 0.5) / self.height as f32 * 2.0,
+        );
+        let ray32 = (f + ndc.0 * r + ndc.1 * u).normalize();
+        let camera = cam.position;
+        let position = (camera + ray32 * self.distance[i]).as_dvec3();
+        let ray = ray32.as_dvec3();
+        let [nx, ny, nz, r] = self.normal_roughness[i].map(f64::from);
+        let n = DVec3::new(nx, ny, nz);
+        let normal = if n.length_squared() > 1e-12 { n.normalize() } else { -ray };
+        let [br, bg, bb, m] = self.base_metallic[i].map(f64::from);
+        let [er, eg, eb, _] = self.emissive[i].map(f64::from);
+        Some(SurfacePoint {
+            position,
+            normal,
+            view: -ray,
+            material: Material { base_color: DVec3::new(br, bg, bb), metallic: m.clamp(0.0, 1.0), roughness: r.clamp(0.0, 1.0) },
+            emissive: DVec3::new(er, eg, eb),
+        })
+    }
+}
+
+/// n·v clamped to [1e-4, 1], as `shading_n_dot_v` in `frame.wgsl`.
+pub fn shading_n_dot_v(s: &SurfacePoint) -> f64 {
+    s.normal.dot(s.view).clamp(1e-4, 1.0)
+}
+
+/// t1 of the local frame, as `tangent_t1` in `frame.wgsl`.
+pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
+    let t = v - n * n.dot(v);
+    if t.length_squared() > 1e-10 {
+        return t.normalize();
+    }
+    let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
+}
+
+/// Specular and diffuse radiance of one surface point lit by `lights`, in a shading mode.
+pub fn shade(s: &SurfacePoint, lights: &[PointLight], mode: ShadingMode, specular: &LtcTable, diffuse: &LtcTable) -> (DVec3, DVec3) {
+    let n = s.normal;
+    let nv = shading_n_dot_v(s);
+    let m = s.material;
+    let c = m.diffuse_color();
+    let (mut spec, mut diff) = (DVec3::ZERO, DVec3::ZERO);
+    match mode {
+        ShadingMode::Ltc => {
+            let t1 = tangent_t1(n, s.view);
+            let t2 = n.cross(t1);
+            let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
+            let f0 = m.f0();
+            let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
+            for l in lights {
+                let d = l.position.as_dvec3() - s.position;
+                if n.dot(d) <= 0.0 {
+                    continue;
+                }
+                let e = (l.color * l.intensity).as_dvec3() / d.length_squared();
+                let w = d.normalize();
+                let local = DVec3::new(t1.dot(w), t2.dot(w), n.dot(w));
+                spec += e * ls.ltc.eval(local);
+                diff += e * ld.ltc.eval(local);
+            }
+            (scale * spec, c * ld.magnitude * diff)
+        }
+        ShadingMode::Brdf => {
+            let alpha = alpha_from_roughness(m.roughness);
+            for l in lights {
+                let d = l.position.as_dvec3() - s.position;
+                let w = d.normalize_or_zero();
+                let nl = n.dot(w);
+                if nl <= 0.0 {
+                    continue;
+                }
+                let h = (s.view + w).normalize();
+                let (nh, lh) = (n.dot(h).clamp(0.0, 1.0), w.dot(h).clamp(0.0, 1.0));
+                let e = (l.color * l.intensity).as_dvec3() / d.length_squared() * nl;
+                let dv = d_ggx(nh, alpha) * visibility_smith_ggx_correlated(nv, nl, alpha);
+                spec += e * dv * fresnel_schlick(m.f0(), lh);
+                diff += e * diffuse_burley(nv, nl, lh, m.roughness);
+            }
+            (spec, c * diff)
+        }
+        ShadingMode::Floor => {
+            for l in lights {
+                let d = l.position.as_dvec3() - s.position;
+                let nl = n.dot(d.normalize_or_zero()).max(0.0);
+                diff += (l.color * l.intensity).as_dvec3() / d.length_squared() * nl;
+            }
+            (DVec3::ZERO, diff)
+        }
+    }
+}
+
+/// Full radiance (specular + diffuse + emissive) of every pixel, RGB, rows top to bottom;
+/// background pixels are 0.
+pub fn shade_image(
+    g: &GBufferData,
+    camera: &Camera,
+    lights: &[PointLight],
+    mode: ShadingMode,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> Vec<[DVec3; 2]> {
+    let mut out = Vec::with_capacity((g.width * g.height) as usize);
+    for y in 0..g.height {
+        for x in 0..g.width {
+            out.push(match g.surface(x, y, camera) {
+                Some(s) => {
+                    let (sp, di) = shade(&s, lights, mode, specular, diffuse);
+                    [sp, di + s.emissive]
+                }
+                None => [DVec3::ZERO, DVec3::ZERO],
+            });
+        }
+    }
+    out
+}

@@ -1,0 +1,96 @@
+//! Point lights (KHR_lights_punctual's model: intensity in candela, E = I / d²) and seeded
+//! random light sets.
+
+use glam::Vec3;
+
+/// A point light.
+///
+/// ```
+/// use ltc_render::PointLight;
+/// let l = PointLight { position: glam::Vec3::Y, color: glam::Vec3::ONE, intensity: 10.0, range: 0.0 };
+/// assert_eq!(l.irradiance_at(glam::Vec3::new(0.0, -1.0, 0.0)), 2.5);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PointLight {
+    /// World position.
+    pub position: Vec3,
+    /// Linear RGB colour.
+    pub color: Vec3,
+    /// Luminous intensity in candela.
+    pub intensity: f32,
+    /// Range (0: unbounded). Reserved for light culling; the brute-force passes ignore it.
+    pub range: f32,
+}
+
+impl PointLight {
+    /// Irradiance I / d² at a point, for a white light (scale by `color` per channel).
+    pub fn irradiance_at(&self, p: Vec3) -> f32 {
+        self.intensity / (self.position - p).length_squared()
+    }
+}
+
+/// The GPU layout of a light: 32 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct GpuPointLight {
+    /// xyz position, w range.
+    pub position_range: [f32; 4],
+    /// xyz colour × intensity, w 0.
+    pub intensity: [f32; 4],
+}
+
+impl From<&PointLight> for GpuPointLight {
+    fn from(l: &PointLight) -> Self {
+        let i = l.color * l.intensity;
+        Self { position_range: [l.position.x, l.position.y, l.position.z, l.range], intensity: [i.x, i.y, i.z, 0.0] }
+    }
+}
+
+/// A small, fast, seeded generator (SplitMix64), so light sets are the same on every machine.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// A float in [0, 1).
+    pub fn next_f32(&mut self) -> f32 {
+        (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32
+    }
+}
+
+/// `count` lights at uniform random positions in the box `[min, max]`, with saturated random
+/// hues, each of `intensity` candela; the same seed gives the same lights.
+///
+/// ```
+/// let a = ltc_render::random_lights(7, 100, glam::Vec3::ZERO, glam::Vec3::ONE, 5.0);
+/// assert_eq!(a.len(), 100);
+/// assert_eq!(a, ltc_render::random_lights(7, 100, glam::Vec3::ZERO, glam::Vec3::ONE, 5.0));
+/// ```
+pub fn random_lights(seed: u64, count: usize, min: Vec3, max: Vec3, intensity: f32) -> Vec<PointLight> {
+    let mut rng = SplitMix64::new(seed);
+    (0..count)
+        .map(|_| {
+            let t = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
+            let hue = rng.next_f32() * 6.0;
+            let color = Vec3::new(
+                ((hue - 3.0).abs() - 1.0).clamp(0.0, 1.0),
+                (2.0 - (hue - 2.0).abs()).clamp(0.0, 1.0),
+                (2.0 - (hue - 4.0).abs()).clamp(0.0, 1.0),
+            );
+            // Keep every light bright: mix a quarter of white into the hue.
+            let color = color * 0.75 + Vec3::splat(0.25);
+            PointLight { position: min + (max - min) * t, color, intensity, range: 0.0 }
+        })
+        .collect()
+}

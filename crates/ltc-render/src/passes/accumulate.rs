@@ -1,0 +1,241 @@
+use super::{storage_entry, FrameBindings};
+use crate::lights::{GpuPointLight, PointLight};
+use crate::{LtcGpuTables, RenderError};
+
+/// Lights one dispatch adds, by default. Bounded batches keep every dispatch short.
+pub const DEFAULT_BATCH_SIZE: u32 = 1024;
+
+/// How the accumulation pass shades.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum ShadingMode {
+    /// Linearly transformed cosines (Eq. 27).
+    Ltc,
+    /// The exact BRDF per light (Eq. 28).
+    Brdf,
+    /// Only Σ E·max(n·l, 0): the cost floor of a light loop.
+    Floor,
+}
+
+impl ShadingMode {
+    /// Every mode.
+    pub const ALL: [ShadingMode; 3] = [ShadingMode::Ltc, ShadingMode::Brdf, ShadingMode::Floor];
+
+    /// `ltc`, `brdf` or `floor`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadingMode::Ltc => "ltc",
+            ShadingMode::Brdf => "brdf",
+            ShadingMode::Floor => "floor",
+        }
+    }
+
+    pub(crate) fn code(self) -> u32 {
+        match self {
+            ShadingMode::Ltc => 0,
+            ShadingMode::Brdf => 1,
+            ShadingMode::Floor => 2,
+        }
+    }
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct BatchUniform {
+    first: u32,
+    count: u32,
+    _pad: [u32; 2],
+}
+
+/// The light storage buffer, the per-batch uniforms and the per-pixel sums (group 2 of the
+/// accumulation pass).
+pub struct LightBuffer {
+    lights: wgpu::Buffer,
+    _batches: wgpu::Buffer,
+    stride: u64,
+    count: u32,
+    batch_size: u32,
+    /// Per pixel: specular sum, diffuse sum (two vec4).
+    pub sums: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl LightBuffer {
+    /// The most lights this device can bind at once.
+    pub fn max_lights(device: &wgpu::Device) -> usize {
+        let l = device.limits();
+        let bytes = u64::from(l.max_storage_buffer_binding_size).min(l.max_buffer_size);
+        (bytes / std::mem::size_of::<GpuPointLight>() as u64) as usize
+    }
+
+    fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        lights: &[PointLight],
+        pixels: u64,
+        batch_size: u32,
+    ) -> Result<Self, RenderError> {
+        use wgpu::util::DeviceExt;
+        let max = Self::max_lights(device);
+        let bytes = (lights.len() * std::mem::size_of::<GpuPointLight>()) as u64;
+        if lights.len() > max {
+            let limit = u64::from(device.limits().max_storage_buffer_binding_size).min(device.limits().max_buffer_size);
+            return Err(RenderError::TooManyLights { count: lights.len(), bytes, limit, max });
+        }
+        let mut raw: Vec<GpuPointLight> = lights.iter().map(GpuPointLight::from).collect();
+        if raw.is_empty() {
+            raw.push(bytemuck::Zeroable::zeroed()); // bindings cannot be empty; count stays 0
+        }
+        let lights_buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("point lights"),
+            contents: bytemuck::cast_slice(&raw),
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+        });
+        let stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
+        let n_batches = lights.len().div_ceil(batch_size as usize).max(1);
+        let mut batch_bytes = vec![0u8; n_batches * stride as usize];
+        for b in 0..n_batches {
+            let first = b as u32 * batch_size;
+            let count = (lights.len() as u32).saturating_sub(first).min(batch_size);
+            let u = BatchUniform { first, count, _pad: [0; 2] };
+            let o = b * stride as usize;
+            batch_bytes[o..o + 16].copy_from_slice(bytemuck::bytes_of(&u));
+        }
+        let batches = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("light batches"),
+            contents: &batch_bytes,
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let sums = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("per-pixel light sums"),
+            size: (pixels * 32).max(32),
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lights + sums"),
+            layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: lights_buf.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &batches,
+                        offset: 0,
+                        size: wgpu::BufferSize::new(16),
+                    }),
+                },
+                wgpu::BindGroupEntry { binding: 2, resource: sums.as_entire_binding() },
+            ],
+        });
+        Ok(Self { lights: lights_buf, _batches: batches, stride, count: lights.len() as u32, batch_size, sums, bind_group })
+    }
+
+    /// Number of lights.
+    pub fn len(&self) -> u32 {
+        self.count
+    }
+
+    /// Whether there are no lights.
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// Number of dispatches a frame makes.
+    pub fn batch_count(&self) -> u32 {
+        self.count.div_ceil(self.batch_size)
+    }
+
+    /// The light storage buffer (for callers that update lights in place).
+    pub fn light_buffer(&self) -> &wgpu::Buffer {
+        &self.lights
+    }
+}
+
+/// The accumulation pass: three compute pipelines (LTC, BRDF, floor) over one layout.
+pub struct AccumulatePass {
+    layout: wgpu::BindGroupLayout,
+    ltc: wgpu::ComputePipeline,
+    brdf: wgpu::ComputePipeline,
+    floor: wgpu::ComputePipeline,
+    batch_size: u32,
+}
+
+impl AccumulatePass {
+    /// Builds the pipelines; `batch_size` lights per dispatch.
+    pub fn new(device: &wgpu::Device, frame: &FrameBindings, tables: &LtcGpuTables, batch_size: u32) -> Self {
+        let module = crate::shaders::module(device, "accumulate.wgsl", crate::shaders::ACCUMULATE_SOURCE_FILES);
+        let c = wgpu::ShaderStages::COMPUTE;
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lights + sums"),
+            entries: &[
+                storage_entry(0, c, true),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: c,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: true,
+                        min_binding_size: wgpu::BufferSize::new(16),
+                    },
+                    count: None,
+                },
+                storage_entry(2, c, false),
+            ],
+        });
+        let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("accumulate"),
+            bind_group_layouts: &[Some(&frame.layout), Some(&tables.layout), Some(&layout)],
+            immediate_size: 0,
+        });
+        let make = |entry: &str| {
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(entry),
+                layout: Some(&pl),
+                module: &module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        };
+        Self {
+            ltc: make("accumulate_ltc"),
+            brdf: make("accumulate_brdf"),
+            floor: make("accumulate_floor"),
+            layout,
+            batch_size: batch_size.max(1),
+        }
+    }
+
+    /// Uploads a light list and allocates the sums for `pixels` pixels.
+    pub fn create_lights(&self, device: &wgpu::Device, lights: &[PointLight], pixels: u64) -> Result<LightBuffer, RenderError> {
+        LightBuffer::new(device, &self.layout, lights, pixels, self.batch_size)
+    }
+
+    /// Clears the sums and adds every batch of lights, in one compute pass.
+    #[allow(clippy::too_many_arguments)]
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        mode: ShadingMode,
+        frame: &FrameBindings,
+        tables: &LtcGpuTables,
+        lights: &LightBuffer,
+        size: (u32, u32),
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
+        encoder.clear_buffer(&lights.sums, 0, None);
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("accumulate"), timestamp_writes: timestamps });
+        pass.set_pipeline(match mode {
+            ShadingMode::Ltc => &self.ltc,
+            ShadingMode::Brdf => &self.brdf,
+            ShadingMode::Floor => &self.floor,
+        });
+        pass.set_bind_group(0, frame.bind_group(), &[]);
+        pass.set_bind_group(1, &tables.bind_group, &[]);
+        for b in 0..lights.batch_count() {
+            let offset = (u64::from(b) * lights.stride) as u32;
+            pass.set_bind_group(2, &lights.bind_group, &[offset]);
+            pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
+        }
+    }
+}

@@ -1,0 +1,188 @@
+use crate::scene::{GpuScene, InstanceRaw, Vertex};
+use glam::{Mat4, Vec3};
+
+/// G-buffer formats, in attachment order.
+pub const NORMAL_ROUGHNESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+/// Linear base colour and metallic. Half floats, so that every reader decodes the same bits
+/// (8-bit sRGB decoding differs by ~0.1 % between drivers).
+pub const BASE_METALLIC_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+/// Emissive radiance.
+pub const EMISSIVE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+/// Distance from the camera along the pixel's ray (0: no surface).
+pub const DISTANCE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
+/// Depth buffer.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The G-buffer textures of one frame size (28 bytes per pixel, plus depth).
+pub struct GBuffer {
+    /// Normal (xyz, world) and perceptual roughness.
+    pub normal_roughness: (wgpu::Texture, wgpu::TextureView),
+    /// Linear base colour and metallic.
+    pub base_metallic: (wgpu::Texture, wgpu::TextureView),
+    /// Emissive radiance.
+    pub emissive: (wgpu::Texture, wgpu::TextureView),
+    /// Distance along the camera ray; 0 where nothing was drawn.
+    pub distance: (wgpu::Texture, wgpu::TextureView),
+    /// Depth.
+    pub depth: (wgpu::Texture, wgpu::TextureView),
+    /// Size in pixels.
+    pub size: (u32, u32),
+}
+
+pub fn target(device: &wgpu::Device, label: &str, size: (u32, u32), format: wgpu::TextureFormat) -> (wgpu::Texture, wgpu::TextureView) {
+    let t = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let v = t.create_view(&wgpu::TextureViewDescriptor::default());
+    (t, v)
+}
+
+impl GBuffer {
+    /// Allocates a G-buffer.
+    pub fn new(device: &wgpu::Device, size: (u32, u32)) -> Self {
+        Self {
+            normal_roughness: target(device, "gbuffer normal+roughness", size, NORMAL_ROUGHNESS_FORMAT),
+            base_metallic: target(device, "gbuffer base+metallic", size, BASE_METALLIC_FORMAT),
+            emissive: target(device, "gbuffer emissive", size, EMISSIVE_FORMAT),
+            distance: target(device, "gbuffer distance", size, DISTANCE_FORMAT),
+            depth: target(device, "gbuffer depth", size, DEPTH_FORMAT),
+            size,
+        }
+    }
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct CameraUniform {
+    view_proj: [[f32; 4]; 4],
+    position: [f32; 4],
+}
+
+/// The G-buffer pass: one render pipeline for every instanced mesh.
+pub struct GBufferPass {
+    pipeline: wgpu::RenderPipeline,
+    camera: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl GBufferPass {
+    /// Builds the pipeline.
+    pub fn new(device: &wgpu::Device) -> Self {
+        let module = crate::shaders::module(device, "gbuffer.wgsl", crate::shaders::GBUFFER_SOURCE_FILES);
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("gbuffer camera"),
+            entries: &[super::uniform_entry(0, wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT)],
+        });
+        let camera = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("gbuffer camera"),
+            size: std::mem::size_of::<CameraUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("gbuffer camera"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: camera.as_entire_binding() }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("gbuffer"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let vertex_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+        let instance_attrs = wgpu::vertex_attr_array![
+            2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4, 7 => Float32x4
+        ];
+        let target = |format| Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("gbuffer"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_gbuffer"),
+                compilation_options: Default::default(),
+                buffers: &[
+                    Some(wgpu::VertexBufferLayout {
+                        array_stride: std::mem::size_of::<Vertex>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &vertex_attrs,
+                    }),
+                    Some(wgpu::VertexBufferLayout {
+                        array_stride: std::mem::size_of::<InstanceRaw>() as u64,
+                        step_mode: wgpu::VertexStepMode::Instance,
+                        attributes: &instance_attrs,
+                    }),
+                ],
+            },
+            primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_gbuffer"),
+                compilation_options: Default::default(),
+                targets: &[
+                    target(NORMAL_ROUGHNESS_FORMAT),
+                    target(BASE_METALLIC_FORMAT),
+                    target(EMISSIVE_FORMAT),
+                    target(DISTANCE_FORMAT),
+                ],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self { pipeline, camera, bind_group }
+    }
+
+    /// Writes the camera for the next [`GBufferPass::encode`].
+    pub fn set_camera(&self, queue: &wgpu::Queue, view_proj: Mat4, position: Vec3) {
+        let u = CameraUniform { view_proj: view_proj.to_cols_array_2d(), position: [position.x, position.y, position.z, 1.0] };
+        queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&u));
+    }
+
+    /// Clears the G-buffer and draws the scene into it.
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        g: &GBuffer,
+        scene: &GpuScene,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let clear = |view| {
+            Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT), store: wgpu::StoreOp::Store },
+            })
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("gbuffer"),
+            color_attachments: &[clear(&g.normal_roughness.1), clear(&g.base_metallic.1), clear(&g.emissive.1), clear(&g.distance.1)],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &g.depth.1,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: timestamps,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        scene.draw(&mut pass);
+    }
+}

@@ -1,0 +1,53 @@
+//! The three passes of a frame. Each owns its pipelines and bind group layouts, is created once
+//! and encoded per frame into any command encoder.
+//!
+//! 1. [`GBufferPass`]: instanced meshes → normal + roughness, base colour + metallic, emissive,
+//!    distance along the ray.
+//! 2. [`AccumulatePass`]: per pixel, the per-light sums of Eq. 27 (LTC), Eq. 28 (BRDF) or the
+//!    floor, in batches of lights added into one storage buffer.
+//! 3. [`ResolvePass`]: sums → radiance (HDR target) and a tone-mapped display target.
+
+mod accumulate;
+mod frame;
+mod gbuffer;
+mod resolve;
+
+pub use accumulate::{AccumulatePass, LightBuffer, ShadingMode, DEFAULT_BATCH_SIZE};
+pub use frame::{FrameBindings, FrameUniform};
+pub use gbuffer::{target as gbuffer_target, GBuffer, GBufferPass};
+pub use resolve::{ResolvePass, ResolveSettings, ToneMap, View};
+
+pub(crate) fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+        count: None,
+    }
+}
+
+pub(crate) fn storage_entry(binding: u32, visibility: wgpu::ShaderStages, read_only: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+pub(crate) fn texture_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}

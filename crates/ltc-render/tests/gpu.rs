@@ -1,0 +1,238 @@
+//! GPU tests on lavapipe (or any Vulkan adapter): the GPU against its CPU twin, LTC against the
+//! exact BRDF, no NaN anywhere, light-count edge cases. Every test fails on a validation error.
+
+use glam::{Mat4, Vec3};
+use ltc_render::cpu::shade_image;
+use ltc_render::{
+    GpuContext, GpuScene, Instance, Material, Mesh, PointLight, RenderError, Renderer, ResolveSettings, Scene, ShadingMode,
+    View,
+};
+
+fn gpu() -> GpuContext {
+    match GpuContext::new() {
+        Ok(g) => g,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+fn renderer(gpu: &GpuContext, size: (u32, u32)) -> Renderer {
+    Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer")
+}
+
+fn settings(mode: ShadingMode) -> ResolveSettings {
+    ResolveSettings { mode, ..Default::default() }
+}
+
+/// Writes `-actual` (GPU) and `-difference` images of a failed comparison under target/.
+fn save_failure(name: &str, size: (u32, u32), actual: &[[f32; 4]], expected: &[[f64; 3]]) -> String {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/test-output");
+    let _ = std::fs::create_dir_all(&dir);
+    let max = expected.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(1e-30, f64::max);
+    let to8 = |x: f64| ((x / max).clamp(0.0, 1.0).sqrt() * 255.0) as u8;
+    let a: Vec<u8> = actual.iter().flat_map(|p| [to8(p[0].into()), to8(p[1].into()), to8(p[2].into()), 255]).collect();
+    let d: Vec<u8> = actual
+        .iter()
+        .zip(expected)
+        .flat_map(|(p, q)| {
+            let e = (0..3).map(|k| (f64::from(p[k]) - q[k]).abs()).fold(0.0, f64::max);
+            [to8(e * 100.0), 0, 0, 255]
+        })
+        .collect();
+    let pa = dir.join(format!("{name}-actual.png"));
+    let pd = dir.join(format!("{name}-difference.png"));
+    let _ = ltc_render::output::write_png(&pa, size.0, size.1, &a);
+    let _ = ltc_render::output::write_png(&pd, size.0, size.1, &d);
+    format!("wrote {} and {}", pa.display(), pd.display())
+}
+
+/// GPU radiance against the CPU twin on the same G-buffer: relative error per pixel and channel
+/// ≤ 1e-3, pixels below 1e-4 of the image maximum excepted.
+fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[PointLight], mode: ShadingMode, name: &str) {
+    let size = (96, 64);
+    let mut r = renderer(gpu, size);
+    r.set_lights(&gpu.device, lights).expect("lights");
+    let gs = GpuScene::new(&gpu.device, scene);
+    // The floor has no specular lobe: only its full view is compared.
+    let views: &[View] = if mode == ShadingMode::Floor { &[View::Full] } else { &[View::Full, View::Specular] };
+    for &view in views {
+        let s = ResolveSettings { view, ..settings(mode) };
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s);
+        let got = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
+        let (spec, diff) = (ltc_fit::embedded_table(ltc_fit::Lobe::Specular), ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse));
+        let cpu = shade_image(&g, &scene.camera, lights, mode, &spec, &diff);
+        let want: Vec<[f64; 3]> = cpu
+            .iter()
+            .map(|[sp, di]| match view {
+                View::Specular => sp.to_array(),
+                _ => (*sp + *di).to_array(),
+            })
+            .collect();
+        let max = want.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0, f64::max);
+        assert!(max > 0.0, "{name}: the CPU image is black");
+        let mut worst = (0.0, 0);
+        for (i, (p, q)) in got.iter().zip(&want).enumerate() {
+            for k in 0..3 {
+                if q[k] < 1e-4 * max && f64::from(p[k]) < 1e-4 * max {
+                    continue;
+                }
+                let e = (f64::from(p[k]) - q[k]).abs() / q[k].max(1e-4 * max);
+                if e > worst.0 {
+                    worst = (e, i);
+                }
+            }
+        }
+        if worst.0 > 1e-3 {
+            let msg = save_failure(&format!("{name}-{view:?}"), size, &got, &want);
+            panic!("{name} {view:?}: relative error {} at pixel {} > 1e-3; {msg}", worst.0, worst.1);
+        }
+    }
+    gpu.check().expect("no validation error");
+}
+
+#[test]
+fn gpu_matches_cpu_twin_in_ltc_and_brdf_modes() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let lights = scene.random_lights(3, 100);
+    check_twin(&gpu, &scene, &lights, ShadingMode::Ltc, "twin-ltc");
+    check_twin(&gpu, &scene, &lights, ShadingMode::Brdf, "twin-brdf");
+    check_twin(&gpu, &scene, &lights, ShadingMode::Floor, "twin-floor");
+}
+
+#[test]
+fn ltc_is_within_five_percent_of_the_brdf_on_the_default_scene() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let mut r = renderer(&gpu, (256, 256));
+    r.set_lights(&gpu.device, &scene.random_lights(1, 100)).expect("lights");
+    let gs = GpuScene::new(&gpu.device, &scene);
+    let c = ltc_render::compare::compare_modes(&gpu, &r, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("compare");
+    println!("relL1 LTC vs BRDF: {:.4} (specular {:.4}, diffuse {:.4})", c.rel_l1, c.rel_l1_specular, c.rel_l1_diffuse);
+    assert!(c.rel_l1 <= 0.05, "relL1 {} > 0.05", c.rel_l1);
+    gpu.check().expect("no validation error");
+}
+
+/// A scene of edge cases: a plane seen at grazing angle, spheres at roughness 0 and 1, metallic
+/// 0 and 1, a sphere whose normals point inward (facing away from the viewer), lights on the
+/// surface, inside a sphere and behind the plane.
+fn edge_scene() -> (Scene, Vec<PointLight>) {
+    let mut s = Scene::sphere_grid();
+    let inward = Mesh {
+        vertices: Mesh::uv_sphere(16, 8).vertices.into_iter().map(|mut v| {
+            v.normal = [-v.normal[0], -v.normal[1], -v.normal[2]];
+            v
+        }).collect(),
+        indices: Mesh::uv_sphere(16, 8).indices,
+    };
+    s.meshes.push(inward);
+    for (i, (r, m)) in [(0.0, 0.0), (0.0, 1.0), (1.0, 0.0), (1.0, 1.0)].into_iter().enumerate() {
+        s.instances.push(Instance {
+            mesh: 2,
+            transform: Mat4::from_translation(Vec3::new(-2.0 + i as f32 * 1.3, 1.5, 2.0)) * Mat4::from_scale(Vec3::splat(0.3)),
+            material: Material { base_color: Vec3::ONE, metallic: m, roughness: r, emissive: Vec3::ZERO },
+        });
+    }
+    s.camera.position = Vec3::new(0.0, 0.05, 6.0); // grazing over the plane
+    s.camera.target = Vec3::new(0.0, 0.0, 0.0);
+    let white = |p: Vec3| PointLight { position: p, color: Vec3::ONE, intensity: 5.0, range: 0.0 };
+    let mut lights = vec![
+        white(Vec3::new(0.0, 0.0, 0.0)),     // on the plane
+        white(Vec3::new(-3.0, 0.8, -1.5)),   // at a sphere's surface (r = 0.4 at y = 0.4)
+        white(Vec3::new(3.0, 0.4, 1.5)),     // at a sphere's centre
+        white(Vec3::new(0.0, -1.0, 0.0)),    // behind the plane
+        white(Vec3::new(0.5, 0.0001, 3.0)),  // just above the plane, near the camera
+    ];
+    lights.extend(s.random_lights(9, 60));
+    (s, lights)
+}
+
+#[test]
+fn no_nan_or_infinity_in_any_output() {
+    let gpu = gpu();
+    let (scene, lights) = edge_scene();
+    let mut r = renderer(&gpu, (128, 96));
+    r.set_lights(&gpu.device, &lights).expect("lights");
+    let gs = GpuScene::new(&gpu.device, &scene);
+    for mode in ShadingMode::ALL {
+        for view in [View::Full, View::Specular, View::Diffuse] {
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &ResolveSettings { view, ..settings(mode) });
+            let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+            let bad = px.iter().position(|p| p.iter().any(|x| !x.is_finite()));
+            assert!(bad.is_none(), "{mode:?} {view:?}: non-finite radiance at pixel {bad:?}");
+            // The floor mode has no specular lobe: its specular view is black by design.
+            if !(mode == ShadingMode::Floor && view == View::Specular) {
+                assert!(px.iter().any(|p| p[0] > 0.0), "{mode:?} {view:?}: black image");
+            }
+        }
+    }
+    gpu.check().expect("no validation error");
+}
+
+#[test]
+fn zero_lights_give_black_and_many_lights_render_in_batches() {
+    let gpu = gpu();
+    let mut scene = Scene::sphere_grid();
+    for i in &mut scene.instances {
+        i.material.emissive = Vec3::ZERO;
+    }
+    let gs = GpuScene::new(&gpu.device, &scene);
+    let mut r = renderer(&gpu, (64, 64));
+    for mode in ShadingMode::ALL {
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode));
+        let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        assert!(px.iter().all(|p| p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0), "{mode:?}: zero lights must be black");
+    }
+    // 65,536 lights: 64 batches; the sum equals one batch of 1,024 with 64× the intensity
+    // when every batch repeats the same lights.
+    let base = scene.random_lights(5, 1024);
+    let many: Vec<PointLight> = (0..64).flat_map(|_| base.iter().copied()).collect();
+    assert_eq!(many.len(), 65_536);
+    r.set_lights(&gpu.device, &many).expect("65,536 lights");
+    assert_eq!(r.light_buffer().batch_count(), 64);
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc));
+    let big = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let boosted: Vec<PointLight> = base.iter().map(|l| PointLight { intensity: l.intensity * 64.0, ..*l }).collect();
+    r.set_lights(&gpu.device, &boosted).expect("lights");
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc));
+    let one = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let e = ltc_render::compare::rel_l1(&big, &one);
+    assert!(e < 1e-4, "64 batches differ from one batch by relL1 {e}");
+    gpu.check().expect("no validation error");
+}
+
+#[test]
+fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
+    let gpu = gpu();
+    let max = ltc_render::passes::LightBuffer::max_lights(&gpu.device);
+    // Build a renderer on a device whose storage binding limit is 1 MiB (32,768 lights).
+    let limits = wgpu::Limits { max_storage_buffer_binding_size: 1 << 20, ..wgpu::Limits::downlevel_defaults() };
+    let (device, queue) = pollster::block_on(gpu.adapter.request_device(&wgpu::DeviceDescriptor {
+        required_limits: limits.using_resolution(gpu.adapter.limits()),
+        ..Default::default()
+    }))
+    .expect("small device");
+    assert!(max >= 32_768);
+    let mut r = Renderer::new(&device, &queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
+    let lights = vec![PointLight { position: Vec3::Y, color: Vec3::ONE, intensity: 1.0, range: 0.0 }; 40_000];
+    match r.set_lights(&device, &lights) {
+        Err(e @ RenderError::TooManyLights { .. }) => assert!(e.to_string().contains("40000 lights")),
+        other => panic!("expected TooManyLights, got {:?}", other.err()),
+    }
+    assert!(r.set_lights(&device, &lights[..32_768]).is_ok());
+}
+
+#[test]
+fn resize_keeps_rendering_and_rejects_zero_size() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &scene);
+    let mut r = renderer(&gpu, (32, 32));
+    r.set_lights(&gpu.device, &scene.random_lights(1, 10)).expect("lights");
+    r.resize(&gpu.device, (48, 40)).expect("resize");
+    assert_eq!(r.lights().len(), 10);
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Brdf));
+    assert_eq!(r.read_radiance(&gpu.device, &gpu.queue).expect("radiance").len(), 48 * 40);
+    assert!(matches!(r.resize(&gpu.device, (0, 10)), Err(RenderError::FrameSize { .. })));
+    gpu.check().expect("no validation error");
+}
