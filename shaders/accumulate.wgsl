@@ -35,8 +35,7 @@ fn accumulate_ltc(@builtin(global_invocation_id) gid: vec3<u32>) {
     let d2 = ld.m.z * t1 + ld.m.w * n;
     var spec = vec3<f32>(0.0);
     var diff = vec3<f32>(0.0);
-    let end = batch.first + batch.count;
-    for (var i = batch.first; i < end; i++) {
+    for (var i = 0u; i < batch.count; i++) {
         let light = lights[i];
         let l = light.position_range.xyz - s.position;
         if dot(n, l) <= 0.0 {
@@ -76,8 +75,7 @@ fn accumulate_brdf(@builtin(global_invocation_id) gid: vec3<u32>) {
     let f0 = mix(vec3<f32>(0.04), s.base_color, s.metallic);
     var spec = vec3<f32>(0.0);
     var diff = vec3<f32>(0.0);
-    let end = batch.first + batch.count;
-    for (var i = batch.first; i < end; i++) {
+    for (var i = 0u; i < batch.count; i++) {
         let light = lights[i];
         let l_raw = light.position_range.xyz - s.position;
         let inv_d = inverseSqrt(dot(l_raw, l_raw));
@@ -111,8 +109,7 @@ fn accumulate_floor(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let n = s.normal;
     var diff = vec3<f32>(0.0);
-    let end = batch.first + batch.count;
-    for (var i = batch.first; i < end; i++) {
+    for (var i = 0u; i < batch.count; i++) {
         let light = lights[i];
         let l = light.position_range.xyz - s.position;
         let inv_d = inverseSqrt(dot(l, l));

@@ -43,6 +43,9 @@ pub enum RenderError {
         /// The device's limit.
         max: u32,
     },
+    /// The device lacks a capability the renderer needs.
+    #[error("this device cannot run the renderer: {0}")]
+    Unsupported(String),
     /// wgpu reported a validation error.
     #[error("GPU validation error: {0}")]
     Validation(String),

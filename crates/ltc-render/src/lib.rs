@@ -40,6 +40,9 @@ pub mod shaders;
 mod tables;
 pub mod timing;
 
+/// The wgpu this crate is built on, re-exported so that callers use the same version.
+pub use wgpu;
+
 pub use error::RenderError;
 pub use gpu::GpuContext;
 pub use lights::{random_lights, GpuPointLight, PointLight, SplitMix64};

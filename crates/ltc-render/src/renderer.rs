@@ -1,6 +1,6 @@
 //! [`Renderer`]: the three passes, the size-dependent targets and the light list of one view.
 
-use crate::passes::{AccumulatePass, FrameBindings, FrameUniform, GBuffer, GBufferPass, LightBuffer, ResolvePass, ResolveSettings, DEFAULT_BATCH_SIZE};
+use crate::passes::{AccumulatePass, FrameBindings, FrameUniform, GBuffer, GBufferPass, LightBuffer, ResolvePass, ResolveSettings};
 use crate::scene::{Camera, GpuScene};
 use crate::timing::{GpuTimer, PassTimes};
 use crate::{LtcGpuTables, PointLight, RenderError};
@@ -46,6 +46,18 @@ pub struct Renderer {
     timer: Option<GpuTimer>,
 }
 
+fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
+    let need = u64::from(crate::passes::BATCH_SIZE) * std::mem::size_of::<crate::GpuPointLight>() as u64;
+    let have = u64::from(device.limits().max_uniform_buffer_binding_size);
+    if have < need {
+        return Err(RenderError::Unsupported(format!(
+            "a batch of lights is a {need}-byte uniform binding, and this device allows {have} bytes \
+             (request wgpu::Limits::default() or the adapter's limits)"
+        )));
+    }
+    Ok(())
+}
+
 fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), RenderError> {
     let l = device.limits();
     let max = l.max_texture_dimension_2d;
@@ -59,22 +71,12 @@ fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), RenderError
 impl Renderer {
     /// Builds the passes for a frame size and a display format.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, size: (u32, u32), display_format: wgpu::TextureFormat) -> Result<Self, RenderError> {
-        Self::with_batch_size(device, queue, size, display_format, DEFAULT_BATCH_SIZE)
-    }
-
-    /// As [`Renderer::new`], with `batch_size` lights per accumulation dispatch.
-    pub fn with_batch_size(
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        size: (u32, u32),
-        display_format: wgpu::TextureFormat,
-        batch_size: u32,
-    ) -> Result<Self, RenderError> {
+        check_device(device)?;
         check_size(device, size)?;
         let tables = LtcGpuTables::embedded(device);
         let mut frame = FrameBindings::new(device);
         let gbuffer_pass = GBufferPass::new(device);
-        let accumulate = AccumulatePass::new(device, &frame, &tables, batch_size);
+        let accumulate = AccumulatePass::new(device, &frame, &tables);
         let resolve = ResolvePass::new(device, &frame, &tables, display_format);
         let gbuffer = GBuffer::new(device, size);
         frame.bind(device, &gbuffer);

@@ -205,8 +205,8 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
 fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
     let gpu = gpu();
     let max = ltc_render::passes::LightBuffer::max_lights(&gpu.device);
-    // Build a renderer on a device whose storage binding limit is 1 MiB (32,768 lights).
-    let limits = wgpu::Limits { max_storage_buffer_binding_size: 1 << 20, ..wgpu::Limits::downlevel_defaults() };
+    // Build a renderer on a device whose buffers are limited to 1 MiB (32,768 lights).
+    let limits = wgpu::Limits { max_buffer_size: 1 << 20, ..wgpu::Limits::default() };
     let (device, queue) = pollster::block_on(gpu.adapter.request_device(&wgpu::DeviceDescriptor {
         required_limits: limits.using_resolution(gpu.adapter.limits()),
         ..Default::default()
@@ -220,6 +220,14 @@ fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
         other => panic!("expected TooManyLights, got {:?}", other.err()),
     }
     assert!(r.set_lights(&device, &lights[..32_768]).is_ok());
+    // A device whose uniform bindings are smaller than one 32 KiB batch is refused up front.
+    let (small, small_queue) = pollster::block_on(gpu.adapter.request_device(&wgpu::DeviceDescriptor {
+        required_limits: wgpu::Limits::downlevel_defaults().using_resolution(gpu.adapter.limits()),
+        ..Default::default()
+    }))
+    .expect("downlevel device");
+    let e = Renderer::new(&small, &small_queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb).err().expect("refused");
+    assert!(e.to_string().contains("32768-byte uniform"), "{e}");
 }
 
 #[test]

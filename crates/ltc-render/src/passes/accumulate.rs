@@ -2,8 +2,11 @@ use super::{storage_entry, FrameBindings};
 use crate::lights::{GpuPointLight, PointLight};
 use crate::{LtcGpuTables, RenderError};
 
-/// Lights one dispatch adds, by default. Bounded batches keep every dispatch short.
-pub const DEFAULT_BATCH_SIZE: u32 = 1024;
+const LIGHT_BYTES: u64 = std::mem::size_of::<GpuPointLight>() as u64;
+
+/// Lights one dispatch adds (`BATCH_SIZE` in `lights.wgsl`): one 32 KiB uniform binding.
+/// Bounded batches also keep every dispatch short.
+pub const BATCH_SIZE: u32 = 1024;
 
 /// How the accumulation pass shades.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -60,11 +63,16 @@ pub struct LightBuffer {
 }
 
 impl LightBuffer {
-    /// The most lights this device can bind at once.
+    /// The most lights this device can hold in one light buffer.
     pub fn max_lights(device: &wgpu::Device) -> usize {
+        (Self::max_bytes(device) / LIGHT_BYTES) as usize / BATCH_SIZE as usize * BATCH_SIZE as usize
+    }
+
+    fn max_bytes(device: &wgpu::Device) -> u64 {
         let l = device.limits();
-        let bytes = u64::from(l.max_storage_buffer_binding_size).min(l.max_buffer_size);
-        (bytes / std::mem::size_of::<GpuPointLight>() as u64) as usize
+        // The light buffer is bound in 32 KiB windows, so only the whole-buffer limit applies;
+        // the per-pixel sums are checked against the storage binding limit separately.
+        l.max_buffer_size.min(u64::from(u32::MAX))
     }
 
     fn new(
@@ -76,19 +84,17 @@ impl LightBuffer {
     ) -> Result<Self, RenderError> {
         use wgpu::util::DeviceExt;
         let max = Self::max_lights(device);
-        let bytes = (lights.len() * std::mem::size_of::<GpuPointLight>()) as u64;
+        let bytes = lights.len() as u64 * LIGHT_BYTES;
         if lights.len() > max {
-            let limit = u64::from(device.limits().max_storage_buffer_binding_size).min(device.limits().max_buffer_size);
-            return Err(RenderError::TooManyLights { count: lights.len(), bytes, limit, max });
+            return Err(RenderError::TooManyLights { count: lights.len(), bytes, limit: Self::max_bytes(device), max });
         }
         let mut raw: Vec<GpuPointLight> = lights.iter().map(GpuPointLight::from).collect();
-        if raw.is_empty() {
-            raw.push(bytemuck::Zeroable::zeroed()); // bindings cannot be empty; count stays 0
-        }
+        // Pad to whole batches: each batch binds a full 32 KiB window; the padding is never read.
+        raw.resize(lights.len().div_ceil(batch_size as usize).max(1) * batch_size as usize, bytemuck::Zeroable::zeroed());
         let lights_buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("point lights"),
             contents: bytemuck::cast_slice(&raw),
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         });
         let stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         let n_batches = lights.len().div_ceil(batch_size as usize).max(1);
@@ -115,7 +121,14 @@ impl LightBuffer {
             label: Some("lights + sums"),
             layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: lights_buf.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &lights_buf,
+                        offset: 0,
+                        size: wgpu::BufferSize::new(u64::from(batch_size) * LIGHT_BYTES),
+                    }),
+                },
                 wgpu::BindGroupEntry {
                     binding: 1,
                     resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
@@ -161,14 +174,23 @@ pub struct AccumulatePass {
 }
 
 impl AccumulatePass {
-    /// Builds the pipelines; `batch_size` lights per dispatch.
-    pub fn new(device: &wgpu::Device, frame: &FrameBindings, tables: &LtcGpuTables, batch_size: u32) -> Self {
+    /// Builds the pipelines.
+    pub fn new(device: &wgpu::Device, frame: &FrameBindings, tables: &LtcGpuTables) -> Self {
         let module = crate::shaders::module(device, "accumulate.wgsl", crate::shaders::ACCUMULATE_SOURCE_FILES);
         let c = wgpu::ShaderStages::COMPUTE;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lights + sums"),
             entries: &[
-                storage_entry(0, c, true),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: c,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: true,
+                        min_binding_size: wgpu::BufferSize::new(u64::from(BATCH_SIZE) * LIGHT_BYTES),
+                    },
+                    count: None,
+                },
                 wgpu::BindGroupLayoutEntry {
                     binding: 1,
                     visibility: c,
@@ -202,7 +224,7 @@ impl AccumulatePass {
             brdf: make("accumulate_brdf"),
             floor: make("accumulate_floor"),
             layout,
-            batch_size: batch_size.max(1),
+            batch_size: BATCH_SIZE,
         }
     }
 
@@ -233,8 +255,9 @@ impl AccumulatePass {
         pass.set_bind_group(0, frame.bind_group(), &[]);
         pass.set_bind_group(1, &tables.bind_group, &[]);
         for b in 0..lights.batch_count() {
-            let offset = (u64::from(b) * lights.stride) as u32;
-            pass.set_bind_group(2, &lights.bind_group, &[offset]);
+            let light_offset = (u64::from(b) * u64::from(lights.batch_size) * LIGHT_BYTES) as u32;
+            let batch_offset = (u64::from(b) * lights.stride) as u32;
+            pass.set_bind_group(2, &lights.bind_group, &[light_offset, batch_offset]);
             pass.dispatch_workgroups(size.0.div_ceil(8), size.1.div_ceil(8), 1);
         }
     }

@@ -12,7 +12,7 @@ mod frame;
 mod gbuffer;
 mod resolve;
 
-pub use accumulate::{AccumulatePass, LightBuffer, ShadingMode, DEFAULT_BATCH_SIZE};
+pub use accumulate::{AccumulatePass, LightBuffer, ShadingMode, BATCH_SIZE};
 pub use frame::{FrameBindings, FrameUniform};
 pub use gbuffer::{target as gbuffer_target, GBuffer, GBufferPass};
 pub use resolve::{ResolvePass, ResolveSettings, ToneMap, View};
