@@ -42,7 +42,8 @@ fn setup() -> Setup {
     let scene = Scene::sphere_grid();
     let gpu_scene = GpuScene::new(&gpu.device, &scene);
     let size = resolution();
-    let renderer = Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).unwrap_or_else(|e| panic!("{e}"));
+    let renderer = Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb)
+        .unwrap_or_else(|e| panic!("{e}"));
     Setup { gpu, scene, gpu_scene, renderer, size }
 }
 
@@ -115,13 +116,26 @@ fn report() {
             frame(&s, mode); // warm-up: pipeline compilation on first use
             let samples: Vec<(f64, f64, bool)> = (0..frames).map(|_| frame(&s, mode)).collect();
             timestamps &= samples.iter().all(|x| x.2);
-            times.push((median(samples.iter().map(|x| x.0).collect()), median(samples.iter().map(|x| x.1).collect())));
+            times.push((
+                median(samples.iter().map(|x| x.0).collect()),
+                median(samples.iter().map(|x| x.1).collect()),
+            ));
         }
         rows.push(Row { lights: n, times });
     }
     let adapter = s.gpu.adapter_name();
-    let date = std::process::Command::new("date").arg("-u").arg("+%Y-%m-%d").output().ok().and_then(|o| String::from_utf8(o.stdout).ok()).unwrap_or_default();
-    let timing = if timestamps { "GPU timestamp queries" } else { "wall time around a blocking poll (this adapter has no timestamp queries)" };
+    let date = std::process::Command::new("date")
+        .arg("-u")
+        .arg("+%Y-%m-%d")
+        .output()
+        .ok()
+        .and_then(|o| String::from_utf8(o.stdout).ok())
+        .unwrap_or_default();
+    let timing = if timestamps {
+        "GPU timestamp queries"
+    } else {
+        "wall time around a blocking poll (this adapter has no timestamp queries)"
+    };
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/light_sweep");
     std::fs::create_dir_all(&dir).expect("target/light_sweep");
     let mut md = format!(
@@ -149,7 +163,14 @@ fn report() {
         ));
         for (k, m) in MODES.iter().enumerate() {
             let (t, a) = r.times[k];
-            csv.push_str(&format!("{},{},{:.4},{:.4},{:.3}\n", r.lights, m.name(), t * 1e3, a * 1e3, 1.0 / t));
+            csv.push_str(&format!(
+                "{},{},{:.4},{:.4},{:.3}\n",
+                r.lights,
+                m.name(),
+                t * 1e3,
+                a * 1e3,
+                1.0 / t
+            ));
         }
     }
     // Fixed cost and per-light cost: least-squares line of frame time against light count.
@@ -177,9 +198,15 @@ fn plot(path: &std::path::Path, rows: &[Row], adapter: &str, size: (u32, u32)) {
     use plotters::prelude::*;
     let root = SVGBackend::new(path, (720, 480)).into_drawing_area();
     let _ = root.fill(&WHITE);
-    let xs = (rows.iter().map(|r| r.lights).min().unwrap_or(1) as f64 * 0.8, rows.iter().map(|r| r.lights).max().unwrap_or(10) as f64 * 1.25);
+    let xs = (
+        rows.iter().map(|r| r.lights).min().unwrap_or(1) as f64 * 0.8,
+        rows.iter().map(|r| r.lights).max().unwrap_or(10) as f64 * 1.25,
+    );
     let all: Vec<f64> = rows.iter().flat_map(|r| r.times.iter().map(|t| t.0 * 1e3)).collect();
-    let ys = (all.iter().cloned().fold(f64::INFINITY, f64::min) * 0.7, all.iter().cloned().fold(0.0, f64::max) * 1.4);
+    let ys = (
+        all.iter().cloned().fold(f64::INFINITY, f64::min) * 0.7,
+        all.iter().cloned().fold(0.0, f64::max) * 1.4,
+    );
     let Ok(mut chart) = ChartBuilder::on(&root)
         .caption(format!("Frame time vs light count — {adapter}, {}×{}", size.0, size.1), ("sans-serif", 16))
         .margin(12)

@@ -292,7 +292,9 @@ mod tests {
             let s = (i as f64 + 0.5) / n as f64;
             let ts = (s * std::f64::consts::FRAC_PI_2).tan();
             let th = (alpha * ts).atan();
-            let dth = alpha * std::f64::consts::FRAC_PI_2 * (1.0 + ts * ts) / (1.0 + alpha * alpha * ts * ts) / n as f64;
+            let dth = alpha * std::f64::consts::FRAC_PI_2 * (1.0 + ts * ts)
+                / (1.0 + alpha * alpha * ts * ts)
+                / n as f64;
             sum += d_ggx(th.cos(), alpha) * th.cos() * th.sin() * dth * 2.0 * PI;
         }
         sum
@@ -385,7 +387,10 @@ mod tests {
         // Exactly on the horizon, and the mirror direction of a grazing view at r = 0.
         let h = DVec3::X;
         assert_eq!(specular_lobe(h, DVec3::Z, ALPHA_MIN), 0.0);
-        assert_eq!(brdf(DVec3::Z, DVec3::Z, h, &Material { base_color: DVec3::ONE, metallic: 0.0, roughness: 0.0 }), DVec3::ZERO);
+        assert_eq!(
+            brdf(DVec3::Z, DVec3::Z, h, &Material { base_color: DVec3::ONE, metallic: 0.0, roughness: 0.0 }),
+            DVec3::ZERO
+        );
         let v = dir(89.9f64.to_radians(), 0.0);
         assert!(specular_lobe(v, DVec3::new(-v.x, 0.0, v.z), ALPHA_MIN).is_finite());
     }

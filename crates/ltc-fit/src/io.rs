@@ -241,13 +241,16 @@ pub fn write_exr(path: &Path, tables: &[&LtcTable]) -> Result<(), TableError> {
             let channels = CHANNELS
                 .iter()
                 .enumerate()
-                .map(|(k, c)| AnyChannel::new(*c, FlatSamples::F32(t.raw_nodes().iter().map(|n| n[k]).collect())))
+                .map(|(k, c)| {
+                    AnyChannel::new(*c, FlatSamples::F32(t.raw_nodes().iter().map(|n| n[k]).collect()))
+                })
                 .collect::<SmallVec<[AnyChannel<FlatSamples>; 4]>>();
             let mut attrs = LayerAttributes::named(t.lobe().name());
             attrs.other.insert(Text::from("ltc_alpha_min"), AttributeValue::F64(t.alpha_min()));
-            attrs
-                .other
-                .insert(Text::from("ltc_interpolation"), AttributeValue::Text(Text::from(interp_name(t.interpolation()))));
+            attrs.other.insert(
+                Text::from("ltc_interpolation"),
+                AttributeValue::Text(Text::from(interp_name(t.interpolation()))),
+            );
             Layer::new((w, h), attrs, Encoding::SMALL_LOSSLESS, AnyChannels::sort(channels))
         })
         .collect();
@@ -286,8 +289,8 @@ pub fn read_exr(path: &Path) -> Result<Vec<LtcTable>, TableError> {
             _ => return Err(bad(format!("layer `{lname}` lacks the ltc_alpha_min attribute"))),
         };
         let interpolation = match layer.attributes.other.get(&Text::from("ltc_interpolation")) {
-            Some(AttributeValue::Text(t)) if t.to_string() == "alpha_factored" => Interpolation::AlphaFactored,
-            Some(AttributeValue::Text(t)) if t.to_string() == "plain" => Interpolation::Plain,
+            Some(AttributeValue::Text(t)) if t == "alpha_factored" => Interpolation::AlphaFactored,
+            Some(AttributeValue::Text(t)) if t == "plain" => Interpolation::Plain,
             _ => return Err(bad(format!("layer `{lname}` lacks the ltc_interpolation attribute"))),
         };
         let mut nodes = vec![[0f32; 6]; w * h];
@@ -327,7 +330,9 @@ pub fn read_exr(path: &Path) -> Result<Vec<LtcTable>, TableError> {
 /// assert_eq!(csv.lines().count(), 1 + 64 * 64);
 /// ```
 pub fn to_csv(table: &LtcTable) -> String {
-    let mut s = String::from("a_idx,t_idx,roughness,cos_theta,m00,m01,m02,m10,m11,m12,m20,m21,m22,magnitude,fresnel\n");
+    let mut s = String::from(
+        "a_idx,t_idx,roughness,cos_theta,m00,m01,m02,m10,m11,m12,m20,m21,m22,magnitude,fresnel\n",
+    );
     for t in 0..table.n_theta() {
         for a in 0..table.n_roughness() {
             let n = table.node(a, t);
@@ -336,7 +341,15 @@ pub fn to_csv(table: &LtcTable) -> String {
                 "{a},{t},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 table.roughness_at(a),
                 table.cos_theta_at(t),
-                m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8],
+                m[0],
+                m[1],
+                m[2],
+                m[3],
+                m[4],
+                m[5],
+                m[6],
+                m[7],
+                m[8],
                 n.magnitude,
                 n.fresnel
             ));

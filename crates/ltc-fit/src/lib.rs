@@ -22,6 +22,8 @@
 //! assert!(value > 0.0);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod brdf;
 pub mod fit;
 pub mod io;

@@ -177,9 +177,10 @@ fn run(cli: Cli) -> Result<()> {
                 }
                 let v: Vec<&str> = line.split_whitespace().collect();
                 let parse = |s: &str| -> Result<f64> {
-                    s.parse::<f64>().ok().filter(|x| x.is_finite()).with_context(|| {
-                        format!("line {}: `{s}` is not a finite number", i + 1)
-                    })
+                    s.parse::<f64>()
+                        .ok()
+                        .filter(|x| x.is_finite())
+                        .with_context(|| format!("line {}: `{s}` is not a finite number", i + 1))
                 };
                 if v.len() != 2 {
                     bail!("line {}: expected `roughness cos_theta`, got `{line}`", i + 1);
@@ -227,17 +228,24 @@ fn report(t: &LtcTable, out: &Path, samples: u32, name: &str) -> Result<()> {
     let errors = evaluate(t, &full, samples);
     let mut csv = String::from("roughness,cos_theta,at_node,rel_l1,peak_ratio\n");
     for e in &errors {
-        csv.push_str(&format!("{},{},{},{},{}\n", e.roughness, e.cos_theta, e.at_node, e.rel_l1, e.peak_ratio));
+        csv.push_str(&format!(
+            "{},{},{},{},{}\n",
+            e.roughness, e.cos_theta, e.at_node, e.rel_l1, e.peak_ratio
+        ));
     }
     let csv_path = out.join(format!("{name}_errors.csv"));
     std::fs::write(&csv_path, csv).with_context(|| format!("cannot write {}", csv_path.display()))?;
     let png = out.join(format!("{name}_rel_l1.png"));
-    heat_map(&errors, t, |e| e.rel_l1, 0.3, 4).save(&png).with_context(|| format!("cannot write {}", png.display()))?;
+    heat_map(&errors, t, |e| e.rel_l1, 0.3, 4)
+        .save(&png)
+        .with_context(|| format!("cannot write {}", png.display()))?;
     let png2 = out.join(format!("{name}_peak_error.png"));
     heat_map(&errors, t, |e| (e.peak_ratio - 1.0).abs(), 0.2, 4)
         .save(&png2)
         .with_context(|| format!("cannot write {}", png2.display()))?;
-    let pick = |f: &dyn Fn(&PointError) -> bool| -> Vec<PointError> { errors.iter().copied().filter(|e| f(e)).collect() };
+    let pick = |f: &dyn Fn(&PointError) -> bool| -> Vec<PointError> {
+        errors.iter().copied().filter(|e| f(e)).collect()
+    };
     let line = |label: &str, set: &[PointError]| {
         let s = summarize(&set.iter().map(|e| e.rel_l1).collect::<Vec<_>>());
         println!(
@@ -258,7 +266,10 @@ fn report(t: &LtcTable, out: &Path, samples: u32, name: &str) -> Result<()> {
             let low = pick(&|e| e.roughness >= 0.02 && e.roughness <= 0.1 + 1e-9);
             let peaks: Vec<f64> = low.iter().map(|e| e.peak_ratio).collect();
             let (lo, hi) = peaks.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &p| (a.min(p), b.max(p)));
-            println!("{name:<18} r 0.02-0.1, θ 0-80°: peak ratio min {lo:.4} max {hi:.4} (n={})", peaks.len());
+            println!(
+                "{name:<18} r 0.02-0.1, θ 0-80°: peak ratio min {lo:.4} max {hi:.4} (n={})",
+                peaks.len()
+            );
         }
         Lobe::Diffuse => {
             line("r 0-1, θ 0-88°, nodes", &pick(&|e| e.at_node));

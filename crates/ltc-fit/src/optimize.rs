@@ -38,8 +38,8 @@ pub fn nelder_mead<const N: usize>(
         // Centroid of all but the worst.
         let mut c = [0.0; N];
         for p in &pts[..N] {
-            for k in 0..N {
-                c[k] += p.0[k] / N as f64;
+            for (ck, pk) in c.iter_mut().zip(&p.0) {
+                *ck += pk / N as f64;
             }
         }
         let along = |t: f64| -> [f64; N] {
@@ -74,8 +74,8 @@ pub fn nelder_mead<const N: usize>(
                 // Shrink towards the best point.
                 let b = pts[0].0;
                 for p in pts.iter_mut().skip(1) {
-                    for k in 0..N {
-                        p.0[k] = b[k] + 0.5 * (p.0[k] - b[k]);
+                    for (pk, bk) in p.0.iter_mut().zip(&b) {
+                        *pk = bk + 0.5 * (*pk - bk);
                     }
                     p.1 = f(&p.0);
                 }

@@ -14,7 +14,8 @@ pub fn ltc_code_csv_path() -> PathBuf {
 /// plain interpolation of the middle-normalized M⁻¹).
 pub fn load_ltc_code(path: &Path) -> Result<LtcTable, TableError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| TableError::Io { path: name.clone(), source })?;
+    let text =
+        std::fs::read_to_string(path).map_err(|source| TableError::Io { path: name.clone(), source })?;
     let bad = |what: String| TableError::Header { path: name.clone(), what };
     let mut nodes = vec![[f32::NAN; 6]; 64 * 64];
     for (ln, line) in text.lines().enumerate() {
@@ -25,7 +26,8 @@ pub fn load_ltc_code(path: &Path) -> Result<LtcTable, TableError> {
         if f.len() != 8 {
             return Err(bad(format!("line {}: expected 8 columns", ln + 1)));
         }
-        let parse = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("line {}: bad number `{s}`", ln + 1)));
+        let parse =
+            |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("line {}: bad number `{s}`", ln + 1)));
         let (a, t) = (parse(f[0])? as usize, parse(f[1])? as usize);
         if a >= 64 || t >= 64 {
             return Err(bad(format!("line {}: index out of range", ln + 1)));

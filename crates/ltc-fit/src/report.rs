@@ -40,7 +40,7 @@ pub fn rel_l1(target: &Target, sample: &LtcSample, n: u32) -> f64 {
         den += b / p;
     };
     for i in 0..n {
-        add(target.sample(hammersley(i, n, (0.318, 0.127))));
+        add(target.sample(hammersley(i, n, (0.329, 0.127))));
         add(ltc.transform_forward(crate::sampling::sample_cosine(hammersley(i, n, (0.713, 0.541)))));
         add(sample_uniform(hammersley(i, n, (0.157, 0.883))));
     }
@@ -254,4 +254,3 @@ pub fn heat_map(
     }
     img
 }
-

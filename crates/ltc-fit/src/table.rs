@@ -144,9 +144,7 @@ impl LtcTable {
         assert_eq!(nodes.len(), n_roughness * n_theta, "node count does not match the table size");
         let nodes = nodes
             .iter()
-            .map(|n| {
-                [n.ltc.m00, n.ltc.m02, n.ltc.m20, n.ltc.m22, n.magnitude, n.fresnel].map(|x| x as f32)
-            })
+            .map(|n| [n.ltc.m00, n.ltc.m02, n.ltc.m20, n.ltc.m22, n.magnitude, n.fresnel].map(|x| x as f32))
             .collect();
         Self { lobe, n_roughness, n_theta, alpha_min, interpolation, nodes }
     }

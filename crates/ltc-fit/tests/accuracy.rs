@@ -58,9 +58,17 @@ fn magnitudes_match_an_independent_integral() {
                 let (r, c) = (t.roughness_at(ai), t.cos_theta_at(ti));
                 let (m, f) = magnitudes_by_quadrature(&Target::new(lobe, r, c, t.alpha_min()), 400);
                 let node = t.node(ai, ti);
-                assert!((node.magnitude / m - 1.0).abs() <= 0.005, "{lobe:?} n at ({ai},{ti}): {} vs {m}", node.magnitude);
+                assert!(
+                    (node.magnitude / m - 1.0).abs() <= 0.005,
+                    "{lobe:?} n at ({ai},{ti}): {} vs {m}",
+                    node.magnitude
+                );
                 if lobe == Lobe::Specular && f > 1e-3 {
-                    assert!((node.fresnel / f - 1.0).abs() <= 0.01, "f_D at ({ai},{ti}): {} vs {f}", node.fresnel);
+                    assert!(
+                        (node.fresnel / f - 1.0).abs() <= 0.01,
+                        "f_D at ({ai},{ti}): {} vs {f}",
+                        node.fresnel
+                    );
                 }
             }
         }

@@ -13,7 +13,11 @@ fn ltc_fit(args: &[&str], stdin: &str) -> (bool, String, String) {
         .expect("run ltc-fit");
     child.stdin.take().expect("stdin").write_all(stdin.as_bytes()).expect("write stdin");
     let out = child.wait_with_output().expect("wait");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
 }
 
 #[test]
@@ -45,7 +49,8 @@ fn bad_input_fails_with_a_message_not_a_panic() {
     }
     let truncated = std::env::temp_dir().join(format!("ltc-trunc-{}.ltcb", std::process::id()));
     std::fs::write(&truncated, &ltc_fit::SPECULAR_TABLE_BYTES[..1000]).expect("write");
-    let (ok, _, err) = ltc_fit(&["export-csv", "--lobe", "specular", "--table", truncated.to_str().expect("utf8")], "");
+    let (ok, _, err) =
+        ltc_fit(&["export-csv", "--lobe", "specular", "--table", truncated.to_str().expect("utf8")], "");
     assert!(!ok && err.contains("truncated"), "{err}");
 }
 
@@ -54,7 +59,19 @@ fn fit_writes_tables_that_lookup_and_export_read() {
     let dir = std::env::temp_dir().join(format!("ltc-cli-fit-{}", std::process::id()));
     let d = dir.to_str().expect("utf8");
     let (ok, _, err) = ltc_fit(
-        &["fit", "--out", d, "--roughness-nodes", "6", "--theta-nodes", "5", "--samples", "256", "--objective", "l3"],
+        &[
+            "fit",
+            "--out",
+            d,
+            "--roughness-nodes",
+            "6",
+            "--theta-nodes",
+            "5",
+            "--samples",
+            "256",
+            "--objective",
+            "l3",
+        ],
         "",
     );
     assert!(ok, "{err}");
@@ -62,9 +79,11 @@ fn fit_writes_tables_that_lookup_and_export_read() {
         assert!(dir.join(f).exists(), "{f} missing");
     }
     let exr = dir.join("ltc.exr");
-    let (ok, out, err) = ltc_fit(&["export-csv", "--lobe", "diffuse", "--table", exr.to_str().expect("utf8")], "");
+    let (ok, out, err) =
+        ltc_fit(&["export-csv", "--lobe", "diffuse", "--table", exr.to_str().expect("utf8")], "");
     assert!(ok, "{err}");
     assert_eq!(out.lines().count(), 1 + 6 * 5);
-    let (ok, out, _) = ltc_fit(&["lookup", "--lobe", "specular", "--table", exr.to_str().expect("utf8")], "1 1\n");
+    let (ok, out, _) =
+        ltc_fit(&["lookup", "--lobe", "specular", "--table", exr.to_str().expect("utf8")], "1 1\n");
     assert!(ok && out.split(' ').count() == 11);
 }

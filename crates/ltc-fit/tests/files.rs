@@ -37,7 +37,12 @@ fn lookup_at_a_node_returns_the_node() {
         let n = t.node(a, ti);
         let (x, y) = (s.ltc.inverse_rows(), n.ltc.inverse_rows());
         for k in 0..9 {
-            assert!((x[k] - y[k]).abs() <= 1e-6 * y[k].abs().max(1e-6), "({a},{ti})[{k}] {} vs {}", x[k], y[k]);
+            assert!(
+                (x[k] - y[k]).abs() <= 1e-6 * y[k].abs().max(1e-6),
+                "({a},{ti})[{k}] {} vs {}",
+                x[k],
+                y[k]
+            );
         }
     }
 }
@@ -80,10 +85,12 @@ fn bad_files_give_clear_errors() {
     // A NaN with a valid checksum.
     let mut nan = good[..good.len() - 8].to_vec();
     nan[40..44].copy_from_slice(&f32::NAN.to_le_bytes());
-    let h = nan.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3));
+    let h =
+        nan.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3));
     nan.extend_from_slice(&h.to_le_bytes());
     check(&nan, "NaN");
-    let missing = io::read_table(std::path::Path::new("/nonexistent/t.ltcb"), Lobe::Specular).expect_err("missing");
+    let missing =
+        io::read_table(std::path::Path::new("/nonexistent/t.ltcb"), Lobe::Specular).expect_err("missing");
     assert!(missing.to_string().contains("/nonexistent/t.ltcb"));
     let not_exr = tmp("bad.exr");
     std::fs::write(&not_exr, [0x76, 0x2f, 0x31, 0x01, 0, 0]).expect("write");

@@ -17,7 +17,12 @@ fn refitting_sample_rows_reproduces_the_committed_tables() {
                 for k in 0..9 {
                     // f32 rounding of the committed file; the same build gives the same bits.
                     let tol = 2e-6 * y[k].abs().max(1e-3);
-                    assert!((x[k] - y[k]).abs() <= tol, "{lobe:?} node ({a},{t}) entry {k}: {} vs {}", x[k], y[k]);
+                    assert!(
+                        (x[k] - y[k]).abs() <= tol,
+                        "{lobe:?} node ({a},{t}) entry {k}: {} vs {}",
+                        x[k],
+                        y[k]
+                    );
                 }
                 assert!((node.magnitude - c.magnitude).abs() <= 2e-6 * c.magnitude.max(1e-3));
                 assert!((node.fresnel - c.fresnel).abs() <= 2e-6 * c.fresnel.max(1e-3));
@@ -28,7 +33,13 @@ fn refitting_sample_rows_reproduces_the_committed_tables() {
 
 #[test]
 fn output_is_byte_identical_for_any_thread_count() {
-    let config = FitConfig { n_roughness: 8, n_theta: 8, samples: 256, magnitude_samples: 1024, ..FitConfig::default() };
+    let config = FitConfig {
+        n_roughness: 8,
+        n_theta: 8,
+        samples: 256,
+        magnitude_samples: 1024,
+        ..FitConfig::default()
+    };
     for objective in [Objective::PointL1, Objective::AreaL3] {
         let config = FitConfig { objective, ..config.clone() };
         let bytes = |threads| {

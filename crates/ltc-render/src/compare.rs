@@ -1,7 +1,7 @@
 //! LTC against the exact BRDF on the same frame: relL1 over the linear radiance, per lobe, and a
 //! difference heat map.
 
-use crate::{GpuContext, GpuScene, Renderer, ResolveSettings, RenderError, ShadingMode, View};
+use crate::{GpuContext, GpuScene, RenderError, Renderer, ResolveSettings, ShadingMode, View};
 
 /// The two renderings of one frame and their difference.
 pub struct Comparison {
@@ -47,7 +47,12 @@ impl Comparison {
             .iter()
             .flat_map(|d| {
                 let t = (d / scale).clamp(0.0, 1.0);
-                [(255.0 * (3.0 * t).min(1.0)) as u8, (255.0 * (3.0 * t - 1.0).clamp(0.0, 1.0)) as u8, (255.0 * (3.0 * t - 2.0).clamp(0.0, 1.0)) as u8, 255]
+                [
+                    (255.0 * (3.0 * t).min(1.0)) as u8,
+                    (255.0 * (3.0 * t - 1.0).clamp(0.0, 1.0)) as u8,
+                    (255.0 * (3.0 * t - 2.0).clamp(0.0, 1.0)) as u8,
+                    255,
+                ]
             })
             .collect()
     }
@@ -76,12 +81,14 @@ pub fn compare_modes(
     }
     let (b, a) = (out.pop().unwrap_or_default(), out.pop().unwrap_or_default());
     let mean = b.0.iter().map(|p| f64::from(p[0] + p[1] + p[2])).sum::<f64>() / b.0.len().max(1) as f64;
-    let difference = a
-        .0
-        .iter()
-        .zip(&b.0)
-        .map(|(p, q)| (((p[0] - q[0]).abs() + (p[1] - q[1]).abs() + (p[2] - q[2]).abs()) as f64 / mean.max(1e-30)) as f32)
-        .collect();
+    let difference =
+        a.0.iter()
+            .zip(&b.0)
+            .map(|(p, q)| {
+                (((p[0] - q[0]).abs() + (p[1] - q[1]).abs() + (p[2] - q[2]).abs()) as f64 / mean.max(1e-30))
+                    as f32
+            })
+            .collect();
     Ok(Comparison {
         rel_l1: rel_l1(&a.0, &b.0),
         rel_l1_specular: rel_l1(&a.2, &b.2),

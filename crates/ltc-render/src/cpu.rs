@@ -7,7 +7,9 @@
 
 use crate::{Camera, PointLight, ShadingMode};
 use glam::DVec3;
-use ltc_fit::brdf::{alpha_from_roughness, d_ggx, diffuse_burley, fresnel_schlick, visibility_smith_ggx_correlated, Material};
+use ltc_fit::brdf::{
+    alpha_from_roughness, d_ggx, diffuse_burley, fresnel_schlick, visibility_smith_ggx_correlated, Material,
+};
 use ltc_fit::LtcTable;
 
 /// A G-buffer read back from the GPU, decoded to f32.
@@ -26,7 +28,6 @@ pub struct GBufferData {
     /// Distance along the camera ray (0: background).
     pub distance: Vec<f32>,
 }
-
 
 /// A shaded surface point, as the shaders build it.
 #[derive(Clone, Copy, Debug)]
@@ -71,7 +72,11 @@ impl GBufferData {
             position,
             normal,
             view: -ray,
-            material: Material { base_color: DVec3::new(br, bg, bb), metallic: m.clamp(0.0, 1.0), roughness: r.clamp(0.0, 1.0) },
+            material: Material {
+                base_color: DVec3::new(br, bg, bb),
+                metallic: m.clamp(0.0, 1.0),
+                roughness: r.clamp(0.0, 1.0),
+            },
             emissive: DVec3::new(er, eg, eb),
         })
     }
@@ -95,7 +100,13 @@ pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
 }
 
 /// Specular and diffuse radiance of one surface point lit by `lights`, in a shading mode.
-pub fn shade(s: &SurfacePoint, lights: &[PointLight], mode: ShadingMode, specular: &LtcTable, diffuse: &LtcTable) -> (DVec3, DVec3) {
+pub fn shade(
+    s: &SurfacePoint,
+    lights: &[PointLight],
+    mode: ShadingMode,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> (DVec3, DVec3) {
     let n = s.normal;
     let nv = shading_n_dot_v(s);
     let m = s.material;

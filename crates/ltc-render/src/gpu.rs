@@ -49,10 +49,10 @@ impl GpuContext {
             required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
             ..Default::default()
         };
-        let (device, queue) = adapter.request_device(&desc).await.map_err(|e| RenderError::Device {
-            adapter: adapter.get_info().name,
-            reason: e.to_string(),
-        })?;
+        let (device, queue) = adapter
+            .request_device(&desc)
+            .await
+            .map_err(|e| RenderError::Device { adapter: adapter.get_info().name, reason: e.to_string() })?;
         let errors = Arc::new(Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {

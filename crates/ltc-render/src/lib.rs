@@ -26,6 +26,8 @@
 //! # Ok::<(), ltc_render::RenderError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod compare;
 pub mod cpu;
 mod error;

@@ -42,7 +42,10 @@ pub struct GpuPointLight {
 impl From<&PointLight> for GpuPointLight {
     fn from(l: &PointLight) -> Self {
         let i = l.color * l.intensity;
-        Self { position_range: [l.position.x, l.position.y, l.position.z, l.range], intensity: [i.x, i.y, i.z, 0.0] }
+        Self {
+            position_range: [l.position.x, l.position.y, l.position.z, l.range],
+            intensity: [i.x, i.y, i.z, 0.0],
+        }
     }
 }
 

@@ -21,7 +21,11 @@ pub struct ExrLayer {
 
 impl ExrLayer {
     /// A layer from per-pixel vectors, with channel names such as `["R", "G", "B"]`.
-    pub fn from_pixels<const N: usize>(name: &str, names: [&str; N], pixels: impl Iterator<Item = [f32; N]>) -> Self {
+    pub fn from_pixels<const N: usize>(
+        name: &str,
+        names: [&str; N],
+        pixels: impl Iterator<Item = [f32; N]>,
+    ) -> Self {
         let mut channels: Vec<(String, Vec<f32>)> = names.iter().map(|n| (n.to_string(), vec![])).collect();
         for p in pixels {
             for k in 0..N {
@@ -33,15 +37,28 @@ impl ExrLayer {
 }
 
 /// Writes float32 layers into one EXR file.
-pub fn write_exr(path: &std::path::Path, width: u32, height: u32, layers: Vec<ExrLayer>) -> Result<(), RenderError> {
+pub fn write_exr(
+    path: &std::path::Path,
+    width: u32,
+    height: u32,
+    layers: Vec<ExrLayer>,
+) -> Result<(), RenderError> {
     use exr::prelude::*;
     let size = (width as usize, height as usize);
     let layers: Vec<Layer<AnyChannels<FlatSamples>>> = layers
         .into_iter()
         .map(|l| {
-            let ch: SmallVec<[AnyChannel<FlatSamples>; 4]> =
-                l.channels.into_iter().map(|(n, v)| AnyChannel::new(n.as_str(), FlatSamples::F32(v))).collect();
-            Layer::new(size, LayerAttributes::named(l.name.as_str()), Encoding::SMALL_LOSSLESS, AnyChannels::sort(ch))
+            let ch: SmallVec<[AnyChannel<FlatSamples>; 4]> = l
+                .channels
+                .into_iter()
+                .map(|(n, v)| AnyChannel::new(n.as_str(), FlatSamples::F32(v)))
+                .collect();
+            Layer::new(
+                size,
+                LayerAttributes::named(l.name.as_str()),
+                Encoding::SMALL_LOSSLESS,
+                AnyChannels::sort(ch),
+            )
         })
         .collect();
     Image::from_layers(ImageAttributes::new(IntegerBounds::from_dimensions(size)), layers)

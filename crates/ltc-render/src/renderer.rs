@@ -1,6 +1,9 @@
 //! [`Renderer`]: the three passes, the size-dependent targets and the light list of one view.
 
-use crate::passes::{AccumulatePass, FrameBindings, FrameUniform, GBuffer, GBufferPass, LightBuffer, ResolvePass, ResolveSettings};
+use crate::passes::{
+    AccumulatePass, FrameBindings, FrameUniform, GBuffer, GBufferPass, LightBuffer, ResolvePass,
+    ResolveSettings,
+};
 use crate::scene::{Camera, GpuScene};
 use crate::timing::{GpuTimer, PassTimes};
 use crate::{LtcGpuTables, PointLight, RenderError};
@@ -48,7 +51,7 @@ pub struct Renderer {
 
 fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
     let need = u64::from(crate::passes::BATCH_SIZE) * std::mem::size_of::<crate::GpuPointLight>() as u64;
-    let have = u64::from(device.limits().max_uniform_buffer_binding_size);
+    let have = device.limits().max_uniform_buffer_binding_size;
     if have < need {
         return Err(RenderError::Unsupported(format!(
             "a batch of lights is a {need}-byte uniform binding, and this device allows {have} bytes \
@@ -62,7 +65,8 @@ fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), RenderError
     let l = device.limits();
     let max = l.max_texture_dimension_2d;
     let sums = u64::from(size.0) * u64::from(size.1) * 32;
-    if size.0 == 0 || size.1 == 0 || size.0 > max || size.1 > max || sums > u64::from(l.max_storage_buffer_binding_size) {
+    if size.0 == 0 || size.1 == 0 || size.0 > max || size.1 > max || sums > l.max_storage_buffer_binding_size
+    {
         return Err(RenderError::FrameSize { width: size.0, height: size.1, max });
     }
     Ok(())
@@ -70,7 +74,12 @@ fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), RenderError
 
 impl Renderer {
     /// Builds the passes for a frame size and a display format.
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, size: (u32, u32), display_format: wgpu::TextureFormat) -> Result<Self, RenderError> {
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        size: (u32, u32),
+        display_format: wgpu::TextureFormat,
+    ) -> Result<Self, RenderError> {
         check_device(device)?;
         check_size(device, size)?;
         let tables = LtcGpuTables::embedded(device);
@@ -85,7 +94,21 @@ impl Renderer {
         let radiance = resolve.create_radiance_target(device, size);
         let display = crate::passes::gbuffer_target(device, "display", size, display_format);
         let timer = GpuTimer::new(device, queue);
-        Ok(Self { size, tables, frame, gbuffer_pass, accumulate, resolve, gbuffer, lights, light_list: vec![], sums_bind_group, radiance, display, timer })
+        Ok(Self {
+            size,
+            tables,
+            frame,
+            gbuffer_pass,
+            accumulate,
+            resolve,
+            gbuffer,
+            lights,
+            light_list: vec![],
+            sums_bind_group,
+            radiance,
+            display,
+            timer,
+        })
     }
 
     /// Frame size in pixels.
@@ -121,25 +144,47 @@ impl Renderer {
     /// Replaces the light list. Lists longer than a batch are drawn in several dispatches; a list
     /// beyond what the device can bind is refused with [`RenderError::TooManyLights`].
     pub fn set_lights(&mut self, device: &wgpu::Device, lights: &[PointLight]) -> Result<(), RenderError> {
-        self.lights = self.accumulate.create_lights(device, lights, u64::from(self.size.0) * u64::from(self.size.1))?;
+        self.lights =
+            self.accumulate.create_lights(device, lights, u64::from(self.size.0) * u64::from(self.size.1))?;
         self.sums_bind_group = self.resolve.bind_sums(device, &self.lights);
         self.light_list = lights.to_vec();
         Ok(())
     }
 
     /// Records a whole frame: G-buffer, accumulation in `settings.mode`, resolve.
-    pub fn encode_frame(&self, queue: &wgpu::Queue, encoder: &mut wgpu::CommandEncoder, scene: &GpuScene, camera: &Camera, settings: &ResolveSettings) {
+    pub fn encode_frame(
+        &self,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        camera: &Camera,
+        settings: &ResolveSettings,
+    ) {
         let aspect = self.size.0 as f32 / self.size.1 as f32;
         let vp = camera.view_proj(aspect);
         self.gbuffer_pass.set_camera(queue, vp, camera.position);
-        queue.write_buffer(&self.frame.uniform, 0, bytemuck::bytes_of(&FrameUniform::new(camera, self.size.0, self.size.1)));
-        self.gbuffer_pass.encode(encoder, &self.gbuffer, scene, self.timer.as_ref().map(|t| t.render_writes(0)));
+        queue.write_buffer(
+            &self.frame.uniform,
+            0,
+            bytemuck::bytes_of(&FrameUniform::new(camera, self.size.0, self.size.1)),
+        );
+        self.gbuffer_pass.encode(
+            encoder,
+            &self.gbuffer,
+            scene,
+            self.timer.as_ref().map(|t| t.render_writes(0)),
+        );
         self.encode_lighting(queue, encoder, settings);
     }
 
     /// Records the lighting only (accumulation and resolve) over the current G-buffer, for callers
     /// that fill [`Renderer::gbuffer`] and the frame uniform themselves.
-    pub fn encode_lighting(&self, queue: &wgpu::Queue, encoder: &mut wgpu::CommandEncoder, settings: &ResolveSettings) {
+    pub fn encode_lighting(
+        &self,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        settings: &ResolveSettings,
+    ) {
         self.resolve.set_settings(queue, settings);
         self.accumulate.encode(
             encoder,
@@ -165,8 +210,16 @@ impl Renderer {
     }
 
     /// Encodes and submits a frame.
-    pub fn render(&self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &GpuScene, camera: &Camera, settings: &ResolveSettings) {
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+    pub fn render(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &GpuScene,
+        camera: &Camera,
+        settings: &ResolveSettings,
+    ) {
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         self.encode_frame(queue, &mut encoder, scene, camera, settings);
         queue.submit([encoder.finish()]);
     }
@@ -174,8 +227,17 @@ impl Renderer {
     /// Re-runs only the resolve (e.g. for another [`crate::View`]) over the last sums.
     pub fn resolve_again(&self, device: &wgpu::Device, queue: &wgpu::Queue, settings: &ResolveSettings) {
         self.resolve.set_settings(queue, settings);
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("resolve") });
-        self.resolve.encode(&mut encoder, &self.frame, &self.tables, &self.sums_bind_group, &self.radiance.1, &self.display.1, None);
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("resolve") });
+        self.resolve.encode(
+            &mut encoder,
+            &self.frame,
+            &self.tables,
+            &self.sums_bind_group,
+            &self.radiance.1,
+            &self.display.1,
+            None,
+        );
         queue.submit([encoder.finish()]);
     }
 
@@ -200,7 +262,11 @@ impl Renderer {
     }
 
     /// Linear radiance of the last frame, RGBA per pixel, rows top to bottom.
-    pub fn read_radiance(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<[f32; 4]>, RenderError> {
+    pub fn read_radiance(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<[f32; 4]>, RenderError> {
         let b = crate::readback::read_texture(device, queue, &self.radiance.0, 16)?;
         Ok(crate::readback::f32s(&b).chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect())
     }
@@ -211,7 +277,11 @@ impl Renderer {
     }
 
     /// The G-buffer of the last frame, decoded.
-    pub fn read_gbuffer(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<crate::cpu::GBufferData, RenderError> {
+    pub fn read_gbuffer(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<crate::cpu::GBufferData, RenderError> {
         use crate::readback::{f16s, f32s, read_texture};
         let four = |v: Vec<f32>| v.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect::<Vec<_>>();
         let g = &self.gbuffer;

@@ -54,7 +54,10 @@ impl Mesh {
     pub fn plane() -> Self {
         let n = [0.0, 1.0, 0.0];
         let v = |x: f32, z: f32| Vertex { position: [x, 0.0, z], normal: n };
-        Mesh { vertices: vec![v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)], indices: vec![0, 2, 1, 0, 3, 2] }
+        Mesh {
+            vertices: vec![v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)],
+            indices: vec![0, 2, 1, 0, 3, 2],
+        }
     }
 }
 
@@ -107,7 +110,8 @@ impl Camera {
     /// assert!(p.x.abs() < 1e-5 && p.y.abs() < 1e-5);
     /// ```
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
-        Mat4::perspective_rh(self.fov_y, aspect, self.near, self.far) * Mat4::look_at_rh(self.position, self.target, Vec3::Y)
+        Mat4::perspective_rh(self.fov_y, aspect, self.near, self.far)
+            * Mat4::look_at_rh(self.position, self.target, Vec3::Y)
     }
 }
 
@@ -148,7 +152,12 @@ impl Scene {
         let mut instances = vec![Instance {
             mesh: 0,
             transform: Mat4::from_scale(Vec3::new(6.0, 1.0, 4.0)),
-            material: Material { base_color: Vec3::splat(0.5), metallic: 0.0, roughness: 0.6, emissive: Vec3::ZERO },
+            material: Material {
+                base_color: Vec3::splat(0.5),
+                metallic: 0.0,
+                roughness: 0.6,
+                emissive: Vec3::ZERO,
+            },
         }];
         for (j, &metallic) in GRID_METALLIC.iter().enumerate() {
             for (i, &roughness) in GRID_ROUGHNESS.iter().enumerate() {
@@ -226,10 +235,18 @@ impl GpuScene {
                 });
             }
             let init = |label, contents: &[u8], usage| {
-                device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents,
+                    usage,
+                })
             };
             meshes.push(GpuMesh {
-                vertices: init("mesh vertices", bytemuck::cast_slice(&mesh.vertices), wgpu::BufferUsages::VERTEX),
+                vertices: init(
+                    "mesh vertices",
+                    bytemuck::cast_slice(&mesh.vertices),
+                    wgpu::BufferUsages::VERTEX,
+                ),
                 indices: init("mesh indices", bytemuck::cast_slice(&mesh.indices), wgpu::BufferUsages::INDEX),
                 index_count: mesh.indices.len() as u32,
                 instances: start..raw.len() as u32,

@@ -16,9 +16,11 @@ pub const FILES: &[(&str, &str)] = &[
 ];
 
 /// Files of the accumulation pass, in order.
-pub const ACCUMULATE_SOURCE_FILES: &[&str] = &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "lights.wgsl", "accumulate.wgsl"];
+pub const ACCUMULATE_SOURCE_FILES: &[&str] =
+    &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "lights.wgsl", "accumulate.wgsl"];
 /// Files of the resolve pass, in order.
-pub const RESOLVE_SOURCE_FILES: &[&str] = &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "tonemap.wgsl", "resolve.wgsl"];
+pub const RESOLVE_SOURCE_FILES: &[&str] =
+    &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "tonemap.wgsl", "resolve.wgsl"];
 /// Files of the G-buffer pass.
 pub const GBUFFER_SOURCE_FILES: &[&str] = &["gbuffer.wgsl"];
 

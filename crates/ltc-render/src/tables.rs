@@ -66,10 +66,7 @@ impl LtcGpuTables {
         let vis = wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ltc tables"),
-            entries: &[
-                crate::passes::uniform_entry(0, vis),
-                crate::passes::storage_entry(1, vis, true),
-            ],
+            entries: &[crate::passes::uniform_entry(0, vis), crate::passes::storage_entry(1, vis, true)],
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("ltc tables"),

@@ -32,7 +32,11 @@ impl GpuTimer {
         if !device.features().contains(wgpu::Features::TIMESTAMP_QUERY) {
             return None;
         }
-        let set = device.create_query_set(&wgpu::QuerySetDescriptor { label: Some("pass timestamps"), ty: wgpu::QueryType::Timestamp, count: 6 });
+        let set = device.create_query_set(&wgpu::QuerySetDescriptor {
+            label: Some("pass timestamps"),
+            ty: wgpu::QueryType::Timestamp,
+            count: 6,
+        });
         let size = 6 * 8;
         let resolve = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("timestamp resolve"),
@@ -73,7 +77,8 @@ impl GpuTimer {
     /// Reads the times of the last submitted frame (blocks until the GPU is done).
     pub fn read(&self, device: &wgpu::Device) -> Result<PassTimes, crate::RenderError> {
         let bytes = crate::readback::map_buffer(device, &self.readback)?;
-        let t: Vec<u64> = bytes.chunks_exact(8).map(|c| u64::from_le_bytes(c.try_into().unwrap_or([0; 8]))).collect();
+        let t: Vec<u64> =
+            bytes.chunks_exact(8).map(|c| u64::from_le_bytes(c.try_into().unwrap_or([0; 8]))).collect();
         let secs = |a: usize| t[2 * a + 1].saturating_sub(t[2 * a]) as f64 * f64::from(self.period_ns) * 1e-9;
         Ok(PassTimes { gbuffer: secs(0), accumulate: secs(1), resolve: secs(2) })
     }

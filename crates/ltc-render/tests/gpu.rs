@@ -4,8 +4,8 @@
 use glam::{Mat4, Vec3};
 use ltc_render::cpu::shade_image;
 use ltc_render::{
-    GpuContext, GpuScene, Instance, Material, Mesh, PointLight, RenderError, Renderer, ResolveSettings, Scene, ShadingMode,
-    View,
+    GpuContext, GpuScene, Instance, Material, Mesh, PointLight, RenderError, Renderer, ResolveSettings,
+    Scene, ShadingMode, View,
 };
 
 fn gpu() -> GpuContext {
@@ -29,7 +29,8 @@ fn save_failure(name: &str, size: (u32, u32), actual: &[[f32; 4]], expected: &[[
     let _ = std::fs::create_dir_all(&dir);
     let max = expected.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(1e-30, f64::max);
     let to8 = |x: f64| ((x / max).clamp(0.0, 1.0).sqrt() * 255.0) as u8;
-    let a: Vec<u8> = actual.iter().flat_map(|p| [to8(p[0].into()), to8(p[1].into()), to8(p[2].into()), 255]).collect();
+    let a: Vec<u8> =
+        actual.iter().flat_map(|p| [to8(p[0].into()), to8(p[1].into()), to8(p[2].into()), 255]).collect();
     let d: Vec<u8> = actual
         .iter()
         .zip(expected)
@@ -53,13 +54,17 @@ fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[PointLight], mode: Shad
     r.set_lights(&gpu.device, lights).expect("lights");
     let gs = GpuScene::new(&gpu.device, scene);
     // The floor has no specular lobe: only its full view is compared.
-    let views: &[View] = if mode == ShadingMode::Floor { &[View::Full] } else { &[View::Full, View::Specular] };
+    let views: &[View] =
+        if mode == ShadingMode::Floor { &[View::Full] } else { &[View::Full, View::Specular] };
     for &view in views {
         let s = ResolveSettings { view, ..settings(mode) };
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s);
         let got = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
         let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
-        let (spec, diff) = (ltc_fit::embedded_table(ltc_fit::Lobe::Specular), ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse));
+        let (spec, diff) = (
+            ltc_fit::embedded_table(ltc_fit::Lobe::Specular),
+            ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse),
+        );
         let cpu = shade_image(&g, &scene.camera, lights, mode, &spec, &diff);
         let want: Vec<[f64; 3]> = cpu
             .iter()
@@ -107,8 +112,12 @@ fn ltc_is_within_five_percent_of_the_brdf_on_the_default_scene() {
     let mut r = renderer(&gpu, (256, 256));
     r.set_lights(&gpu.device, &scene.random_lights(1, 100)).expect("lights");
     let gs = GpuScene::new(&gpu.device, &scene);
-    let c = ltc_render::compare::compare_modes(&gpu, &r, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("compare");
-    println!("relL1 LTC vs BRDF: {:.4} (specular {:.4}, diffuse {:.4})", c.rel_l1, c.rel_l1_specular, c.rel_l1_diffuse);
+    let c = ltc_render::compare::compare_modes(&gpu, &r, &gs, &scene.camera, &settings(ShadingMode::Ltc))
+        .expect("compare");
+    println!(
+        "relL1 LTC vs BRDF: {:.4} (specular {:.4}, diffuse {:.4})",
+        c.rel_l1, c.rel_l1_specular, c.rel_l1_diffuse
+    );
     assert!(c.rel_l1 <= 0.05, "relL1 {} > 0.05", c.rel_l1);
     gpu.check().expect("no validation error");
 }
@@ -119,17 +128,22 @@ fn ltc_is_within_five_percent_of_the_brdf_on_the_default_scene() {
 fn edge_scene() -> (Scene, Vec<PointLight>) {
     let mut s = Scene::sphere_grid();
     let inward = Mesh {
-        vertices: Mesh::uv_sphere(16, 8).vertices.into_iter().map(|mut v| {
-            v.normal = [-v.normal[0], -v.normal[1], -v.normal[2]];
-            v
-        }).collect(),
+        vertices: Mesh::uv_sphere(16, 8)
+            .vertices
+            .into_iter()
+            .map(|mut v| {
+                v.normal = [-v.normal[0], -v.normal[1], -v.normal[2]];
+                v
+            })
+            .collect(),
         indices: Mesh::uv_sphere(16, 8).indices,
     };
     s.meshes.push(inward);
     for (i, (r, m)) in [(0.0, 0.0), (0.0, 1.0), (1.0, 0.0), (1.0, 1.0)].into_iter().enumerate() {
         s.instances.push(Instance {
             mesh: 2,
-            transform: Mat4::from_translation(Vec3::new(-2.0 + i as f32 * 1.3, 1.5, 2.0)) * Mat4::from_scale(Vec3::splat(0.3)),
+            transform: Mat4::from_translation(Vec3::new(-2.0 + i as f32 * 1.3, 1.5, 2.0))
+                * Mat4::from_scale(Vec3::splat(0.3)),
             material: Material { base_color: Vec3::ONE, metallic: m, roughness: r, emissive: Vec3::ZERO },
         });
     }
@@ -137,11 +151,11 @@ fn edge_scene() -> (Scene, Vec<PointLight>) {
     s.camera.target = Vec3::new(0.0, 0.0, 0.0);
     let white = |p: Vec3| PointLight { position: p, color: Vec3::ONE, intensity: 5.0, range: 0.0 };
     let mut lights = vec![
-        white(Vec3::new(0.0, 0.0, 0.0)),     // on the plane
-        white(Vec3::new(-3.0, 0.8, -1.5)),   // at a sphere's surface (r = 0.4 at y = 0.4)
-        white(Vec3::new(3.0, 0.4, 1.5)),     // at a sphere's centre
-        white(Vec3::new(0.0, -1.0, 0.0)),    // behind the plane
-        white(Vec3::new(0.5, 0.0001, 3.0)),  // just above the plane, near the camera
+        white(Vec3::new(0.0, 0.0, 0.0)),    // on the plane
+        white(Vec3::new(-3.0, 0.8, -1.5)),  // at a sphere's surface (r = 0.4 at y = 0.4)
+        white(Vec3::new(3.0, 0.4, 1.5)),    // at a sphere's centre
+        white(Vec3::new(0.0, -1.0, 0.0)),   // behind the plane
+        white(Vec3::new(0.5, 0.0001, 3.0)), // just above the plane, near the camera
     ];
     lights.extend(s.random_lights(9, 60));
     (s, lights)
@@ -156,7 +170,13 @@ fn no_nan_or_infinity_in_any_output() {
     let gs = GpuScene::new(&gpu.device, &scene);
     for mode in ShadingMode::ALL {
         for view in [View::Full, View::Specular, View::Diffuse] {
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &ResolveSettings { view, ..settings(mode) });
+            r.render(
+                &gpu.device,
+                &gpu.queue,
+                &gs,
+                &scene.camera,
+                &ResolveSettings { view, ..settings(mode) },
+            );
             let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
             let bad = px.iter().position(|p| p.iter().any(|x| !x.is_finite()));
             assert!(bad.is_none(), "{mode:?} {view:?}: non-finite radiance at pixel {bad:?}");
@@ -181,7 +201,10 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     for mode in ShadingMode::ALL {
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode));
         let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-        assert!(px.iter().all(|p| p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0), "{mode:?}: zero lights must be black");
+        assert!(
+            px.iter().all(|p| p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0),
+            "{mode:?}: zero lights must be black"
+        );
     }
     // 65,536 lights: 64 batches; the sum equals one batch of 1,024 with 64× the intensity
     // when every batch repeats the same lights.
@@ -192,7 +215,8 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     assert_eq!(r.light_buffer().batch_count(), 64);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc));
     let big = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-    let boosted: Vec<PointLight> = base.iter().map(|l| PointLight { intensity: l.intensity * 64.0, ..*l }).collect();
+    let boosted: Vec<PointLight> =
+        base.iter().map(|l| PointLight { intensity: l.intensity * 64.0, ..*l }).collect();
     r.set_lights(&gpu.device, &boosted).expect("lights");
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc));
     let one = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
@@ -213,7 +237,8 @@ fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
     }))
     .expect("small device");
     assert!(max >= 32_768);
-    let mut r = Renderer::new(&device, &queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
+    let mut r =
+        Renderer::new(&device, &queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
     let lights = vec![PointLight { position: Vec3::Y, color: Vec3::ONE, intensity: 1.0, range: 0.0 }; 40_000];
     match r.set_lights(&device, &lights) {
         Err(e @ RenderError::TooManyLights { .. }) => assert!(e.to_string().contains("40000 lights")),
@@ -226,7 +251,9 @@ fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
         ..Default::default()
     }))
     .expect("downlevel device");
-    let e = Renderer::new(&small, &small_queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb).err().expect("refused");
+    let e = Renderer::new(&small, &small_queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb)
+        .err()
+        .expect("refused");
     assert!(e.to_string().contains("32768-byte uniform"), "{e}");
 }
 

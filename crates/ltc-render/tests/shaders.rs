@@ -1,10 +1,13 @@
 //! Every WGSL file parses and validates through naga, with no GPU: each library file on its
 //! own, and each pass's composed module.
 
-use ltc_render::shaders::{compose, ACCUMULATE_SOURCE_FILES, FILES, GBUFFER_SOURCE_FILES, RESOLVE_SOURCE_FILES};
+use ltc_render::shaders::{
+    compose, ACCUMULATE_SOURCE_FILES, FILES, GBUFFER_SOURCE_FILES, RESOLVE_SOURCE_FILES,
+};
 
 fn validate(name: &str, src: &str) {
-    let module = naga::front::wgsl::parse_str(src).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
+    let module =
+        naga::front::wgsl::parse_str(src).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default())
         .validate(&module)
         .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
@@ -13,7 +16,9 @@ fn validate(name: &str, src: &str) {
 #[test]
 fn library_files_validate_alone() {
     for (name, src) in FILES {
-        if ["brdf.wgsl", "tonemap.wgsl", "frame.wgsl", "ltc.wgsl", "lights.wgsl", "gbuffer.wgsl"].contains(name) {
+        if ["brdf.wgsl", "tonemap.wgsl", "frame.wgsl", "ltc.wgsl", "lights.wgsl", "gbuffer.wgsl"]
+            .contains(name)
+        {
             validate(name, src);
         }
     }
@@ -21,7 +26,11 @@ fn library_files_validate_alone() {
 
 #[test]
 fn every_pass_module_validates() {
-    for (name, files) in [("accumulate", ACCUMULATE_SOURCE_FILES), ("resolve", RESOLVE_SOURCE_FILES), ("gbuffer", GBUFFER_SOURCE_FILES)] {
+    for (name, files) in [
+        ("accumulate", ACCUMULATE_SOURCE_FILES),
+        ("resolve", RESOLVE_SOURCE_FILES),
+        ("gbuffer", GBUFFER_SOURCE_FILES),
+    ] {
         validate(name, &compose(files));
     }
 }
@@ -39,7 +48,9 @@ fn every_shader_file_is_used_by_a_pass() {
     listed.sort();
     assert_eq!(on_disk, listed, "shaders/ and shaders::FILES differ");
     for (name, _) in FILES {
-        let used = [ACCUMULATE_SOURCE_FILES, RESOLVE_SOURCE_FILES, GBUFFER_SOURCE_FILES].iter().any(|f| f.contains(name));
+        let used = [ACCUMULATE_SOURCE_FILES, RESOLVE_SOURCE_FILES, GBUFFER_SOURCE_FILES]
+            .iter()
+            .any(|f| f.contains(name));
         assert!(used, "{name} is in no pass");
     }
 }

@@ -68,7 +68,8 @@ fn run(a: Args) -> Result<()> {
     let gpu = GpuContext::new()?;
     let scene = Scene::sphere_grid();
     let gpu_scene = GpuScene::new(&gpu.device, &scene);
-    let mut r = Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
+    let mut r =
+        Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
     r.set_lights(&gpu.device, &scene.random_lights(a.seed, a.lights))?;
     let mode = match a.mode {
         Mode::Ltc => ShadingMode::Ltc,
@@ -114,7 +115,9 @@ fn run(a: Args) -> Result<()> {
     gpu.check()?;
     let positions: Vec<[f32; 3]> = (0..a.height)
         .flat_map(|y| (0..a.width).map(move |x| (x, y)))
-        .map(|(x, y)| g.surface(x, y, &scene.camera).map(|s| s.position.as_vec3().to_array()).unwrap_or([0.0; 3]))
+        .map(|(x, y)| {
+            g.surface(x, y, &scene.camera).map(|s| s.position.as_vec3().to_array()).unwrap_or([0.0; 3])
+        })
         .collect();
     let rgb = |v: &Vec<[f32; 4]>| v.iter().map(|p| [p[0], p[1], p[2]]).collect::<Vec<_>>();
     let png = a.out.with_extension("png");
@@ -128,8 +131,16 @@ fn run(a: Args) -> Result<()> {
         vec![
             ExrLayer::from_pixels("radiance", ["R", "G", "B"], rgb(&radiance).into_iter()),
             ExrLayer::from_pixels("position", ["X", "Y", "Z"], positions.into_iter()),
-            ExrLayer::from_pixels("normal", ["X", "Y", "Z"], g.normal_roughness.iter().map(|p| [p[0], p[1], p[2]])),
-            ExrLayer::from_pixels("base_color", ["R", "G", "B"], g.base_metallic.iter().map(|p| [p[0], p[1], p[2]])),
+            ExrLayer::from_pixels(
+                "normal",
+                ["X", "Y", "Z"],
+                g.normal_roughness.iter().map(|p| [p[0], p[1], p[2]]),
+            ),
+            ExrLayer::from_pixels(
+                "base_color",
+                ["R", "G", "B"],
+                g.base_metallic.iter().map(|p| [p[0], p[1], p[2]]),
+            ),
             ExrLayer::from_pixels("metallic", ["Y"], g.base_metallic.iter().map(|p| [p[3]])),
             ExrLayer::from_pixels("roughness", ["Y"], g.normal_roughness.iter().map(|p| [p[3]])),
             ExrLayer::from_pixels("specular", ["R", "G", "B"], rgb(&lobes[0]).into_iter()),

@@ -86,11 +86,19 @@ impl LightBuffer {
         let max = Self::max_lights(device);
         let bytes = lights.len() as u64 * LIGHT_BYTES;
         if lights.len() > max {
-            return Err(RenderError::TooManyLights { count: lights.len(), bytes, limit: Self::max_bytes(device), max });
+            return Err(RenderError::TooManyLights {
+                count: lights.len(),
+                bytes,
+                limit: Self::max_bytes(device),
+                max,
+            });
         }
         let mut raw: Vec<GpuPointLight> = lights.iter().map(GpuPointLight::from).collect();
         // Pad to whole batches: each batch binds a full 32 KiB window; the padding is never read.
-        raw.resize(lights.len().div_ceil(batch_size as usize).max(1) * batch_size as usize, bytemuck::Zeroable::zeroed());
+        raw.resize(
+            lights.len().div_ceil(batch_size as usize).max(1) * batch_size as usize,
+            bytemuck::Zeroable::zeroed(),
+        );
         let lights_buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("point lights"),
             contents: bytemuck::cast_slice(&raw),
@@ -140,7 +148,15 @@ impl LightBuffer {
                 wgpu::BindGroupEntry { binding: 2, resource: sums.as_entire_binding() },
             ],
         });
-        Ok(Self { lights: lights_buf, _batches: batches, stride, count: lights.len() as u32, batch_size, sums, bind_group })
+        Ok(Self {
+            lights: lights_buf,
+            _batches: batches,
+            stride,
+            count: lights.len() as u32,
+            batch_size,
+            sums,
+            bind_group,
+        })
     }
 
     /// Number of lights.
@@ -176,7 +192,8 @@ pub struct AccumulatePass {
 impl AccumulatePass {
     /// Builds the pipelines.
     pub fn new(device: &wgpu::Device, frame: &FrameBindings, tables: &LtcGpuTables) -> Self {
-        let module = crate::shaders::module(device, "accumulate.wgsl", crate::shaders::ACCUMULATE_SOURCE_FILES);
+        let module =
+            crate::shaders::module(device, "accumulate.wgsl", crate::shaders::ACCUMULATE_SOURCE_FILES);
         let c = wgpu::ShaderStages::COMPUTE;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lights + sums"),
@@ -229,7 +246,12 @@ impl AccumulatePass {
     }
 
     /// Uploads a light list and allocates the sums for `pixels` pixels.
-    pub fn create_lights(&self, device: &wgpu::Device, lights: &[PointLight], pixels: u64) -> Result<LightBuffer, RenderError> {
+    pub fn create_lights(
+        &self,
+        device: &wgpu::Device,
+        lights: &[PointLight],
+        pixels: u64,
+    ) -> Result<LightBuffer, RenderError> {
         LightBuffer::new(device, &self.layout, lights, pixels, self.batch_size)
     }
 
@@ -246,7 +268,10 @@ impl AccumulatePass {
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) {
         encoder.clear_buffer(&lights.sums, 0, None);
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("accumulate"), timestamp_writes: timestamps });
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("accumulate"),
+            timestamp_writes: timestamps,
+        });
         pass.set_pipeline(match mode {
             ShadingMode::Ltc => &self.ltc,
             ShadingMode::Brdf => &self.brdf,

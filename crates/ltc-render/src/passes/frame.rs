@@ -67,7 +67,8 @@ impl FrameBindings {
 
     /// (Re)binds a G-buffer: call after creating or resizing it.
     pub fn bind(&mut self, device: &wgpu::Device, g: &GBuffer) {
-        let view = |binding, v| wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::TextureView(v) };
+        let view =
+            |binding, v| wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::TextureView(v) };
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame + g-buffer"),
             layout: &self.layout,

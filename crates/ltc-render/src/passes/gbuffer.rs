@@ -29,7 +29,13 @@ pub struct GBuffer {
     pub size: (u32, u32),
 }
 
-pub fn target(device: &wgpu::Device, label: &str, size: (u32, u32), format: wgpu::TextureFormat) -> (wgpu::Texture, wgpu::TextureView) {
+/// A 2D render-attachment texture that passes can read and copy back, and its view.
+pub fn target(
+    device: &wgpu::Device,
+    label: &str,
+    size: (u32, u32),
+    format: wgpu::TextureFormat,
+) -> (wgpu::Texture, wgpu::TextureView) {
     let t = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
@@ -37,7 +43,9 @@ pub fn target(device: &wgpu::Device, label: &str, size: (u32, u32), format: wgpu
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });
     let v = t.create_view(&wgpu::TextureViewDescriptor::default());
@@ -100,7 +108,8 @@ impl GBufferPass {
         let instance_attrs = wgpu::vertex_attr_array![
             2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4, 7 => Float32x4
         ];
-        let target = |format| Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL });
+        let target =
+            |format| Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL });
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("gbuffer"),
             layout: Some(&pipeline_layout),
@@ -149,7 +158,10 @@ impl GBufferPass {
 
     /// Writes the camera for the next [`GBufferPass::encode`].
     pub fn set_camera(&self, queue: &wgpu::Queue, view_proj: Mat4, position: Vec3) {
-        let u = CameraUniform { view_proj: view_proj.to_cols_array_2d(), position: [position.x, position.y, position.z, 1.0] };
+        let u = CameraUniform {
+            view_proj: view_proj.to_cols_array_2d(),
+            position: [position.x, position.y, position.z, 1.0],
+        };
         queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&u));
     }
 
@@ -166,15 +178,26 @@ impl GBufferPass {
                 view,
                 depth_slice: None,
                 resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                    store: wgpu::StoreOp::Store,
+                },
             })
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("gbuffer"),
-            color_attachments: &[clear(&g.normal_roughness.1), clear(&g.base_metallic.1), clear(&g.emissive.1), clear(&g.distance.1)],
+            color_attachments: &[
+                clear(&g.normal_roughness.1),
+                clear(&g.base_metallic.1),
+                clear(&g.emissive.1),
+                clear(&g.distance.1),
+            ],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &g.depth.1,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Store,
+                }),
                 stencil_ops: None,
             }),
             timestamp_writes: timestamps,

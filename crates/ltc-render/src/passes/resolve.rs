@@ -63,7 +63,12 @@ pub struct ResolvePass {
 
 impl ResolvePass {
     /// Builds the pipeline for a display format (e.g. `Rgba8UnormSrgb`, or a surface's format).
-    pub fn new(device: &wgpu::Device, frame: &FrameBindings, tables: &LtcGpuTables, display_format: wgpu::TextureFormat) -> Self {
+    pub fn new(
+        device: &wgpu::Device,
+        frame: &FrameBindings,
+        tables: &LtcGpuTables,
+        display_format: wgpu::TextureFormat,
+    ) -> Self {
         let module = crate::shaders::module(device, "resolve.wgsl", crate::shaders::RESOLVE_SOURCE_FILES);
         let f = wgpu::ShaderStages::FRAGMENT;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -75,11 +80,17 @@ impl ResolvePass {
             bind_group_layouts: &[Some(&frame.layout), Some(&tables.layout), Some(&layout)],
             immediate_size: 0,
         });
-        let target = |format| Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL });
+        let target =
+            |format| Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL });
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("resolve"),
             layout: Some(&pl),
-            vertex: wgpu::VertexState { module: &module, entry_point: Some("vs_fullscreen"), compilation_options: Default::default(), buffers: &[] },
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_fullscreen"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
             primitive: Default::default(),
             depth_stencil: None,
             multisample: Default::default(),
@@ -102,7 +113,11 @@ impl ResolvePass {
     }
 
     /// The HDR radiance target for a size.
-    pub fn create_radiance_target(&self, device: &wgpu::Device, size: (u32, u32)) -> (wgpu::Texture, wgpu::TextureView) {
+    pub fn create_radiance_target(
+        &self,
+        device: &wgpu::Device,
+        size: (u32, u32),
+    ) -> (wgpu::Texture, wgpu::TextureView) {
         target(device, "radiance", size, RADIANCE_FORMAT)
     }
 
@@ -151,7 +166,10 @@ impl ResolvePass {
                 view,
                 depth_slice: None,
                 resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
             })
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
