@@ -53,11 +53,13 @@ fn magnitudes_match_an_independent_integral() {
     for lobe in Lobe::ALL {
         let t = embedded_table(lobe);
         // At nodes: within 0.5 %.
+        let mut worst_node = 0.0f64;
         for ti in (0..64).step_by(7) {
             for ai in (0..64).step_by(9) {
                 let (r, c) = (t.roughness_at(ai), t.cos_theta_at(ti));
                 let (m, f) = magnitudes_by_quadrature(&Target::new(lobe, r, c, t.alpha_min()), 400);
                 let node = t.node(ai, ti);
+                worst_node = worst_node.max((node.magnitude / m - 1.0).abs());
                 assert!(
                     (node.magnitude / m - 1.0).abs() <= 0.005,
                     "{lobe:?} n at ({ai},{ti}): {} vs {m}",
@@ -86,6 +88,7 @@ fn magnitudes_match_an_independent_integral() {
             e.sort_by(f64::total_cmp);
             e[(e.len() as f64 * 0.95) as usize]
         };
+        println!("{lobe:?}: magnitude error at nodes max {worst_node:.5}, between nodes p95 {p95:.5}");
         assert!(p95 <= 0.01, "{lobe:?}: p95 of interpolated magnitude error {p95}");
     }
 }
