@@ -1,15 +1,26 @@
-//! The light-count sweep of the chapter's Table 1: BRDF against LTC (and the floor kernel) at
-//! 100, 500, 1000 and 5000 point lights, GPU time per frame from timestamp queries.
+//! The light-count sweep of the chapter's Table 1, and the same sweep with clustered culling.
 //!
 //! `cargo bench --bench light_sweep` runs criterion (GPU seconds as its measurement) and then
 //! writes `target/light_sweep/report.md`, `report.csv` and `frame_time.svg`.
+//! - Table 1: BRDF, LTC and the floor kernel, brute force, at 100, 500, 1000, 5000 unbounded lights.
+//! - Culling: lights of range 0.35 m (each reaches a small part of the view), LTC brute force
+//!   against LTC and BRDF with clustered culling; the light-assignment pass is timed apart.
+//!
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
 //! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken).
 //! Under `cargo test` (criterion's test mode) each case renders once and no report is written.
 
 use criterion::{criterion_group, Criterion};
-use ltc_render::{wgpu, GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode};
+use ltc_render::{
+    wgpu, Culling, GpuContext, GpuScene, PassTimes, PointLight, Renderer, ResolveSettings, Scene, ShadingMode,
+};
 use std::time::{Duration, Instant};
+
+/// Range of the lights of the culling sweep, metres.
+const LOCAL_RANGE: f32 = 0.35;
+/// Intensity of each light of the culling sweep, candela.
+const LOCAL_INTENSITY: f32 = 0.25;
+const SEED: u64 = 2024;
 
 struct Setup {
     gpu: GpuContext,
@@ -18,6 +29,47 @@ struct Setup {
     renderer: Renderer,
     size: (u32, u32),
 }
+
+#[derive(Clone, Copy, PartialEq)]
+enum Lights {
+    Unbounded,
+    Local,
+}
+
+#[derive(Clone, Copy)]
+struct Case {
+    name: &'static str,
+    mode: ShadingMode,
+    culling: Culling,
+    lights: Lights,
+}
+
+const TABLE1: [Case; 3] = [
+    Case { name: "brdf", mode: ShadingMode::Brdf, culling: Culling::BruteForce, lights: Lights::Unbounded },
+    Case { name: "ltc", mode: ShadingMode::Ltc, culling: Culling::BruteForce, lights: Lights::Unbounded },
+    Case { name: "floor", mode: ShadingMode::Floor, culling: Culling::BruteForce, lights: Lights::Unbounded },
+];
+
+const CULLING: [Case; 3] = [
+    Case {
+        name: "ltc-brute-local",
+        mode: ShadingMode::Ltc,
+        culling: Culling::BruteForce,
+        lights: Lights::Local,
+    },
+    Case {
+        name: "ltc-clustered",
+        mode: ShadingMode::Ltc,
+        culling: Culling::Clustered,
+        lights: Lights::Local,
+    },
+    Case {
+        name: "brdf-clustered",
+        mode: ShadingMode::Brdf,
+        culling: Culling::Clustered,
+        lights: Lights::Local,
+    },
+];
 
 fn env_list(name: &str, default: &[usize]) -> Vec<usize> {
     std::env::var(name)
@@ -47,54 +99,62 @@ fn setup() -> Setup {
     Setup { gpu, scene, gpu_scene, renderer, size }
 }
 
-/// One frame's (total, accumulate) seconds: GPU timestamps, or wall time around a blocking
-/// poll where the adapter has none.
-fn frame(s: &Setup, mode: ShadingMode) -> (f64, f64, bool) {
-    let settings = ResolveSettings { mode, ..Default::default() };
-    let t0 = Instant::now();
-    s.renderer.render(&s.gpu.device, &s.gpu.queue, &s.gpu_scene, &s.scene.camera, &settings);
-    match s.renderer.pass_times(&s.gpu.device) {
-        Some(Ok(t)) => (t.total(), t.accumulate, true),
-        _ => {
-            let _ = s.gpu.device.poll(wgpu::PollType::wait_indefinitely());
-            let w = t0.elapsed().as_secs_f64();
-            (w, w, false)
-        }
+fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<PointLight> {
+    match kind {
+        Lights::Unbounded => s.scene.random_lights(SEED, n),
+        Lights::Local => s.scene.random_local_lights(SEED, n, LOCAL_RANGE, LOCAL_INTENSITY),
     }
 }
 
-const MODES: [ShadingMode; 3] = [ShadingMode::Brdf, ShadingMode::Ltc, ShadingMode::Floor];
+/// One frame's pass times: GPU timestamps, or wall time around a blocking poll (all of it
+/// counted as accumulation) where the adapter has none.
+fn frame(s: &mut Setup, case: &Case) -> (PassTimes, bool) {
+    let settings = ResolveSettings { mode: case.mode, culling: case.culling, ..Default::default() };
+    let t0 = Instant::now();
+    s.renderer
+        .render(&s.gpu.device, &s.gpu.queue, &s.gpu_scene, &s.scene.camera, &settings)
+        .unwrap_or_else(|e| panic!("{e}"));
+    match s.renderer.pass_times(&s.gpu.device) {
+        Some(Ok(t)) => (t, true),
+        _ => {
+            let _ = s.gpu.device.poll(wgpu::PollType::wait_indefinitely());
+            (PassTimes { accumulate: t0.elapsed().as_secs_f64(), ..Default::default() }, false)
+        }
+    }
+}
 
 fn sweep(c: &mut Criterion) {
     let mut s = setup();
     let counts = env_list("LTC_SWEEP_LIGHTS", &[100, 500, 1000, 5000]);
-    let mut group = c.benchmark_group(format!("light_sweep_{}x{}", s.size.0, s.size.1));
-    group.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
-    for &n in &counts {
-        let lights = s.scene.random_lights(2024, n);
-        s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
-        for mode in MODES {
-            group.bench_function(format!("{}/{n}", mode.name()), |b| {
-                b.iter_custom(|iters| {
-                    let mut total = 0.0;
-                    for _ in 0..iters {
-                        total += frame(&s, mode).0;
-                    }
-                    Duration::from_secs_f64(total)
-                })
-            });
+    for (group_name, cases) in [("table1", &TABLE1), ("culling", &CULLING)] {
+        let mut group = c.benchmark_group(format!("{group_name}_{}x{}", s.size.0, s.size.1));
+        group
+            .sample_size(10)
+            .warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(3));
+        for &n in &counts {
+            for kind in [Lights::Unbounded, Lights::Local] {
+                let cases: Vec<&Case> = cases.iter().filter(|c| c.lights == kind).collect();
+                if cases.is_empty() {
+                    continue;
+                }
+                let lights = light_set(&s, kind, n);
+                s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
+                for case in cases {
+                    group.bench_function(format!("{}/{n}", case.name), |b| {
+                        b.iter_custom(|iters| {
+                            let total: f64 = (0..iters).map(|_| frame(&mut s, case).0.total()).sum();
+                            Duration::from_secs_f64(total)
+                        })
+                    });
+                }
+            }
         }
+        group.finish();
     }
-    group.finish();
     if let Some(e) = s.gpu.take_errors().first() {
         panic!("GPU validation error: {e}");
     }
-}
-
-struct Row {
-    lights: usize,
-    /// Median (frame, accumulate) seconds per mode, in MODES order.
-    times: Vec<(f64, f64)>,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -102,31 +162,50 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// Median pass times of `frames` frames after one warm-up frame.
+fn measure(s: &mut Setup, case: &Case, frames: usize, timestamps: &mut bool) -> PassTimes {
+    frame(s, case);
+    let t: Vec<PassTimes> = (0..frames)
+        .map(|_| {
+            let (t, ok) = frame(s, case);
+            *timestamps &= ok;
+            t
+        })
+        .collect();
+    let m = |f: fn(&PassTimes) -> f64| median(t.iter().map(f).collect());
+    PassTimes {
+        gbuffer: m(|t| t.gbuffer),
+        assign: m(|t| t.assign),
+        accumulate: m(|t| t.accumulate),
+        resolve: m(|t| t.resolve),
+    }
+}
+
 fn report() {
     let mut s = setup();
     let counts = env_list("LTC_SWEEP_LIGHTS", &[100, 500, 1000, 5000]);
     let frames = env_list("LTC_SWEEP_FRAMES", &[9])[0].max(1);
-    let mut rows = vec![];
     let mut timestamps = true;
+    // rows[i][k]: counts[i], case k of TABLE1 then CULLING.
+    let mut rows: Vec<Vec<PassTimes>> = vec![];
+    let mut refs = vec![];
     for &n in &counts {
-        let lights = s.scene.random_lights(2024, n);
-        s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
-        let mut times = vec![];
-        for mode in MODES {
-            frame(&s, mode); // warm-up: pipeline compilation on first use
-            let samples: Vec<(f64, f64, bool)> = (0..frames).map(|_| frame(&s, mode)).collect();
-            timestamps &= samples.iter().all(|x| x.2);
-            times.push((
-                median(samples.iter().map(|x| x.0).collect()),
-                median(samples.iter().map(|x| x.1).collect()),
-            ));
+        let mut row = vec![];
+        for kind in [Lights::Unbounded, Lights::Local] {
+            let lights = light_set(&s, kind, n);
+            s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
+            for case in TABLE1.iter().chain(&CULLING).filter(|c| c.lights == kind) {
+                row.push(measure(&mut s, case, frames, &mut timestamps));
+                if case.culling == Culling::Clustered && case.mode == ShadingMode::Ltc {
+                    refs.push(s.renderer.cluster_stats().unwrap_or_default());
+                }
+            }
         }
-        rows.push(Row { lights: n, times });
+        rows.push(row);
     }
     let adapter = s.gpu.adapter_name();
     let date = std::process::Command::new("date")
-        .arg("-u")
-        .arg("+%Y-%m-%d")
+        .args(["-u", "+%Y-%m-%d"])
         .output()
         .ok()
         .and_then(|o| String::from_utf8(o.stdout).ok())
@@ -136,79 +215,115 @@ fn report() {
     } else {
         "wall time around a blocking poll (this adapter has no timestamp queries)"
     };
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/light_sweep");
-    std::fs::create_dir_all(&dir).expect("target/light_sweep");
+    let ms = |x: f64| x * 1e3;
     let mut md = format!(
-        "# Light-count sweep\n\nAdapter: {adapter}. Resolution: {}×{}. Scene: built-in sphere grid (7×4 spheres, ground plane), seeded random lights (seed 2024). Date: {}. Timing: {timing}, median of {frames} frames.\n\n",
+        "# Light-count sweep\n\nAdapter: {adapter}. Resolution: {}×{}. Scene: built-in sphere grid (7×4 spheres, ground plane), \
+         seeded random lights (seed {SEED}). Date: {}. Timing: {timing}, median of {frames} frames.\n\n\
+         ## Table 1: brute force, unbounded lights\n\n",
         s.size.0,
         s.size.1,
         date.trim()
     );
     md.push_str("| lights | BRDF fps | LTC fps | time saved (ms) | frame ratio BRDF/LTC | accumulate BRDF (ms) | accumulate LTC (ms) | accumulate floor (ms) | accumulate ratio BRDF/LTC | LTC/floor |\n|---|---|---|---|---|---|---|---|---|---|\n");
-    let mut csv = String::from("lights,mode,frame_ms,accumulate_ms,fps\n");
-    for r in &rows {
-        let (b, l, f) = (r.times[0], r.times[1], r.times[2]);
+    let mut csv =
+        String::from("section,lights,case,frame_ms,gbuffer_ms,assign_ms,accumulate_ms,resolve_ms,fps\n");
+    for (i, r) in rows.iter().enumerate() {
+        let (b, l, f) = (r[0], r[1], r[2]);
         md.push_str(&format!(
             "| {} | {:.1} | {:.1} | {:.2} | {:.2}× | {:.2} | {:.2} | {:.2} | {:.2}× | {:.2}× |\n",
-            r.lights,
-            1.0 / b.0,
-            1.0 / l.0,
-            (b.0 - l.0) * 1e3,
-            b.0 / l.0,
-            b.1 * 1e3,
-            l.1 * 1e3,
-            f.1 * 1e3,
-            b.1 / l.1,
-            l.1 / f.1
+            counts[i],
+            1.0 / b.total(),
+            1.0 / l.total(),
+            ms(b.total() - l.total()),
+            b.total() / l.total(),
+            ms(b.accumulate),
+            ms(l.accumulate),
+            ms(f.accumulate),
+            b.accumulate / l.accumulate,
+            l.accumulate / f.accumulate
         ));
-        for (k, m) in MODES.iter().enumerate() {
-            let (t, a) = r.times[k];
+        for (k, case) in TABLE1.iter().chain(&CULLING).enumerate() {
+            let t = r[k];
             csv.push_str(&format!(
-                "{},{},{:.4},{:.4},{:.3}\n",
-                r.lights,
-                m.name(),
-                t * 1e3,
-                a * 1e3,
-                1.0 / t
+                "{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
+                if k < TABLE1.len() { "table1" } else { "culling" },
+                counts[i],
+                case.name,
+                ms(t.total()),
+                ms(t.gbuffer),
+                ms(t.assign),
+                ms(t.accumulate),
+                ms(t.resolve),
+                1.0 / t.total()
             ));
         }
     }
-    // Fixed cost and per-light cost: least-squares line of frame time against light count.
-    md.push_str("\n| mode | fixed cost (ms) | per-light cost (µs per light) |\n|---|---|---|\n");
-    for (k, m) in MODES.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.lights as f64, r.times[k].0)).collect();
-        let n = pts.len() as f64;
-        let (sx, sy) = (pts.iter().map(|p| p.0).sum::<f64>(), pts.iter().map(|p| p.1).sum::<f64>());
-        let sxx = pts.iter().map(|p| p.0 * p.0).sum::<f64>();
-        let sxy = pts.iter().map(|p| p.0 * p.1).sum::<f64>();
-        let slope = if pts.len() > 1 { (n * sxy - sx * sy) / (n * sxx - sx * sx) } else { 0.0 };
-        let icpt = (sy - slope * sx) / n;
-        md.push_str(&format!("| {} | {:.3} | {:.3} |\n", m.name(), icpt * 1e3, slope * 1e6));
+    md.push_str("\n| mode | fixed cost per frame (ms) | per-light cost (µs per light) |\n|---|---|---|\n");
+    for (k, case) in TABLE1.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = rows.iter().zip(&counts).map(|(r, &n)| (n as f64, r[k].total())).collect();
+        let (slope, icpt) = line_fit(&pts);
+        md.push_str(&format!("| {} | {:.3} | {:.3} |\n", case.name, ms(icpt), slope * 1e6));
     }
+    md.push_str(&format!(
+        "\n## Clustered culling: lights of range {LOCAL_RANGE} m, {LOCAL_INTENSITY} cd each\n\n\
+         | lights | LTC brute-force accumulate (ms) | LTC clustered: assignment (ms) | accumulate (ms) | frame (ms) | speed-up of the accumulation (brute/clustered) | speed-up incl. assignment | clustered LTC vs its 100-light time | BRDF clustered frame (ms) | light refs in clusters | most lights in a cluster |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
+    ));
+    let k0 = TABLE1.len();
+    let base = rows[0][k0 + 1];
+    for (i, r) in rows.iter().enumerate() {
+        let (brute, cl, bc) = (r[k0], r[k0 + 1], r[k0 + 2]);
+        md.push_str(&format!(
+            "| {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1}× | {:.1}× | {:.2}× | {:.2} | {} | {} |\n",
+            counts[i],
+            ms(brute.accumulate),
+            ms(cl.assign),
+            ms(cl.accumulate),
+            ms(cl.total()),
+            brute.accumulate / cl.accumulate,
+            brute.accumulate / (cl.accumulate + cl.assign),
+            (cl.accumulate + cl.assign) / (base.accumulate + base.assign),
+            ms(bc.total()),
+            refs[i].total,
+            refs[i].max_per_cluster
+        ));
+    }
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/light_sweep");
+    std::fs::create_dir_all(&dir).expect("target/light_sweep");
     std::fs::write(dir.join("report.md"), &md).expect("report.md");
     std::fs::write(dir.join("report.csv"), &csv).expect("report.csv");
-    plot(&dir.join("frame_time.svg"), &rows, &adapter, s.size);
+    plot(&dir.join("frame_time.svg"), &rows, &counts, &adapter, s.size);
     println!("\n{md}\nwrote {}", dir.display());
     if let Some(e) = s.gpu.take_errors().first() {
         panic!("GPU validation error: {e}");
     }
 }
 
-fn plot(path: &std::path::Path, rows: &[Row], adapter: &str, size: (u32, u32)) {
+/// Least-squares line y = slope·x + intercept.
+fn line_fit(pts: &[(f64, f64)]) -> (f64, f64) {
+    let n = pts.len() as f64;
+    let (sx, sy) = (pts.iter().map(|p| p.0).sum::<f64>(), pts.iter().map(|p| p.1).sum::<f64>());
+    let sxx = pts.iter().map(|p| p.0 * p.0).sum::<f64>();
+    let sxy = pts.iter().map(|p| p.0 * p.1).sum::<f64>();
+    let slope = if pts.len() > 1 { (n * sxy - sx * sy) / (n * sxx - sx * sx) } else { 0.0 };
+    (slope, (sy - slope * sx) / n)
+}
+
+fn plot(path: &std::path::Path, rows: &[Vec<PassTimes>], counts: &[usize], adapter: &str, size: (u32, u32)) {
     use plotters::prelude::*;
-    let root = SVGBackend::new(path, (720, 480)).into_drawing_area();
+    let root = SVGBackend::new(path, (760, 500)).into_drawing_area();
     let _ = root.fill(&WHITE);
-    let xs = (
-        rows.iter().map(|r| r.lights).min().unwrap_or(1) as f64 * 0.8,
-        rows.iter().map(|r| r.lights).max().unwrap_or(10) as f64 * 1.25,
-    );
-    let all: Vec<f64> = rows.iter().flat_map(|r| r.times.iter().map(|t| t.0 * 1e3)).collect();
+    let xs =
+        (*counts.iter().min().unwrap_or(&1) as f64 * 0.8, *counts.iter().max().unwrap_or(&10) as f64 * 1.25);
+    let all: Vec<f64> = rows.iter().flat_map(|r| r.iter().map(|t| t.total() * 1e3)).collect();
     let ys = (
         all.iter().cloned().fold(f64::INFINITY, f64::min) * 0.7,
         all.iter().cloned().fold(0.0, f64::max) * 1.4,
     );
     let Ok(mut chart) = ChartBuilder::on(&root)
-        .caption(format!("Frame time vs light count — {adapter}, {}×{}", size.0, size.1), ("sans-serif", 16))
+        .caption(
+            format!("GPU frame time vs light count — {adapter}, {}×{}", size.0, size.1),
+            ("sans-serif", 16),
+        )
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
@@ -217,14 +332,22 @@ fn plot(path: &std::path::Path, rows: &[Row], adapter: &str, size: (u32, u32)) {
         return;
     };
     let _ = chart.configure_mesh().x_desc("point lights").y_desc("GPU frame time (ms)").draw();
-    for (k, (m, color)) in MODES.iter().zip([RED, BLUE, BLACK]).enumerate() {
-        let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.lights as f64, r.times[k].0 * 1e3)).collect();
+    let colors = [RED, BLUE, BLACK, MAGENTA, CYAN, GREEN];
+    for (k, case) in TABLE1.iter().chain(&CULLING).enumerate() {
+        let color = colors[k % colors.len()];
+        let pts: Vec<(f64, f64)> =
+            rows.iter().zip(counts).map(|(r, &n)| (n as f64, r[k].total() * 1e3)).collect();
         if let Ok(series) = chart.draw_series(LineSeries::new(pts.clone(), color.stroke_width(2))) {
-            series.label(m.name()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            series.label(case.name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
         }
         let _ = chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())));
     }
-    let _ = chart.configure_series_labels().border_style(BLACK).background_style(WHITE).draw();
+    let _ = chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw();
     let _ = root.present();
 }
 

@@ -11,11 +11,12 @@ const MODE_FLOOR: u32 = 2u;
 const VIEW_FULL: u32 = 0u;
 const VIEW_SPECULAR: u32 = 1u;
 const VIEW_DIFFUSE: u32 = 2u;
+const VIEW_LIGHT_COUNT: u32 = 3u;
 
 struct Resolve {
     // mode, view, tone map, 0
     flags: vec4<u32>,
-    // exposure (a linear scale), 0, 0, 0
+    // exposure (a linear scale), light count shown white by the light-count view, 0, 0
     params: vec4<f32>,
 }
 
@@ -61,8 +62,13 @@ fn fs_resolve(in: VertexOut) -> Targets {
     let p = vec2<u32>(in.position.xy);
     let s = load_surface(p);
     var radiance = vec3<f32>(0.0);
+    let o = 2u * (p.x + p.y * frame.size.x);
+    if resolve.flags.y == VIEW_LIGHT_COUNT {
+        let t = clamp(sums[o + 1u].w / resolve.params.y, 0.0, 1.0);
+        let heat = clamp(vec3<f32>(3.0 * t, 3.0 * t - 1.0, 3.0 * t - 2.0), vec3<f32>(0.0), vec3<f32>(1.0));
+        return Targets(vec4<f32>(heat, 1.0), vec4<f32>(heat, 1.0));
+    }
     if s.covered {
-        let o = 2u * (p.x + p.y * frame.size.x);
         let lobes = resolve_lobes(s, sums[o].xyz, sums[o + 1u].xyz, resolve.flags.x);
         switch resolve.flags.y {
             case 1u: { radiance = lobes[0]; }

@@ -61,7 +61,7 @@ impl Comparison {
 /// Renders the frame in LTC and BRDF mode (full, specular and diffuse views) and compares.
 pub fn compare_modes(
     gpu: &GpuContext,
-    renderer: &Renderer,
+    renderer: &mut Renderer,
     scene: &GpuScene,
     camera: &crate::Camera,
     settings: &ResolveSettings,
@@ -70,7 +70,7 @@ pub fn compare_modes(
     let mut out = vec![];
     for mode in [ShadingMode::Ltc, ShadingMode::Brdf] {
         let s = ResolveSettings { mode, view: View::Full, ..*settings };
-        renderer.render(d, q, scene, camera, &s);
+        renderer.render(d, q, scene, camera, &s)?;
         let full = renderer.read_radiance(d, q)?;
         let display = renderer.read_display(d, q)?;
         renderer.resolve_again(d, q, &ResolveSettings { view: View::Specular, ..s });

@@ -99,6 +99,10 @@ pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
     DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
 }
 
+fn window(l: &PointLight, d: DVec3) -> f64 {
+    crate::range_window(d.length_squared(), f64::from(l.range))
+}
+
 /// Specular and diffuse radiance of one surface point lit by `lights`, in a shading mode.
 pub fn shade(
     s: &SurfacePoint,
@@ -124,7 +128,7 @@ pub fn shade(
                 if n.dot(d) <= 0.0 {
                     continue;
                 }
-                let e = (l.color * l.intensity).as_dvec3() / d.length_squared();
+                let e = (l.color * l.intensity).as_dvec3() / d.length_squared() * window(l, d);
                 let w = d.normalize();
                 let local = DVec3::new(t1.dot(w), t2.dot(w), n.dot(w));
                 spec += e * ls.ltc.eval(local);
@@ -143,7 +147,7 @@ pub fn shade(
                 }
                 let h = (s.view + w).normalize();
                 let (nh, lh) = (n.dot(h).clamp(0.0, 1.0), w.dot(h).clamp(0.0, 1.0));
-                let e = (l.color * l.intensity).as_dvec3() / d.length_squared() * nl;
+                let e = (l.color * l.intensity).as_dvec3() / d.length_squared() * nl * window(l, d);
                 let dv = d_ggx(nh, alpha) * visibility_smith_ggx_correlated(nv, nl, alpha);
                 spec += e * dv * fresnel_schlick(m.f0(), lh);
                 diff += e * diffuse_burley(nv, nl, lh, m.roughness);
@@ -154,7 +158,7 @@ pub fn shade(
             for l in lights {
                 let d = l.position.as_dvec3() - s.position;
                 let nl = n.dot(d.normalize_or_zero()).max(0.0);
-                diff += (l.color * l.intensity).as_dvec3() / d.length_squared() * nl;
+                diff += (l.color * l.intensity).as_dvec3() / d.length_squared() * nl * window(l, d);
             }
             (DVec3::ZERO, diff)
         }

@@ -78,12 +78,14 @@ impl GpuContext {
         self.errors.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default()
     }
 
-    /// Fails with the first validation error reported so far, if any.
+    /// Fails with every validation error reported so far, if any.
     pub fn check(&self) -> Result<(), RenderError> {
         let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
-        match self.take_errors().into_iter().next() {
-            Some(e) => Err(RenderError::Validation(e)),
-            None => Ok(()),
+        let errors = self.take_errors();
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(RenderError::Validation(errors.join("\n")))
         }
     }
 }

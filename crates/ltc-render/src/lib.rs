@@ -21,7 +21,7 @@
 //! let mut renderer = Renderer::new(&gpu.device, &gpu.queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb)?;
 //! renderer.set_lights(&gpu.device, &scene.random_lights(42, 1000))?;
 //! let gpu_scene = GpuScene::new(&gpu.device, &scene);
-//! renderer.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &ResolveSettings::default());
+//! renderer.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &ResolveSettings::default())?;
 //! let pixels = renderer.read_display(&gpu.device, &gpu.queue)?;
 //! # Ok::<(), ltc_render::RenderError>(())
 //! ```
@@ -47,8 +47,13 @@ pub use wgpu;
 
 pub use error::RenderError;
 pub use gpu::GpuContext;
-pub use lights::{random_lights, GpuPointLight, PointLight, SplitMix64};
-pub use passes::{AccumulatePass, GBufferPass, ResolvePass, ResolveSettings, ShadingMode, ToneMap, View};
+pub use lights::{
+    random_lights, range_window, GpuPointLight, PointLight, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
+};
+pub use passes::{
+    AccumulatePass, ClusterPass, ClusterStats, Culling, GBufferPass, ResolvePass, ResolveSettings,
+    ShadingMode, ToneMap, View,
+};
 pub use renderer::Renderer;
 pub use scene::{Camera, GpuScene, Instance, Material, Mesh, Scene, Vertex, GRID_METALLIC, GRID_ROUGHNESS};
 pub use tables::LtcGpuTables;

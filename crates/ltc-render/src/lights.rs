@@ -18,11 +18,52 @@ pub struct PointLight {
     pub color: Vec3,
     /// Luminous intensity in candela.
     pub intensity: f32,
-    /// Range (0: unbounded). Reserved for light culling; the brute-force passes ignore it.
+    /// Range in metres (0: unbounded). Where it is set, every mode applies [`range_window`].
     pub range: f32,
 }
 
+/// Irradiance below which a light without a range is taken to end (in the units of E = I / d²,
+/// i.e. lux for a white light): the derived range is √(I_max / cut-off), I_max the light's
+/// brightest channel of colour × intensity.
+pub const DEFAULT_IRRADIANCE_CUTOFF: f32 = 1e-3;
+
+/// KHR_lights_punctual's recommended range window, clamp(1 − (d/range)⁴, 0, 1)²; 1 for range 0.
+///
+/// ```
+/// assert_eq!(ltc_render::range_window(4.0, 0.0), 1.0);
+/// assert_eq!(ltc_render::range_window(4.0, 2.0), 0.0);
+/// assert!((ltc_render::range_window(1.0, 2.0) - (15.0f64 / 16.0).powi(2)).abs() < 1e-12);
+/// ```
+pub fn range_window(d2: f64, range: f64) -> f64 {
+    if range <= 0.0 {
+        return 1.0;
+    }
+    let r2 = d2 / (range * range);
+    let f = (1.0 - r2 * r2).clamp(0.0, 1.0);
+    f * f
+}
+
 impl PointLight {
+    /// The light's range, or for a light without one, the distance where its irradiance falls to
+    /// `cutoff`.
+    ///
+    /// ```
+    /// use ltc_render::PointLight;
+    /// let l = PointLight { position: glam::Vec3::ZERO, color: glam::Vec3::ONE, intensity: 4.0, range: 0.0 };
+    /// assert_eq!(l.effective_range(1.0), 2.0);
+    /// ```
+    pub fn effective_range(&self, cutoff: f32) -> f32 {
+        if self.range > 0.0 {
+            return self.range;
+        }
+        (self.color.max_element() * self.intensity / cutoff.max(f32::MIN_POSITIVE)).max(0.0).sqrt()
+    }
+
+    /// The same light with [`PointLight::effective_range`] as its range.
+    pub fn with_derived_range(self, cutoff: f32) -> Self {
+        Self { range: self.effective_range(cutoff), ..self }
+    }
+
     /// Irradiance I / d² at a point, for a white light (scale by `color` per channel).
     pub fn irradiance_at(&self, p: Vec3) -> f32 {
         self.intensity / (self.position - p).length_squared()

@@ -1,8 +1,8 @@
 //! [`Renderer`]: the three passes, the size-dependent targets and the light list of one view.
 
 use crate::passes::{
-    AccumulatePass, FrameBindings, FrameUniform, GBuffer, GBufferPass, LightBuffer, ResolvePass,
-    ResolveSettings,
+    AccumulatePass, ClusterBindings, ClusterPass, ClusterStats, Culling, FrameBindings, FrameUniform,
+    GBuffer, GBufferPass, LightBuffer, ResolvePass, ResolveSettings,
 };
 use crate::scene::{Camera, GpuScene};
 use crate::timing::{GpuTimer, PassTimes};
@@ -39,8 +39,12 @@ pub struct Renderer {
     pub accumulate: AccumulatePass,
     /// The resolve pass.
     pub resolve: ResolvePass,
+    /// Clustered light culling (assignment and clustered accumulation).
+    pub clusters: ClusterPass,
     /// The G-buffer of the current size.
     pub gbuffer: GBuffer,
+    cluster_bindings: ClusterBindings,
+    last_cluster_stats: Option<ClusterStats>,
     lights: LightBuffer,
     light_list: Vec<PointLight>,
     sums_bind_group: wgpu::BindGroup,
@@ -91,6 +95,8 @@ impl Renderer {
         frame.bind(device, &gbuffer);
         let lights = accumulate.create_lights(device, &[], u64::from(size.0) * u64::from(size.1))?;
         let sums_bind_group = resolve.bind_sums(device, &lights);
+        let clusters = ClusterPass::new(device, &frame, &tables, 1 << 20);
+        let cluster_bindings = clusters.bind(device, &lights);
         let radiance = resolve.create_radiance_target(device, size);
         let display = crate::passes::gbuffer_target(device, "display", size, display_format);
         let timer = GpuTimer::new(device, queue);
@@ -101,7 +107,10 @@ impl Renderer {
             gbuffer_pass,
             accumulate,
             resolve,
+            clusters,
             gbuffer,
+            cluster_bindings,
+            last_cluster_stats: None,
             lights,
             light_list: vec![],
             sums_bind_group,
@@ -147,11 +156,14 @@ impl Renderer {
         self.lights =
             self.accumulate.create_lights(device, lights, u64::from(self.size.0) * u64::from(self.size.1))?;
         self.sums_bind_group = self.resolve.bind_sums(device, &self.lights);
+        self.cluster_bindings = self.clusters.bind(device, &self.lights);
         self.light_list = lights.to_vec();
         Ok(())
     }
 
-    /// Records a whole frame: G-buffer, accumulation in `settings.mode`, resolve.
+    /// Records a whole frame: G-buffer, (light assignment,) accumulation in `settings.mode`,
+    /// resolve. With [`Culling::Clustered`], check [`Renderer::read_cluster_stats`] after the
+    /// submission: an overflowed frame is incomplete ([`Renderer::render`] does this for you).
     pub fn encode_frame(
         &self,
         queue: &wgpu::Queue,
@@ -174,27 +186,52 @@ impl Renderer {
             scene,
             self.timer.as_ref().map(|t| t.render_writes(0)),
         );
-        self.encode_lighting(queue, encoder, settings);
+        self.encode_lighting(queue, encoder, camera, settings);
     }
 
-    /// Records the lighting only (accumulation and resolve) over the current G-buffer, for callers
-    /// that fill [`Renderer::gbuffer`] and the frame uniform themselves.
+    /// Records the lighting only (light assignment, accumulation and resolve) over the current
+    /// G-buffer, for callers that fill [`Renderer::gbuffer`] and the frame uniform themselves.
     pub fn encode_lighting(
         &self,
         queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
+        camera: &Camera,
         settings: &ResolveSettings,
     ) {
         self.resolve.set_settings(queue, settings);
-        self.accumulate.encode(
-            encoder,
-            settings.mode,
-            &self.frame,
-            &self.tables,
-            &self.lights,
-            self.size,
-            self.timer.as_ref().map(|t| t.compute_writes(1)),
-        );
+        let ts = |pass| self.timer.as_ref().map(|t| t.compute_writes(pass));
+        match settings.culling {
+            Culling::Clustered => {
+                self.clusters.set_camera(queue, camera, self.size, self.lights.len());
+                self.clusters.encode_assign(encoder, &self.cluster_bindings, ts(1));
+                self.clusters.encode_accumulate(
+                    encoder,
+                    settings.mode,
+                    &self.frame,
+                    &self.tables,
+                    &self.cluster_bindings,
+                    &self.lights,
+                    self.size,
+                    ts(2),
+                );
+            }
+            Culling::BruteForce => {
+                // An empty pass keeps the assignment's timestamps defined (0 s).
+                drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some("no light assignment"),
+                    timestamp_writes: ts(1),
+                }));
+                self.accumulate.encode(
+                    encoder,
+                    settings.mode,
+                    &self.frame,
+                    &self.tables,
+                    &self.lights,
+                    self.size,
+                    ts(2),
+                );
+            }
+        }
         self.resolve.encode(
             encoder,
             &self.frame,
@@ -202,26 +239,52 @@ impl Renderer {
             &self.sums_bind_group,
             &self.radiance.1,
             &self.display.1,
-            self.timer.as_ref().map(|t| t.render_writes(2)),
+            self.timer.as_ref().map(|t| t.render_writes(3)),
         );
         if let Some(t) = &self.timer {
             t.encode_resolve(encoder);
         }
     }
 
-    /// Encodes and submits a frame.
+    /// Encodes and submits a frame. With clustered culling it reads the assignment's stats back
+    /// and, if the cluster lists overflowed, grows them and renders the frame again, so no light
+    /// is ever dropped.
     pub fn render(
-        &self,
+        &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         scene: &GpuScene,
         camera: &Camera,
         settings: &ResolveSettings,
-    ) {
-        let mut encoder =
-            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        self.encode_frame(queue, &mut encoder, scene, camera, settings);
-        queue.submit([encoder.finish()]);
+    ) -> Result<(), RenderError> {
+        for _ in 0..3 {
+            let mut encoder =
+                device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+            self.encode_frame(queue, &mut encoder, scene, camera, settings);
+            queue.submit([encoder.finish()]);
+            if settings.culling == Culling::BruteForce {
+                return Ok(());
+            }
+            let stats = self.read_cluster_stats(device)?;
+            if !stats.overflowed {
+                return Ok(());
+            }
+            self.clusters.grow(device, stats.total)?;
+            self.cluster_bindings = self.clusters.bind(device, &self.lights);
+        }
+        Err(RenderError::Unsupported("the cluster lists kept overflowing".into()))
+    }
+
+    /// Reads the light-assignment stats of the last submitted clustered frame (blocks).
+    pub fn read_cluster_stats(&mut self, device: &wgpu::Device) -> Result<ClusterStats, RenderError> {
+        let s = self.clusters.read_stats(device)?;
+        self.last_cluster_stats = Some(s);
+        Ok(s)
+    }
+
+    /// The stats of the last clustered frame read back, if any.
+    pub fn cluster_stats(&self) -> Option<ClusterStats> {
+        self.last_cluster_stats
     }
 
     /// Re-runs only the resolve (e.g. for another [`crate::View`]) over the last sums.

@@ -177,11 +177,33 @@ impl Scene {
                 position: Vec3::new(0.0, 5.2, 7.6),
                 target: Vec3::new(0.0, 0.2, 0.0),
                 fov_y: 45f32.to_radians(),
-                near: 0.1,
-                far: 100.0,
+                // Tight planes around the scene: the clusters' depth slices span near to far.
+                near: 0.5,
+                far: 30.0,
             },
             light_bounds: (Vec3::new(-4.5, 0.1, -2.8), Vec3::new(4.5, 2.0, 2.8)),
         }
+    }
+
+    /// `count` seeded random lights in [`Scene::light_bounds`], each of `intensity` candela with
+    /// a range of `range` metres (KHR_lights_punctual window): with a small range each light
+    /// reaches a small part of the view (the clustered-culling benchmark scene).
+    ///
+    /// ```
+    /// let s = ltc_render::Scene::sphere_grid();
+    /// assert!(s.random_local_lights(1, 10, 0.35, 0.2).iter().all(|l| l.range == 0.35));
+    /// ```
+    pub fn random_local_lights(
+        &self,
+        seed: u64,
+        count: usize,
+        range: f32,
+        intensity: f32,
+    ) -> Vec<crate::PointLight> {
+        crate::random_lights(seed, count, self.light_bounds.0, self.light_bounds.1, intensity)
+            .into_iter()
+            .map(|l| crate::PointLight { range, ..l })
+            .collect()
     }
 
     /// `count` seeded random lights in [`Scene::light_bounds`], with a total intensity of

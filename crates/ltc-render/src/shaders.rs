@@ -9,6 +9,11 @@ pub const FILES: &[(&str, &str)] = &[
     ("ltc.wgsl", include_str!("../shaders/ltc.wgsl")),
     ("frame.wgsl", include_str!("../shaders/frame.wgsl")),
     ("lights.wgsl", include_str!("../shaders/lights.wgsl")),
+    ("shading.wgsl", include_str!("../shaders/shading.wgsl")),
+    ("batch.wgsl", include_str!("../shaders/batch.wgsl")),
+    ("clusters.wgsl", include_str!("../shaders/clusters.wgsl")),
+    ("cluster_assign.wgsl", include_str!("../shaders/cluster_assign.wgsl")),
+    ("clustered.wgsl", include_str!("../shaders/clustered.wgsl")),
     ("tonemap.wgsl", include_str!("../shaders/tonemap.wgsl")),
     ("accumulate.wgsl", include_str!("../shaders/accumulate.wgsl")),
     ("resolve.wgsl", include_str!("../shaders/resolve.wgsl")),
@@ -17,7 +22,19 @@ pub const FILES: &[(&str, &str)] = &[
 
 /// Files of the accumulation pass, in order.
 pub const ACCUMULATE_SOURCE_FILES: &[&str] =
-    &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "lights.wgsl", "accumulate.wgsl"];
+    &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "lights.wgsl", "shading.wgsl", "batch.wgsl", "accumulate.wgsl"];
+/// Files of the light-assignment pass of clustered culling, in order.
+pub const CLUSTER_ASSIGN_SOURCE_FILES: &[&str] = &["lights.wgsl", "clusters.wgsl", "cluster_assign.wgsl"];
+/// Files of the clustered accumulation pass, in order.
+pub const CLUSTERED_SOURCE_FILES: &[&str] = &[
+    "frame.wgsl",
+    "brdf.wgsl",
+    "ltc.wgsl",
+    "lights.wgsl",
+    "shading.wgsl",
+    "clusters.wgsl",
+    "clustered.wgsl",
+];
 /// Files of the resolve pass, in order.
 pub const RESOLVE_SOURCE_FILES: &[&str] =
     &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "tonemap.wgsl", "resolve.wgsl"];

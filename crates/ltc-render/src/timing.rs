@@ -5,6 +5,8 @@
 pub struct PassTimes {
     /// G-buffer pass.
     pub gbuffer: f64,
+    /// Light assignment of clustered culling (0 for brute force).
+    pub assign: f64,
     /// Accumulation pass (all batches).
     pub accumulate: f64,
     /// Resolve pass.
@@ -14,11 +16,12 @@ pub struct PassTimes {
 impl PassTimes {
     /// The sum of the three passes.
     pub fn total(&self) -> f64 {
-        self.gbuffer + self.accumulate + self.resolve
+        self.gbuffer + self.assign + self.accumulate + self.resolve
     }
 }
 
-/// A query set of 6 timestamps (begin and end of each pass) and its read-back buffers.
+/// A query set of 8 timestamps (begin and end of each pass: G-buffer, assign, accumulate,
+/// resolve) and its read-back buffers.
 pub struct GpuTimer {
     pub(crate) set: wgpu::QuerySet,
     resolve: wgpu::Buffer,
@@ -35,9 +38,9 @@ impl GpuTimer {
         let set = device.create_query_set(&wgpu::QuerySetDescriptor {
             label: Some("pass timestamps"),
             ty: wgpu::QueryType::Timestamp,
-            count: 6,
+            count: 8,
         });
-        let size = 6 * 8;
+        let size = 8 * 8;
         let resolve = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("timestamp resolve"),
             size,
@@ -70,8 +73,8 @@ impl GpuTimer {
     }
 
     pub(crate) fn encode_resolve(&self, encoder: &mut wgpu::CommandEncoder) {
-        encoder.resolve_query_set(&self.set, 0..6, &self.resolve, 0);
-        encoder.copy_buffer_to_buffer(&self.resolve, 0, &self.readback, 0, 6 * 8);
+        encoder.resolve_query_set(&self.set, 0..8, &self.resolve, 0);
+        encoder.copy_buffer_to_buffer(&self.resolve, 0, &self.readback, 0, 8 * 8);
     }
 
     /// Reads the times of the last submitted frame (blocks until the GPU is done).
@@ -80,6 +83,6 @@ impl GpuTimer {
         let t: Vec<u64> =
             bytes.chunks_exact(8).map(|c| u64::from_le_bytes(c.try_into().unwrap_or([0; 8]))).collect();
         let secs = |a: usize| t[2 * a + 1].saturating_sub(t[2 * a]) as f64 * f64::from(self.period_ns) * 1e-9;
-        Ok(PassTimes { gbuffer: secs(0), accumulate: secs(1), resolve: secs(2) })
+        Ok(PassTimes { gbuffer: secs(0), assign: secs(1), accumulate: secs(2), resolve: secs(3) })
     }
 }

@@ -58,7 +58,7 @@ fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[PointLight], mode: Shad
         if mode == ShadingMode::Floor { &[View::Full] } else { &[View::Full, View::Specular] };
     for &view in views {
         let s = ResolveSettings { view, ..settings(mode) };
-        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s);
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
         let got = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
         let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
         let (spec, diff) = (
@@ -112,7 +112,7 @@ fn ltc_is_within_five_percent_of_the_brdf_on_the_default_scene() {
     let mut r = renderer(&gpu, (256, 256));
     r.set_lights(&gpu.device, &scene.random_lights(1, 100)).expect("lights");
     let gs = GpuScene::new(&gpu.device, &scene);
-    let c = ltc_render::compare::compare_modes(&gpu, &r, &gs, &scene.camera, &settings(ShadingMode::Ltc))
+    let c = ltc_render::compare::compare_modes(&gpu, &mut r, &gs, &scene.camera, &settings(ShadingMode::Ltc))
         .expect("compare");
     println!(
         "relL1 LTC vs BRDF: {:.4} (specular {:.4}, diffuse {:.4})",
@@ -176,7 +176,8 @@ fn no_nan_or_infinity_in_any_output() {
                 &gs,
                 &scene.camera,
                 &ResolveSettings { view, ..settings(mode) },
-            );
+            )
+            .expect("render");
             let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
             let bad = px.iter().position(|p| p.iter().any(|x| !x.is_finite()));
             assert!(bad.is_none(), "{mode:?} {view:?}: non-finite radiance at pixel {bad:?}");
@@ -199,7 +200,7 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     let gs = GpuScene::new(&gpu.device, &scene);
     let mut r = renderer(&gpu, (64, 64));
     for mode in ShadingMode::ALL {
-        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode));
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode)).expect("render");
         let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
         assert!(
             px.iter().all(|p| p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0),
@@ -213,12 +214,12 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     assert_eq!(many.len(), 65_536);
     r.set_lights(&gpu.device, &many).expect("65,536 lights");
     assert_eq!(r.light_buffer().batch_count(), 64);
-    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc));
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("render");
     let big = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
     let boosted: Vec<PointLight> =
         base.iter().map(|l| PointLight { intensity: l.intensity * 64.0, ..*l }).collect();
     r.set_lights(&gpu.device, &boosted).expect("lights");
-    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc));
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("render");
     let one = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
     let e = ltc_render::compare::rel_l1(&big, &one);
     assert!(e < 1e-4, "64 batches differ from one batch by relL1 {e}");
@@ -266,7 +267,7 @@ fn resize_keeps_rendering_and_rejects_zero_size() {
     r.set_lights(&gpu.device, &scene.random_lights(1, 10)).expect("lights");
     r.resize(&gpu.device, (48, 40)).expect("resize");
     assert_eq!(r.lights().len(), 10);
-    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Brdf));
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Brdf)).expect("render");
     assert_eq!(r.read_radiance(&gpu.device, &gpu.queue).expect("radiance").len(), 48 * 40);
     assert!(matches!(r.resize(&gpu.device, (0, 10)), Err(RenderError::FrameSize { .. })));
     gpu.check().expect("no validation error");

@@ -2,36 +2,46 @@
 //! own, and each pass's composed module.
 
 use ltc_render::shaders::{
-    compose, ACCUMULATE_SOURCE_FILES, FILES, GBUFFER_SOURCE_FILES, RESOLVE_SOURCE_FILES,
+    compose, ACCUMULATE_SOURCE_FILES, CLUSTERED_SOURCE_FILES, CLUSTER_ASSIGN_SOURCE_FILES, FILES,
+    GBUFFER_SOURCE_FILES, RESOLVE_SOURCE_FILES,
 };
 
-fn validate(name: &str, src: &str) {
+/// Each pass, its files and the entry points its pipelines use.
+const PASSES: [(&str, &[&str], &[&str]); 5] = [
+    ("accumulate", ACCUMULATE_SOURCE_FILES, &["accumulate_ltc", "accumulate_brdf", "accumulate_floor"]),
+    ("clustered", CLUSTERED_SOURCE_FILES, &["clustered_ltc", "clustered_brdf", "clustered_floor"]),
+    ("cluster_assign", CLUSTER_ASSIGN_SOURCE_FILES, &["cluster_count", "cluster_scan", "cluster_fill"]),
+    ("resolve", RESOLVE_SOURCE_FILES, &["vs_fullscreen", "fs_resolve"]),
+    ("gbuffer", GBUFFER_SOURCE_FILES, &["vs_gbuffer", "fs_gbuffer"]),
+];
+
+/// Files that stand alone (no functions or types from another file).
+const LIBRARIES: [&str; 6] =
+    ["brdf.wgsl", "tonemap.wgsl", "frame.wgsl", "ltc.wgsl", "lights.wgsl", "gbuffer.wgsl"];
+
+fn validate(name: &str, src: &str) -> naga::Module {
     let module =
         naga::front::wgsl::parse_str(src).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default())
         .validate(&module)
         .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
+    module
 }
 
 #[test]
 fn library_files_validate_alone() {
-    for (name, src) in FILES {
-        if ["brdf.wgsl", "tonemap.wgsl", "frame.wgsl", "ltc.wgsl", "lights.wgsl", "gbuffer.wgsl"]
-            .contains(name)
-        {
-            validate(name, src);
-        }
+    for (name, src) in FILES.iter().filter(|(n, _)| LIBRARIES.contains(n)) {
+        validate(name, src);
     }
 }
 
 #[test]
 fn every_pass_module_validates() {
-    for (name, files) in [
-        ("accumulate", ACCUMULATE_SOURCE_FILES),
-        ("resolve", RESOLVE_SOURCE_FILES),
-        ("gbuffer", GBUFFER_SOURCE_FILES),
-    ] {
-        validate(name, &compose(files));
+    for (name, files, entries) in PASSES {
+        let module = validate(name, &compose(files));
+        for e in entries {
+            assert!(module.entry_points.iter().any(|p| p.name == *e), "{name}: no entry point `{e}`");
+        }
     }
 }
 
@@ -48,9 +58,6 @@ fn every_shader_file_is_used_by_a_pass() {
     listed.sort();
     assert_eq!(on_disk, listed, "shaders/ and shaders::FILES differ");
     for (name, _) in FILES {
-        let used = [ACCUMULATE_SOURCE_FILES, RESOLVE_SOURCE_FILES, GBUFFER_SOURCE_FILES]
-            .iter()
-            .any(|f| f.contains(name));
-        assert!(used, "{name} is in no pass");
+        assert!(PASSES.iter().any(|(_, f, _)| f.contains(name)), "{name} is in no pass");
     }
 }

@@ -3,7 +3,10 @@
 use anyhow::{bail, Context, Result};
 use clap::{Parser, ValueEnum};
 use ltc_render::output::{write_exr, write_json, write_png, ExrLayer, FrameRecord};
-use ltc_render::{GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode, ToneMap, View};
+use ltc_render::{
+    Culling, GpuContext, GpuScene, PointLight, Renderer, ResolveSettings, Scene, ShadingMode, ToneMap, View,
+    DEFAULT_IRRADIANCE_CUTOFF,
+};
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -11,6 +14,23 @@ enum Mode {
     Ltc,
     Brdf,
     Floor,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum CullingArg {
+    /// Every light at every pixel.
+    Brute,
+    /// Clustered (16 × 9 × 24 froxels).
+    Clustered,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ViewArg {
+    Full,
+    Specular,
+    Diffuse,
+    /// Lights per cluster as a heat map (clustered culling).
+    LightCount,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -45,6 +65,17 @@ struct Args {
     /// Tone map of the PNG.
     #[arg(long, value_enum, default_value_t = Tone::Aces)]
     tonemap: Tone,
+    /// Brute-force or clustered light loop.
+    #[arg(long, value_enum, default_value_t = CullingArg::Brute)]
+    culling: CullingArg,
+    /// Give every light this range in metres (with the KHR_lights_punctual window); 0 keeps them
+    /// unbounded, except under clustered culling, where a range is derived from the intensity
+    /// and an irradiance cut-off of 1e-3.
+    #[arg(long, default_value_t = 0.0)]
+    light_range: f32,
+    /// What the PNG shows.
+    #[arg(long, value_enum, default_value_t = ViewArg::Full)]
+    view: ViewArg,
     /// Output prefix: writes PREFIX.png, PREFIX.exr and PREFIX.json.
     #[arg(long, default_value = "frame")]
     out: PathBuf,
@@ -70,7 +101,23 @@ fn run(a: Args) -> Result<()> {
     let gpu_scene = GpuScene::new(&gpu.device, &scene);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
-    r.set_lights(&gpu.device, &scene.random_lights(a.seed, a.lights))?;
+    if !(a.light_range >= 0.0 && a.light_range.is_finite()) {
+        bail!("--light-range must be a finite number ≥ 0");
+    }
+    let culling = match a.culling {
+        CullingArg::Brute => Culling::BruteForce,
+        CullingArg::Clustered => Culling::Clustered,
+    };
+    let lights: Vec<_> = scene
+        .random_lights(a.seed, a.lights)
+        .into_iter()
+        .map(|l| match (a.light_range > 0.0, culling) {
+            (true, _) => PointLight { range: a.light_range, ..l },
+            (false, Culling::Clustered) => l.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF),
+            (false, Culling::BruteForce) => l,
+        })
+        .collect();
+    r.set_lights(&gpu.device, &lights)?;
     let mode = match a.mode {
         Mode::Ltc => ShadingMode::Ltc,
         Mode::Brdf => ShadingMode::Brdf,
@@ -81,9 +128,16 @@ fn run(a: Args) -> Result<()> {
         Tone::Reinhard => ToneMap::Reinhard,
         Tone::Aces => ToneMap::Aces,
     };
-    let mut settings = ResolveSettings { mode, view: View::Full, tone_map, exposure: a.exposure };
+    let view = match a.view {
+        ViewArg::Full => View::Full,
+        ViewArg::Specular => View::Specular,
+        ViewArg::Diffuse => View::Diffuse,
+        ViewArg::LightCount => View::LightCount,
+    };
+    let mut settings =
+        ResolveSettings { mode, view, tone_map, exposure: a.exposure, culling, ..Default::default() };
     if a.compare {
-        let c = ltc_render::compare::compare_modes(&gpu, &r, &gpu_scene, &scene.camera, &settings)?;
+        let c = ltc_render::compare::compare_modes(&gpu, &mut r, &gpu_scene, &scene.camera, &settings)?;
         println!(
             "{} {}x{} {} lights: relL1 LTC vs BRDF = {:.4} (specular {:.4}, diffuse {:.4})",
             gpu.adapter_name(),
@@ -101,10 +155,31 @@ fn run(a: Args) -> Result<()> {
         gpu.check()?;
         return Ok(());
     }
-    r.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &settings);
+    r.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &settings)?;
     let times = r.pass_times(&gpu.device).transpose()?;
-    let radiance = r.read_radiance(&gpu.device, &gpu.queue)?;
     let display = r.read_display(&gpu.device, &gpu.queue)?;
+    let mut extra_layers = vec![];
+    if culling == Culling::Clustered {
+        let sums = ltc_render::readback::f32s(&ltc_render::readback::read_buffer(
+            &gpu.device,
+            &gpu.queue,
+            &r.light_buffer().sums,
+        )?);
+        extra_layers.push(ExrLayer::from_pixels(
+            "lights_per_cluster",
+            ["Y"],
+            sums.chunks_exact(8).map(|c| [c[7]]),
+        ));
+        if let Some(s) = r.cluster_stats() {
+            eprintln!(
+                "clusters: {} light references, at most {} lights in one cluster (capacity {})",
+                s.total, s.max_per_cluster, s.capacity
+            );
+        }
+    }
+    settings.view = View::Full;
+    r.resolve_again(&gpu.device, &gpu.queue, &settings);
+    let radiance = r.read_radiance(&gpu.device, &gpu.queue)?;
     let g = r.read_gbuffer(&gpu.device, &gpu.queue)?;
     let mut lobes = vec![];
     for view in [View::Specular, View::Diffuse] {
@@ -145,7 +220,10 @@ fn run(a: Args) -> Result<()> {
             ExrLayer::from_pixels("roughness", ["Y"], g.normal_roughness.iter().map(|p| [p[3]])),
             ExrLayer::from_pixels("specular", ["R", "G", "B"], rgb(&lobes[0]).into_iter()),
             ExrLayer::from_pixels("diffuse", ["R", "G", "B"], rgb(&lobes[1]).into_iter()),
-        ],
+        ]
+        .into_iter()
+        .chain(extra_layers)
+        .collect(),
     )?;
     let c = scene.camera;
     write_json(
@@ -164,9 +242,10 @@ fn run(a: Args) -> Result<()> {
     .context("writing the JSON sidecar")?;
     if let Some(t) = times {
         eprintln!(
-            "{}: g-buffer {:.3} ms, accumulate {:.3} ms, resolve {:.3} ms",
+            "{}: g-buffer {:.3} ms, light assignment {:.3} ms, accumulate {:.3} ms, resolve {:.3} ms",
             gpu.adapter_name(),
             t.gbuffer * 1e3,
+            t.assign * 1e3,
             t.accumulate * 1e3,
             t.resolve * 1e3
         );

@@ -102,7 +102,7 @@ impl LightBuffer {
         let lights_buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("point lights"),
             contents: bytemuck::cast_slice(&raw),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
         });
         let stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         let n_batches = lights.len().div_ceil(batch_size as usize).max(1);

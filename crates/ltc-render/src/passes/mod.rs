@@ -5,17 +5,21 @@
 //!    distance along the ray.
 //! 2. [`AccumulatePass`]: per pixel, the per-light sums of Eq. 27 (LTC), Eq. 28 (BRDF) or the
 //!    floor, in batches of lights added into one storage buffer.
+//!    [`ClusterPass`] is its clustered form: a light-assignment pass and a loop over the pixel's
+//!    cluster only.
 //! 3. [`ResolvePass`]: sums → radiance (HDR target) and a tone-mapped display target.
 
 mod accumulate;
+mod clusters;
 mod frame;
 mod gbuffer;
 mod resolve;
 
 pub use accumulate::{AccumulatePass, LightBuffer, ShadingMode, BATCH_SIZE};
+pub use clusters::{ClusterBindings, ClusterPass, ClusterStats, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
 pub use frame::{FrameBindings, FrameUniform};
 pub use gbuffer::{target as gbuffer_target, GBuffer, GBufferPass};
-pub use resolve::{ResolvePass, ResolveSettings, ToneMap, View};
+pub use resolve::{Culling, ResolvePass, ResolveSettings, ToneMap, View};
 
 pub(crate) fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {

@@ -13,6 +13,18 @@ pub enum View {
     Specular,
     /// The diffuse lobe alone.
     Diffuse,
+    /// Lights in each pixel's cluster as a heat map (clustered culling only; black otherwise):
+    /// black at 0, through red and yellow, to white at `ResolveSettings::heat_scale` lights.
+    LightCount,
+}
+
+/// How the accumulation pass finds the lights of a pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+pub enum Culling {
+    /// Every light at every pixel (the chapter's loop).
+    BruteForce,
+    /// Only the lights of the pixel's view-space cluster (16 × 9 × 24 froxels).
+    Clustered,
 }
 
 /// A named tone map for the display target.
@@ -37,11 +49,22 @@ pub struct ResolveSettings {
     pub tone_map: ToneMap,
     /// Linear exposure scale applied before the tone map.
     pub exposure: f32,
+    /// Brute force or clustered light loop.
+    pub culling: Culling,
+    /// Light count shown as white by [`View::LightCount`].
+    pub heat_scale: f32,
 }
 
 impl Default for ResolveSettings {
     fn default() -> Self {
-        Self { mode: ShadingMode::Ltc, view: View::Full, tone_map: ToneMap::Aces, exposure: 1.0 }
+        Self {
+            mode: ShadingMode::Ltc,
+            view: View::Full,
+            tone_map: ToneMap::Aces,
+            exposure: 1.0,
+            culling: Culling::BruteForce,
+            heat_scale: 64.0,
+        }
     }
 }
 
@@ -139,13 +162,17 @@ impl ResolvePass {
             View::Full => 0,
             View::Specular => 1,
             View::Diffuse => 2,
+            View::LightCount => 3,
         };
         let tone = match s.tone_map {
             ToneMap::Clamp => 0,
             ToneMap::Reinhard => 1,
             ToneMap::Aces => 2,
         };
-        let u = ResolveUniform { flags: [s.mode.code(), view, tone, 0], params: [s.exposure, 0.0, 0.0, 0.0] };
+        let u = ResolveUniform {
+            flags: [s.mode.code(), view, tone, 0],
+            params: [s.exposure, s.heat_scale.max(1e-6), 0.0, 0.0],
+        };
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&u));
     }
 

@@ -1,0 +1,139 @@
+//! Clustered light culling: conservative (the image equals brute force with the same range
+//! window), exact list sizing with overflow recovery, and many lights.
+
+use glam::Vec3;
+use ltc_render::{
+    Culling, GpuContext, GpuScene, PointLight, Renderer, ResolveSettings, Scene, ShadingMode, View,
+    DEFAULT_IRRADIANCE_CUTOFF,
+};
+
+fn gpu() -> GpuContext {
+    GpuContext::new().unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn settings(mode: ShadingMode, culling: Culling) -> ResolveSettings {
+    ResolveSettings { mode, culling, ..Default::default() }
+}
+
+/// Lights that straddle cluster borders, the near plane, the far plane and the camera, lights
+/// behind the camera and beyond the far plane reaching in, and lights with a derived range.
+fn hard_lights(scene: &Scene) -> Vec<PointLight> {
+    let cam = scene.camera;
+    let fwd = (cam.target - cam.position).normalize();
+    let light = |p: Vec3, range: f32| PointLight {
+        position: p,
+        color: Vec3::new(1.0, 0.8, 0.6),
+        intensity: 2.0,
+        range,
+    };
+    let mut v = vec![
+        light(cam.position, 2.0),                          // at the camera
+        light(cam.position + fwd * cam.near, 1.0),         // on the near plane
+        light(cam.position + fwd * (cam.near * 0.5), 6.0), // in front of the near plane
+        light(cam.position - fwd * 1.0, 8.0),              // behind the camera
+        light(cam.position + fwd * (cam.far + 2.0), 40.0), // beyond the far plane, reaching in
+        light(Vec3::new(0.0, 0.4, 0.0), 30.0),             // covers everything
+        light(Vec3::new(0.0, 0.05, 0.0), 0.3),             // tiny, on the ground
+    ];
+    // A row of small lights across the view, so their spheres straddle tile borders.
+    for i in 0..40 {
+        v.push(light(Vec3::new(-4.0 + 0.2 * i as f32, 0.3, 0.5), 0.45));
+    }
+    v.extend(scene.random_local_lights(11, 300, 0.5, 0.3));
+    v.extend(
+        scene.random_lights(12, 100).into_iter().map(|l| l.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF)),
+    );
+    v
+}
+
+fn max_rel_diff(a: &[[f32; 4]], b: &[[f32; 4]]) -> (f64, usize) {
+    let max = b.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0f32, f32::max) as f64;
+    let mut worst = (0.0, 0);
+    for (i, (p, q)) in a.iter().zip(b).enumerate() {
+        for k in 0..3 {
+            let (x, y) = (f64::from(p[k]), f64::from(q[k]));
+            let e = (x - y).abs() / y.abs().max(1e-6 * max);
+            if e > worst.0 {
+                worst = (e, i);
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn clustered_equals_brute_force_with_the_same_window() {
+    let gpu = gpu();
+    let mut scene = Scene::sphere_grid();
+    for (name, eye) in [("default", scene.camera.position), ("close", Vec3::new(0.5, 0.9, 2.2))] {
+        scene.camera.position = eye;
+        let lights = hard_lights(&scene);
+        let gs = GpuScene::new(&gpu.device, &scene);
+        let mut r = Renderer::new(&gpu.device, &gpu.queue, (160, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
+            .expect("renderer");
+        r.set_lights(&gpu.device, &lights).expect("lights");
+        for mode in ShadingMode::ALL {
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, Culling::BruteForce))
+                .expect("brute");
+            let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, Culling::Clustered))
+                .expect("clustered");
+            let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+            let stats = r.cluster_stats().expect("stats");
+            assert!(!stats.overflowed && stats.total > 0);
+            assert!(brute.iter().any(|p| p[0] > 0.0), "{name} {mode:?}: black reference");
+            let (e, i) = max_rel_diff(&culled, &brute);
+            assert!(e <= 1e-4, "{name} {mode:?}: clustered differs from brute force by {e} at pixel {i}");
+        }
+    }
+    gpu.check().expect("no validation error");
+}
+
+#[test]
+fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &scene);
+    let mut r = Renderer::new(&gpu.device, &gpu.queue, (96, 64), wgpu::TextureFormat::Rgba8UnormSrgb)
+        .expect("renderer");
+    r.set_lights(&gpu.device, &scene.random_local_lights(3, 2000, 0.6, 0.3)).expect("lights");
+    r.clusters.grow(&gpu.device, 64).expect("shrink for the test");
+    r.set_lights(&gpu.device, &scene.random_local_lights(3, 2000, 0.6, 0.3)).expect("rebind");
+    assert_eq!(r.clusters.capacity(), 64);
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, Culling::Clustered))
+        .expect("render");
+    let stats = r.cluster_stats().expect("stats");
+    assert!(!stats.overflowed, "{stats:?}");
+    assert!(r.clusters.capacity() >= stats.total && stats.total > 64, "{stats:?}");
+    let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, Culling::BruteForce))
+        .expect("render");
+    let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let (e, _) = max_rel_diff(&culled, &brute);
+    assert!(e <= 1e-4, "after regrowth the image differs by {e}");
+    gpu.check().expect("no validation error");
+}
+
+#[test]
+fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &scene);
+    let mut r = Renderer::new(&gpu.device, &gpu.queue, (64, 48), wgpu::TextureFormat::Rgba8UnormSrgb)
+        .expect("renderer");
+    r.set_lights(&gpu.device, &scene.random_local_lights(4, 65_536, 0.2, 0.05)).expect("65,536 lights");
+    let s = settings(ShadingMode::Ltc, Culling::Clustered);
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
+    let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    assert!(px.iter().all(|p| p.iter().all(|x| x.is_finite())) && px.iter().any(|p| p[0] > 0.0));
+    let stats = r.cluster_stats().expect("stats");
+    assert!(stats.total > 65_536 / 4 && !stats.overflowed, "{stats:?}");
+    r.resolve_again(
+        &gpu.device,
+        &gpu.queue,
+        &ResolveSettings { view: View::LightCount, heat_scale: 8.0, ..s },
+    );
+    let heat = r.read_radiance(&gpu.device, &gpu.queue).expect("heat");
+    assert!(heat.iter().any(|p| p[0] > 0.5), "the light-count view is black");
+    gpu.check().expect("no validation error");
+}

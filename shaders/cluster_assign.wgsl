@@ -1,0 +1,115 @@
+// The light-assignment pass: three dispatches that build exact per-cluster light lists.
+//   1. cluster_count (one invocation per light): +1 on every cluster of the light's box;
+//   2. cluster_scan (one workgroup): exclusive prefix sum of the counts -> offsets, and the
+//      total, the largest count and a copy of the offsets as fill cursors;
+//   3. cluster_fill (one invocation per light): each light writes its index into its clusters.
+// If the total exceeds the index list's capacity, nothing past it is written and stats.overflow
+// is set; the renderer reads the stats back, grows the list and renders the frame again.
+// Composed after lights.wgsl and clusters.wgsl.
+
+struct ClusterStats {
+    total: atomic<u32>,
+    max_count: atomic<u32>,
+    overflow: atomic<u32>,
+    capacity: u32,
+}
+
+@group(0) @binding(0) var<uniform> grid: ClusterGrid;
+@group(0) @binding(1) var<storage, read> all_lights: array<Light>;
+@group(0) @binding(2) var<storage, read_write> counts: array<atomic<u32>>;
+@group(0) @binding(3) var<storage, read_write> offsets: array<u32>;
+@group(0) @binding(4) var<storage, read_write> cursors: array<atomic<u32>>;
+@group(0) @binding(5) var<storage, read_write> indices: array<u32>;
+@group(0) @binding(6) var<storage, read_write> stats: ClusterStats;
+
+@compute @workgroup_size(64, 1, 1)
+fn cluster_count(@builtin(global_invocation_id) gid: vec3<u32>) {
+    if gid.x >= grid.dims.w {
+        return;
+    }
+    let light = all_lights[gid.x];
+    let b = light_cluster_box(grid, light);
+    if !b.valid {
+        return;
+    }
+    let c = light_view_centre(grid, light);
+    let r = light.position_range.w;
+    for (var z = b.lo.z; z <= b.hi.z; z++) {
+        for (var y = b.lo.y; y <= b.hi.y; y++) {
+            for (var x = b.lo.x; x <= b.hi.x; x++) {
+                if r <= 0.0 || sphere_touches_froxel(grid, c, r, x, y, z) {
+                    atomicAdd(&counts[cluster_index(grid, x, y, z)], 1u);
+                }
+            }
+        }
+    }
+}
+
+const SCAN_THREADS: u32 = 256u;
+var<workgroup> partial: array<u32, SCAN_THREADS>;
+
+@compute @workgroup_size(256, 1, 1)
+fn cluster_scan(@builtin(local_invocation_id) lid: vec3<u32>) {
+    let n = grid_cluster_count(grid);
+    let per = (n + SCAN_THREADS - 1u) / SCAN_THREADS;
+    let start = lid.x * per;
+    let end = min(start + per, n);
+    var sum = 0u;
+    var largest = 0u;
+    for (var i = start; i < end; i++) {
+        let c = atomicLoad(&counts[i]);
+        sum += c;
+        largest = max(largest, c);
+    }
+    partial[lid.x] = sum;
+    workgroupBarrier();
+    // Hillis-Steele inclusive scan of the per-thread sums.
+    for (var step = 1u; step < SCAN_THREADS; step = step * 2u) {
+        var v = 0u;
+        if lid.x >= step {
+            v = partial[lid.x - step];
+        }
+        workgroupBarrier();
+        partial[lid.x] += v;
+        workgroupBarrier();
+    }
+    var running = partial[lid.x] - sum;
+    for (var i = start; i < end; i++) {
+        offsets[i] = running;
+        atomicStore(&cursors[i], running);
+        running += atomicLoad(&counts[i]);
+    }
+    atomicMax(&stats.max_count, largest);
+    if lid.x == SCAN_THREADS - 1u {
+        atomicStore(&stats.total, partial[lid.x]);
+    }
+}
+
+@compute @workgroup_size(64, 1, 1)
+fn cluster_fill(@builtin(global_invocation_id) gid: vec3<u32>) {
+    if gid.x >= grid.dims.w {
+        return;
+    }
+    let light = all_lights[gid.x];
+    let b = light_cluster_box(grid, light);
+    if !b.valid {
+        return;
+    }
+    let c = light_view_centre(grid, light);
+    let r = light.position_range.w;
+    for (var z = b.lo.z; z <= b.hi.z; z++) {
+        for (var y = b.lo.y; y <= b.hi.y; y++) {
+            for (var x = b.lo.x; x <= b.hi.x; x++) {
+                if r > 0.0 && !sphere_touches_froxel(grid, c, r, x, y, z) {
+                    continue;
+                }
+                let slot = atomicAdd(&cursors[cluster_index(grid, x, y, z)], 1u);
+                if slot < stats.capacity {
+                    indices[slot] = gid.x;
+                } else {
+                    atomicStore(&stats.overflow, 1u);
+                }
+            }
+        }
+    }
+}
