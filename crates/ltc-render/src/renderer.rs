@@ -161,6 +161,24 @@ impl Renderer {
         Ok(())
     }
 
+    /// Updates the light list: in place (one buffer write) when the count is unchanged, else as
+    /// [`Renderer::set_lights`]. For animated lights.
+    pub fn update_lights(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        lights: &[PointLight],
+    ) -> Result<(), RenderError> {
+        if lights.len() != self.light_list.len() || lights.is_empty() {
+            return self.set_lights(device, lights);
+        }
+        let raw: Vec<crate::GpuPointLight> = lights.iter().map(crate::GpuPointLight::from).collect();
+        queue.write_buffer(self.lights.light_buffer(), 0, bytemuck::cast_slice(&raw));
+        self.light_list.clear();
+        self.light_list.extend_from_slice(lights);
+        Ok(())
+    }
+
     /// Records a whole frame: G-buffer, (light assignment,) accumulation in `settings.mode`,
     /// resolve. With [`Culling::Clustered`], check [`Renderer::read_cluster_stats`] after the
     /// submission: an overflowed frame is incomplete ([`Renderer::render`] does this for you).

@@ -1,10 +1,173 @@
-//! The interactive viewer is not built yet: this binary says so and points to the headless tool.
+//! `viewer`: an egui window that toggles LTC and BRDF shading live.
 
-fn main() -> anyhow::Result<()> {
-    // Reference the renderer so the crate keeps building against its API.
-    let _ = ltc_render::ShadingMode::ALL;
-    anyhow::bail!(
-        "the interactive viewer is not built yet; render and compare LTC and BRDF headless with \
-         `cargo run --release -p ltc-render --bin ltc-render -- --compare --out frame`"
+use anyhow::{bail, Result};
+use clap::{Parser, ValueEnum};
+use eframe::egui;
+use eframe::egui_wgpu;
+use ltc_render::{wgpu, Culling, ToneMap};
+use std::path::PathBuf;
+use std::sync::Arc;
+use viewer::{DisplayMode, ScreenshotRequest, ViewSettings, ViewerApp, MAX_LIGHTS};
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Mode {
+    Ltc,
+    Brdf,
+    Difference,
+    LightCount,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Tone {
+    Aces,
+    Reinhard,
+    Clamp,
+}
+
+/// Many point lights, shaded with LTC or the exact BRDF; every panel setting is also a flag.
+#[derive(Parser)]
+#[command(name = "viewer", version)]
+struct Args {
+    /// A glTF scene to open (reported as not supported yet; the built-in scene is shown).
+    scene: Option<PathBuf>,
+    /// Shading mode / view.
+    #[arg(long, value_enum, default_value_t = Mode::Ltc)]
+    mode: Mode,
+    /// Number of point lights (0–65536).
+    #[arg(long, default_value_t = 100)]
+    lights: usize,
+    /// Seed of the light set.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Start with the light animation paused.
+    #[arg(long)]
+    no_animate: bool,
+    /// Scale of every light's intensity.
+    #[arg(long, default_value_t = 1.0)]
+    intensity: f32,
+    /// Override every material's roughness (and --metallic).
+    #[arg(long)]
+    roughness: Option<f32>,
+    /// Override every material's metallic (and --roughness).
+    #[arg(long)]
+    metallic: Option<f32>,
+    /// Linear exposure.
+    #[arg(long, default_value_t = 1.0)]
+    exposure: f32,
+    /// Tone map.
+    #[arg(long, value_enum, default_value_t = Tone::Aces)]
+    tonemap: Tone,
+    /// Render resolution relative to the view (lavapipe is slow; 1.0 is for GPUs).
+    #[arg(long, default_value_t = 0.3)]
+    scale: f32,
+    /// Clustered light culling.
+    #[arg(long)]
+    culling: bool,
+    /// Give every light this range in metres (0: unbounded).
+    #[arg(long, default_value_t = 0.0)]
+    light_range: f32,
+    /// Window size, WIDTHxHEIGHT (on lavapipe, drawing the window itself costs about as much as
+    /// the frame: 1024x576 keeps it interactive).
+    #[arg(long, default_value = "1024x576")]
+    window: String,
+    /// Render this many frames, write the view to FILE (PNG) and exit.
+    #[arg(long)]
+    screenshot: Option<PathBuf>,
+    /// Frames before the screenshot.
+    #[arg(long, default_value_t = 10)]
+    frames: usize,
+}
+
+fn settings(a: &Args) -> Result<ViewSettings> {
+    if a.lights > MAX_LIGHTS {
+        bail!("--lights must be at most {MAX_LIGHTS}");
+    }
+    for (name, v) in [("--scale", a.scale), ("--exposure", a.exposure), ("--intensity", a.intensity)] {
+        if !(v.is_finite() && v >= 0.0) {
+            bail!("{name} must be a finite number ≥ 0");
+        }
+    }
+    if !(0.05..=1.0).contains(&a.scale) {
+        bail!("--scale must be in [0.05, 1]");
+    }
+    let over = match (a.roughness, a.metallic) {
+        (None, None) => None,
+        (r, m) => Some((r.unwrap_or(0.5).clamp(0.0, 1.0), m.unwrap_or(0.0).clamp(0.0, 1.0))),
+    };
+    Ok(ViewSettings {
+        display: match a.mode {
+            Mode::Ltc => DisplayMode::Ltc,
+            Mode::Brdf => DisplayMode::Brdf,
+            Mode::Difference => DisplayMode::Difference,
+            Mode::LightCount => DisplayMode::LightCount,
+        },
+        light_count: a.lights,
+        seed: a.seed,
+        animate: !a.no_animate,
+        intensity: a.intensity,
+        material_override: over,
+        exposure: a.exposure,
+        tone_map: match a.tonemap {
+            Tone::Aces => ToneMap::Aces,
+            Tone::Reinhard => ToneMap::Reinhard,
+            Tone::Clamp => ToneMap::Clamp,
+        },
+        render_scale: a.scale,
+        culling: if a.culling { Culling::Clustered } else { Culling::BruteForce },
+        light_range: a.light_range.max(0.0),
+        ..ViewSettings::default()
+    })
+}
+
+fn main() -> Result<()> {
+    let args = Args::parse();
+    let settings = settings(&args)?;
+    let (w, h) = args
+        .window
+        .split_once('x')
+        .and_then(|(w, h)| Some((w.parse::<f32>().ok()?, h.parse::<f32>().ok()?)))
+        .filter(|(w, h)| *w >= 64.0 && *h >= 64.0)
+        .ok_or_else(|| anyhow::anyhow!("--window must be WIDTHxHEIGHT, at least 64x64"))?;
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.instance_descriptor.backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY);
+    // The renderer needs default limits (32 KiB uniform batches) and likes timestamps.
+    setup.device_descriptor = Arc::new(|adapter: &wgpu::Adapter| wgpu::DeviceDescriptor {
+        label: Some("viewer device"),
+        required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
+        required_limits: wgpu::Limits { max_texture_dimension_2d: 8192, ..wgpu::Limits::default() }
+            .using_resolution(adapter.limits()),
+        ..Default::default()
+    });
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default().with_inner_size([w, h]).with_title("LTC point lights"),
+        renderer: eframe::Renderer::Wgpu,
+        wgpu_options: egui_wgpu::WgpuConfiguration {
+            wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let screenshot = args.screenshot.clone().map(|path| ScreenshotRequest {
+        path,
+        frames: args.frames.max(1),
+        exit_after: true,
+    });
+    let scene = args.scene.clone();
+    eframe::run_native(
+        "LTC point lights",
+        options,
+        Box::new(move |cc| {
+            let mut app = ViewerApp::new(cc, settings, screenshot);
+            if let (Some(core), Some(p)) = (app.core.as_mut(), scene) {
+                core.load_scene_file(&p);
+            }
+            Ok(Box::new(app))
+        }),
     )
+    .map_err(|e| {
+        anyhow::anyhow!(
+            "the viewer could not start ({e}); without a GPU driver install Mesa's lavapipe \
+             (apt-get install mesa-vulkan-drivers libvulkan1), and run under a display (or xvfb-run)"
+        )
+    })
 }

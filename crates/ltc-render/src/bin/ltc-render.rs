@@ -20,7 +20,7 @@ enum Mode {
 enum CullingArg {
     /// Every light at every pixel.
     Brute,
-    /// Clustered (16 × 9 × 24 froxels).
+    /// Clustered (32 × 18 × 48 froxels).
     Clustered,
 }
 

@@ -2,11 +2,11 @@ use super::{storage_entry, uniform_entry, FrameBindings, LightBuffer, ShadingMod
 use crate::{Camera, LtcGpuTables, RenderError};
 
 /// Screen tiles across.
-pub const CLUSTERS_X: u32 = 16;
+pub const CLUSTERS_X: u32 = 32;
 /// Screen tiles down.
-pub const CLUSTERS_Y: u32 = 9;
+pub const CLUSTERS_Y: u32 = 18;
 /// Depth slices, exponentially spaced between the camera's near and far planes.
-pub const CLUSTERS_Z: u32 = 24;
+pub const CLUSTERS_Z: u32 = 48;
 const CLUSTER_COUNT: u64 = (CLUSTERS_X * CLUSTERS_Y * CLUSTERS_Z) as u64;
 
 /// What the last light assignment produced, read back from the GPU.

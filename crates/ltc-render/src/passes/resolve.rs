@@ -23,7 +23,7 @@ pub enum View {
 pub enum Culling {
     /// Every light at every pixel (the chapter's loop).
     BruteForce,
-    /// Only the lights of the pixel's view-space cluster (16 × 9 × 24 froxels).
+    /// Only the lights of the pixel's view-space cluster (32 × 18 × 48 froxels).
     Clustered,
 }
 

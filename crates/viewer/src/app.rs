@@ -1,0 +1,423 @@
+//! The egui application: a side panel of settings, the rendered view with orbit/pan/zoom, a
+//! help window, keyboard shortcuts, GPU times and a frame-time plot.
+
+use crate::view::{DisplayMode, ViewCore, ViewSettings, MAX_LIGHTS};
+use eframe::egui;
+use eframe::egui_wgpu;
+use ltc_render::{wgpu, Culling, ToneMap};
+use std::collections::VecDeque;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Keyboard shortcuts, as listed in the help window and the README.
+pub const SHORTCUTS: &[(&str, &str)] = &[
+    ("L", "LTC shading"),
+    ("B", "exact BRDF shading"),
+    ("D", "difference heat map (LTC vs BRDF)"),
+    ("H", "lights per cluster heat map"),
+    ("C", "clustered culling on/off"),
+    ("Space", "pause / resume the light animation"),
+    ("P", "screenshot (viewer-<n>.png)"),
+    ("R", "reset the camera"),
+    ("F1", "this help"),
+    ("drag", "orbit · right/middle drag or shift+drag: pan · scroll: zoom"),
+];
+
+/// A request to write the frame to a file after some frames, then quit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScreenshotRequest {
+    /// PNG to write.
+    pub path: PathBuf,
+    /// Frames to render first.
+    pub frames: usize,
+    /// Close the window once it is written (`--screenshot`), or keep running (the P key).
+    pub exit_after: bool,
+}
+
+/// The viewer application.
+pub struct ViewerApp {
+    /// The render core; `None` where no wgpu device was available.
+    pub core: Option<ViewCore>,
+    /// Why there is no core, or the last rendering error.
+    pub fatal: Option<String>,
+    adapter: String,
+    render_state: Option<egui_wgpu::RenderState>,
+    native_texture: Option<egui::TextureId>,
+    registered_size: (u32, u32),
+    difference_texture: Option<egui::TextureHandle>,
+    frame_times: VecDeque<f32>,
+    last_frame: Option<Instant>,
+    show_help: bool,
+    screenshot: Option<ScreenshotRequest>,
+    frames_rendered: usize,
+    screenshots_taken: usize,
+    /// A message for the status line (screenshots written, …).
+    pub status: Option<String>,
+}
+
+impl ViewerApp {
+    /// Builds the app on eframe's wgpu device.
+    pub fn new(
+        cc: &eframe::CreationContext<'_>,
+        settings: ViewSettings,
+        screenshot: Option<ScreenshotRequest>,
+    ) -> Self {
+        let mut app = Self {
+            core: None,
+            fatal: None,
+            adapter: String::new(),
+            render_state: cc.wgpu_render_state.clone(),
+            native_texture: None,
+            registered_size: (0, 0),
+            difference_texture: None,
+            frame_times: VecDeque::with_capacity(240),
+            last_frame: None,
+            show_help: false,
+            screenshot,
+            frames_rendered: 0,
+            screenshots_taken: 0,
+            status: None,
+        };
+        match &cc.wgpu_render_state {
+            None => app.fatal = Some(
+                "no wgpu device: install Mesa's lavapipe (apt-get install mesa-vulkan-drivers libvulkan1) \
+                     or a Vulkan driver"
+                    .into(),
+            ),
+            Some(rs) => {
+                app.adapter = rs.adapter.get_info().name;
+                match ViewCore::new(
+                    &rs.device,
+                    &rs.queue,
+                    wgpu::TextureFormat::Rgba8UnormSrgb,
+                    (64, 64),
+                    settings,
+                ) {
+                    Ok(core) => app.core = Some(core),
+                    Err(e) => app.fatal = Some(e.to_string()),
+                }
+            }
+        }
+        app
+    }
+
+    /// The last rendered frame as RGBA8 rows (for tests and screenshots).
+    pub fn read_frame(&self) -> Result<Vec<u8>, String> {
+        match (&self.core, &self.render_state) {
+            (Some(core), Some(rs)) => core.read_frame(&rs.device, &rs.queue).map_err(|e| e.to_string()),
+            _ => Err(self.fatal.clone().unwrap_or_else(|| "no render core".into())),
+        }
+    }
+
+    /// Frames per second over the last second of frames (the viewer's own frame timer).
+    pub fn fps(&self) -> f32 {
+        let n = self.frame_times.len().min(30);
+        if n == 0 {
+            return 0.0;
+        }
+        let sum: f32 = self.frame_times.iter().rev().take(n).sum();
+        n as f32 / sum.max(1e-6)
+    }
+
+    fn handle_keys(&mut self, ctx: &egui::Context) {
+        let Some(core) = self.core.as_mut() else { return };
+        let pressed = |k| ctx.input(|i| i.key_pressed(k));
+        let s = &mut core.settings;
+        if pressed(egui::Key::L) {
+            s.display = DisplayMode::Ltc;
+        }
+        if pressed(egui::Key::B) {
+            s.display = DisplayMode::Brdf;
+        }
+        if pressed(egui::Key::D) {
+            s.display = DisplayMode::Difference;
+        }
+        if pressed(egui::Key::H) {
+            s.display = DisplayMode::LightCount;
+        }
+        if pressed(egui::Key::C) {
+            s.culling =
+                if s.culling == Culling::Clustered { Culling::BruteForce } else { Culling::Clustered };
+        }
+        if pressed(egui::Key::Space) {
+            s.animate = !s.animate;
+        }
+        if pressed(egui::Key::R) {
+            core.camera.reset();
+        }
+        if pressed(egui::Key::F1) {
+            self.show_help = !self.show_help;
+        }
+        if pressed(egui::Key::P) {
+            self.screenshots_taken += 1;
+            self.pending_screenshot(PathBuf::from(format!("viewer-{}.png", self.screenshots_taken)));
+        }
+    }
+
+    fn pending_screenshot(&mut self, path: PathBuf) {
+        self.screenshot =
+            Some(ScreenshotRequest { path, frames: self.frames_rendered + 1, exit_after: false });
+    }
+
+    fn side_panel(&mut self, ui: &mut egui::Ui, dt: f32) {
+        let fps = self.fps();
+        let Some(core) = self.core.as_mut() else { return };
+        let s = &mut core.settings;
+        ui.heading("LTC point lights");
+        ui.label(format!("adapter: {}", self.adapter));
+        ui.separator();
+        ui.label("shading");
+        ui.horizontal_wrapped(|ui| {
+            ui.selectable_value(&mut s.display, DisplayMode::Ltc, "LTC");
+            ui.selectable_value(&mut s.display, DisplayMode::Brdf, "BRDF");
+            ui.selectable_value(&mut s.display, DisplayMode::Difference, "Difference");
+            ui.selectable_value(&mut s.display, DisplayMode::LightCount, "Lights per cluster");
+        });
+        if s.display == DisplayMode::Difference {
+            ui.add(
+                egui::Slider::new(&mut s.difference_scale, 0.25..=64.0).logarithmic(true).text("heat scale"),
+            );
+            match core.last_rel_l1 {
+                Some(e) => ui.label(format!("relL1 (LTC vs BRDF, this frame): {e:.4}")),
+                None => ui.label("relL1: —"),
+            };
+        }
+        let mut culled = s.culling == Culling::Clustered;
+        ui.checkbox(&mut culled, "clustered light culling");
+        s.culling = if culled { Culling::Clustered } else { Culling::BruteForce };
+        ui.separator();
+        ui.add(egui::Slider::new(&mut s.light_count, 0..=MAX_LIGHTS).logarithmic(true).text("lights"));
+        ui.horizontal(|ui| {
+            for n in [100, 500, 1000, 5000] {
+                if ui.button(n.to_string()).clicked() {
+                    s.light_count = n;
+                }
+            }
+        });
+        ui.add(egui::Slider::new(&mut s.light_range, 0.0..=5.0).text("light range (m, 0 = unbounded)"));
+        ui.checkbox(&mut s.animate, "animate lights");
+        ui.add(egui::Slider::new(&mut s.intensity, 0.0..=10.0).logarithmic(true).text("intensity"));
+        let mut over = s.material_override.is_some();
+        ui.checkbox(&mut over, "override material");
+        if over {
+            let (mut r, mut m) = s.material_override.unwrap_or((0.5, 0.0));
+            ui.add(egui::Slider::new(&mut r, 0.0..=1.0).text("roughness"));
+            ui.add(egui::Slider::new(&mut m, 0.0..=1.0).text("metallic"));
+            s.material_override = Some((r, m));
+        } else {
+            s.material_override = None;
+        }
+        ui.separator();
+        ui.add(egui::Slider::new(&mut s.exposure, 0.01..=16.0).logarithmic(true).text("exposure"));
+        egui::ComboBox::from_label("tone map").selected_text(format!("{:?}", s.tone_map)).show_ui(ui, |ui| {
+            for t in [ToneMap::Aces, ToneMap::Reinhard, ToneMap::Clamp] {
+                ui.selectable_value(&mut s.tone_map, t, format!("{t:?}"));
+            }
+        });
+        ui.add(egui::Slider::new(&mut s.render_scale, 0.1..=1.0).text("render scale"));
+        ui.separator();
+        let (w, h) = core.renderer.size();
+        ui.label(format!(
+            "{w}×{h} px, {} lights, {:.1} fps, frame {:.1} ms",
+            core.renderer.lights().len(),
+            fps,
+            dt * 1e3
+        ));
+        match core.last_pass_times {
+            Some(t) => {
+                ui.label(format!(
+                    "GPU: g-buffer {:.2} ms · assign {:.2} ms · accumulate {:.2} ms · resolve {:.2} ms",
+                    t.gbuffer * 1e3,
+                    t.assign * 1e3,
+                    t.accumulate * 1e3,
+                    t.resolve * 1e3
+                ));
+            }
+            None => {
+                ui.label("GPU times: this device has no timestamp queries");
+            }
+        }
+        if let Some(st) =
+            core.renderer.cluster_stats().filter(|_| culled || s.display == DisplayMode::LightCount)
+        {
+            ui.label(format!("clusters: {} light refs, at most {} in one", st.total, st.max_per_cluster));
+        }
+        frame_time_plot(ui, &self.frame_times);
+        ui.horizontal(|ui| {
+            if ui.button("reset camera (R)").clicked() {
+                core.camera.reset();
+            }
+            if ui.button("help (F1)").clicked() {
+                self.show_help = true;
+            }
+        });
+        if let Some(e) = &core.error {
+            ui.separator();
+            ui.colored_label(egui::Color32::from_rgb(255, 110, 90), format!("error: {e}"));
+        }
+        if let Some(m) = &self.status {
+            ui.label(m);
+        }
+    }
+
+    fn view(&mut self, ui: &mut egui::Ui, rs: &egui_wgpu::RenderState, dt: f32) {
+        let avail = ui.available_size();
+        let ppp = ui.ctx().pixels_per_point();
+        let Some(core) = self.core.as_mut() else { return };
+        let scale = core.settings.render_scale.clamp(0.05, 1.0);
+        let size = (
+            (avail.x * ppp * scale).round().max(0.0) as u32,
+            (avail.y * ppp * scale).round().max(0.0) as u32,
+        );
+        if size.0 < 2 || size.1 < 2 {
+            return; // minimized or collapsed
+        }
+        if let Err(e) = core.frame(&rs.device, &rs.queue, size, dt) {
+            core.error = Some(e.to_string());
+            return;
+        }
+        self.frames_rendered += 1;
+        let id = if core.settings.display == DisplayMode::Difference {
+            let img = egui::ColorImage::from_rgba_unmultiplied(
+                [size.0 as usize, size.1 as usize],
+                &core.difference_rgba,
+            );
+            match &mut self.difference_texture {
+                Some(t) => t.set(img, egui::TextureOptions::LINEAR),
+                None => {
+                    self.difference_texture =
+                        Some(ui.ctx().load_texture("difference", img, egui::TextureOptions::LINEAR))
+                }
+            }
+            self.difference_texture.as_ref().map(|t| t.id())
+        } else {
+            // The renderer's own display texture, sampled by egui: no copy through the CPU.
+            let view = core.renderer.display_view();
+            let mut r = rs.renderer.write();
+            match self.native_texture {
+                Some(id) if self.registered_size == size => Some(id),
+                Some(id) => {
+                    r.update_egui_texture_from_wgpu_texture(&rs.device, view, wgpu::FilterMode::Linear, id);
+                    self.registered_size = size;
+                    Some(id)
+                }
+                None => {
+                    let id = r.register_native_texture(&rs.device, view, wgpu::FilterMode::Linear);
+                    self.native_texture = Some(id);
+                    self.registered_size = size;
+                    Some(id)
+                }
+            }
+        };
+        let Some(id) = id else { return };
+        let response = ui.add(
+            egui::Image::new(egui::load::SizedTexture::new(id, avail)).sense(egui::Sense::click_and_drag()),
+        );
+        let drag = response.drag_delta();
+        let shift = ui.input(|i| i.modifiers.shift);
+        if response.dragged_by(egui::PointerButton::Primary) && !shift {
+            core.camera.orbit(drag.x, drag.y);
+        } else if response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+            || (response.dragged_by(egui::PointerButton::Primary) && shift)
+        {
+            core.camera.pan(drag.x, drag.y);
+        }
+        if response.hovered() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                core.camera.zoom(scroll / 50.0);
+            }
+        }
+    }
+
+    fn take_screenshot_if_due(&mut self, ctx: &egui::Context, rs: &egui_wgpu::RenderState) {
+        let Some(req) = self.screenshot.clone() else { return };
+        if self.frames_rendered < req.frames {
+            return;
+        }
+        let Some(core) = self.core.as_ref() else { return };
+        let (w, h) = core.renderer.size();
+        let result = core
+            .read_frame(&rs.device, &rs.queue)
+            .map_err(|e| e.to_string())
+            .and_then(|px| ltc_render::output::write_png(&req.path, w, h, &px).map_err(|e| e.to_string()));
+        self.status = Some(match result {
+            Ok(()) => format!("wrote {}", req.path.display()),
+            Err(e) => format!("screenshot failed: {e}"),
+        });
+        eprintln!("{}", self.status.as_deref().unwrap_or_default());
+        self.screenshot = None;
+        if req.exit_after {
+            eprintln!("{} frames, {:.1} fps (the viewer's frame timer)", self.frames_rendered, self.fps());
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+}
+
+/// The last frame times (seconds) as a line, newest on the right, 0–100 ms.
+fn frame_time_plot(ui: &mut egui::Ui, times: &VecDeque<f32>) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(ui.available_width(), 60.0), egui::Sense::hover());
+    let p = ui.painter_at(rect);
+    p.rect_filled(rect, 2.0, egui::Color32::from_gray(24));
+    let max_ms = 100.0;
+    let n = times.len().max(2);
+    let pts: Vec<egui::Pos2> = times
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            let x = rect.left() + rect.width() * i as f32 / (n - 1) as f32;
+            let y = rect.bottom() - rect.height() * (t * 1e3 / max_ms).clamp(0.0, 1.0);
+            egui::pos2(x, y)
+        })
+        .collect();
+    p.add(egui::Shape::line(pts, egui::Stroke::new(1.5, egui::Color32::from_rgb(120, 200, 255))));
+    p.text(
+        rect.left_top(),
+        egui::Align2::LEFT_TOP,
+        "frame time (0–100 ms)",
+        egui::FontId::proportional(11.0),
+        egui::Color32::GRAY,
+    );
+}
+
+impl eframe::App for ViewerApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        let now = Instant::now();
+        let dt = self.last_frame.map(|t| (now - t).as_secs_f32()).unwrap_or(1.0 / 60.0).min(0.5);
+        self.last_frame = Some(now);
+        if self.frame_times.len() == 240 {
+            self.frame_times.pop_front();
+        }
+        self.frame_times.push_back(dt);
+        if let Some(fatal) = &self.fatal {
+            egui::CentralPanel::default().show(ui, |ui| {
+                ui.colored_label(egui::Color32::from_rgb(255, 110, 90), fatal);
+            });
+            return;
+        }
+        let dropped: Vec<PathBuf> =
+            ctx.input(|i| i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).collect());
+        if let (Some(core), Some(p)) = (self.core.as_mut(), dropped.first()) {
+            core.load_scene_file(p);
+        }
+        self.handle_keys(&ctx);
+        egui::Panel::left("settings").resizable(true).default_size(300.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui, dt));
+        });
+        let Some(rs) = frame.wgpu_render_state().cloned() else { return };
+        egui::CentralPanel::default().show(ui, |ui| self.view(ui, &rs, dt));
+        egui::Window::new("help").open(&mut self.show_help).show(&ctx, |ui| {
+            egui::Grid::new("keys").show(ui, |ui| {
+                for (k, what) in SHORTCUTS {
+                    ui.monospace(*k);
+                    ui.label(*what);
+                    ui.end_row();
+                }
+            });
+        });
+        self.take_screenshot_if_due(&ctx, &rs);
+        ctx.request_repaint();
+    }
+}

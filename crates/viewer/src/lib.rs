@@ -1,0 +1,18 @@
+//! # viewer
+//!
+//! The interactive egui viewer of `ltc-render`: many point lights, LTC against the exact BRDF,
+//! their difference and what each costs, live. `cargo run --release -p viewer`.
+//!
+//! - [`ViewCore`]: the render core (settings, scene, lights, renderer), usable without a window.
+//! - [`ViewerApp`]: the eframe application around it.
+//! - [`OrbitCamera`]: orbit, pan and zoom.
+
+#![warn(missing_docs)]
+
+mod app;
+mod camera;
+mod view;
+
+pub use app::{ScreenshotRequest, ViewerApp, SHORTCUTS};
+pub use camera::OrbitCamera;
+pub use view::{DisplayMode, ViewCore, ViewSettings, MAX_LIGHTS};

@@ -1,0 +1,280 @@
+//! The viewer's render core, independent of any window: settings, the scene and its lights, the
+//! renderer, the difference image, timings. The egui app drives it; so do `--screenshot` runs and
+//! the soak test.
+
+use crate::OrbitCamera;
+use glam::Vec3;
+use ltc_render::{
+    wgpu, Culling, GpuScene, PassTimes, PointLight, RenderError, Renderer, ResolveSettings, Scene,
+    ShadingMode, ToneMap, View,
+};
+
+/// What the view shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DisplayMode {
+    /// Linearly transformed cosines.
+    Ltc,
+    /// The exact BRDF.
+    Brdf,
+    /// |LTC − BRDF| as a heat map, with the frame's relL1.
+    Difference,
+    /// Lights per cluster as a heat map (turns clustered culling on).
+    LightCount,
+}
+
+/// Every setting of the side panel (each also a command-line flag).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewSettings {
+    /// What to show.
+    pub display: DisplayMode,
+    /// Number of point lights, 0 to 65,536.
+    pub light_count: usize,
+    /// Seed of the light set.
+    pub seed: u64,
+    /// Whether lights move.
+    pub animate: bool,
+    /// Scale applied to every light's intensity.
+    pub intensity: f32,
+    /// Material override (roughness, metallic) for every object, if set.
+    pub material_override: Option<(f32, f32)>,
+    /// Linear exposure.
+    pub exposure: f32,
+    /// Tone map.
+    pub tone_map: ToneMap,
+    /// Render resolution over the view's size in pixels.
+    pub render_scale: f32,
+    /// Brute-force or clustered light loop.
+    pub culling: Culling,
+    /// Give every light this range in metres (0: unbounded, or derived under culling).
+    pub light_range: f32,
+    /// Full scale of the difference heat map, relative to the mean BRDF pixel.
+    pub difference_scale: f32,
+}
+
+impl Default for ViewSettings {
+    fn default() -> Self {
+        Self {
+            display: DisplayMode::Ltc,
+            light_count: 100,
+            seed: 1,
+            animate: true,
+            intensity: 1.0,
+            material_override: None,
+            exposure: 1.0,
+            tone_map: ToneMap::Aces,
+            render_scale: 0.3,
+            culling: Culling::BruteForce,
+            light_range: 0.0,
+            difference_scale: 4.0,
+        }
+    }
+}
+
+/// The most lights the viewer offers.
+pub const MAX_LIGHTS: usize = 65_536;
+
+/// The render core of the viewer.
+pub struct ViewCore {
+    /// Current settings.
+    pub settings: ViewSettings,
+    /// The camera.
+    pub camera: OrbitCamera,
+    /// The scene being shown.
+    pub scene: Scene,
+    /// The renderer (on the caller's device).
+    pub renderer: Renderer,
+    gpu_scene: GpuScene,
+    base_lights: Vec<PointLight>,
+    lights_key: (usize, u64, u32),
+    applied_override: Option<(f32, f32)>,
+    time: f32,
+    /// relL1 between LTC and BRDF of the last difference frame.
+    pub last_rel_l1: Option<f64>,
+    /// GPU time per pass of the last frame, where timestamps exist.
+    pub last_pass_times: Option<PassTimes>,
+    /// Difference image (RGBA8) of the last difference frame.
+    pub difference_rgba: Vec<u8>,
+    /// The last error (shown by the UI), if any.
+    pub error: Option<String>,
+}
+
+impl ViewCore {
+    /// A core on the built-in scene, rendering at `size`.
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        format: wgpu::TextureFormat,
+        size: (u32, u32),
+        settings: ViewSettings,
+    ) -> Result<Self, RenderError> {
+        let scene = Scene::sphere_grid();
+        let renderer = Renderer::new(device, queue, (size.0.max(1), size.1.max(1)), format)?;
+        let gpu_scene = GpuScene::new(device, &scene);
+        Ok(Self {
+            camera: OrbitCamera::from_camera(&scene.camera),
+            settings,
+            gpu_scene,
+            scene,
+            renderer,
+            base_lights: vec![],
+            lights_key: (usize::MAX, 0, 0),
+            applied_override: None,
+            time: 0.0,
+            last_rel_l1: None,
+            last_pass_times: None,
+            difference_rgba: vec![],
+            error: None,
+        })
+    }
+
+    /// Reports that a scene file cannot be shown (glTF loading is not part of the renderer yet).
+    pub fn load_scene_file(&mut self, path: &std::path::Path) {
+        let what = match std::fs::metadata(path) {
+            Err(e) => format!("{}: {e}", path.display()),
+            Ok(_) => format!(
+                "{}: loading glTF scenes is not supported yet; showing the built-in scene",
+                path.display()
+            ),
+        };
+        self.error = Some(what);
+    }
+
+    fn resolve_settings(&self, mode: ShadingMode) -> ResolveSettings {
+        let s = &self.settings;
+        let (view, culling) = match s.display {
+            DisplayMode::LightCount => (View::LightCount, Culling::Clustered),
+            _ => (View::Full, s.culling),
+        };
+        ResolveSettings { mode, view, tone_map: s.tone_map, exposure: s.exposure, culling, heat_scale: 32.0 }
+    }
+
+    fn culled(&self) -> bool {
+        self.resolve_settings(ShadingMode::Ltc).culling == Culling::Clustered
+    }
+
+    /// Brings lights, materials and size up to date, then renders one frame (two for the
+    /// difference view). `dt` advances the light animation.
+    pub fn frame(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        size: (u32, u32),
+        dt: f32,
+    ) -> Result<(), RenderError> {
+        if size.0 == 0 || size.1 == 0 {
+            return Ok(()); // minimized
+        }
+        self.renderer.resize(device, size)?;
+        if self.settings.material_override != self.applied_override {
+            self.apply_material_override(device);
+        }
+        if self.settings.animate {
+            self.time += dt;
+        }
+        self.update_lights(device, queue)?;
+        let camera = self.camera.camera();
+        match self.settings.display {
+            DisplayMode::Difference => {
+                let a = self.render_mode(device, queue, &camera, ShadingMode::Ltc)?;
+                let b = self.render_mode(device, queue, &camera, ShadingMode::Brdf)?;
+                self.last_rel_l1 = Some(ltc_render::compare::rel_l1(&a, &b));
+                let mean =
+                    b.iter().map(|p| f64::from(p[0] + p[1] + p[2])).sum::<f64>() / b.len().max(1) as f64;
+                let scale = (mean * f64::from(self.settings.difference_scale)).max(1e-30);
+                self.difference_rgba = a
+                    .iter()
+                    .zip(&b)
+                    .flat_map(|(p, q)| {
+                        let d = f64::from((p[0] - q[0]).abs() + (p[1] - q[1]).abs() + (p[2] - q[2]).abs());
+                        let t = (d / scale).clamp(0.0, 1.0) as f32;
+                        let c = |x: f32| (255.0 * x.clamp(0.0, 1.0)) as u8;
+                        [c(3.0 * t), c(3.0 * t - 1.0), c(3.0 * t - 2.0), 255]
+                    })
+                    .collect();
+            }
+            DisplayMode::Ltc | DisplayMode::LightCount => {
+                self.render_only(device, queue, &camera, ShadingMode::Ltc)?
+            }
+            DisplayMode::Brdf => self.render_only(device, queue, &camera, ShadingMode::Brdf)?,
+        }
+        self.last_pass_times = self.renderer.pass_times(device).transpose()?;
+        Ok(())
+    }
+
+    fn render_only(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        camera: &ltc_render::Camera,
+        mode: ShadingMode,
+    ) -> Result<(), RenderError> {
+        let s = self.resolve_settings(mode);
+        self.renderer.render(device, queue, &self.gpu_scene, camera, &s)
+    }
+
+    fn render_mode(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        camera: &ltc_render::Camera,
+        mode: ShadingMode,
+    ) -> Result<Vec<[f32; 4]>, RenderError> {
+        self.render_only(device, queue, camera, mode)?;
+        self.renderer.read_radiance(device, queue)
+    }
+
+    fn apply_material_override(&mut self, device: &wgpu::Device) {
+        let mut scene = Scene::sphere_grid();
+        if let Some((roughness, metallic)) = self.settings.material_override {
+            for i in &mut scene.instances {
+                i.material.roughness = roughness.clamp(0.0, 1.0);
+                i.material.metallic = metallic.clamp(0.0, 1.0);
+            }
+        }
+        self.gpu_scene = GpuScene::new(device, &scene);
+        self.scene.instances = scene.instances;
+        self.applied_override = self.settings.material_override;
+    }
+
+    fn update_lights(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<(), RenderError> {
+        let s = &self.settings;
+        let n = s.light_count.min(MAX_LIGHTS);
+        let key = (n, s.seed, s.light_range.to_bits());
+        if key != self.lights_key {
+            self.base_lights = if s.light_range > 0.0 {
+                self.scene.random_local_lights(s.seed, n, s.light_range, 50.0 / n.max(1) as f32)
+            } else {
+                self.scene.random_lights(s.seed, n)
+            };
+            self.lights_key = key;
+        }
+        let culled = self.culled();
+        let (t, k) = (self.time, s.intensity.max(0.0));
+        let lights: Vec<PointLight> = self
+            .base_lights
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                // Each light circles its home position at its own rate.
+                let phase = i as f32 * 2.399_963;
+                let w = 0.4 + 0.6 * ((i * 7919) % 97) as f32 / 97.0;
+                let offset = Vec3::new((t * w + phase).cos(), 0.0, (t * w + phase).sin()) * 0.35;
+                let l = PointLight { position: l.position + offset, intensity: l.intensity * k, ..*l };
+                if culled {
+                    l.with_derived_range(ltc_render::DEFAULT_IRRADIANCE_CUTOFF)
+                } else {
+                    l
+                }
+            })
+            .collect();
+        self.renderer.update_lights(device, queue, &lights)
+    }
+
+    /// The rendered frame as RGBA8 rows (the display target, or the difference image).
+    pub fn read_frame(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, RenderError> {
+        if self.settings.display == DisplayMode::Difference && !self.difference_rgba.is_empty() {
+            return Ok(self.difference_rgba.clone());
+        }
+        self.renderer.read_display(device, queue)
+    }
+}

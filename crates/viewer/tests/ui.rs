@@ -1,0 +1,78 @@
+//! UI tests with egui_kittest on a real wgpu device (lavapipe here): the controls drive the
+//! renderer, and errors show in the UI.
+
+use eframe::egui;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use viewer::{DisplayMode, ViewSettings, ViewerApp};
+
+fn harness(settings: ViewSettings) -> Harness<'static, ViewerApp> {
+    Harness::builder()
+        .with_size(egui::vec2(900.0, 600.0))
+        .wgpu()
+        .build_eframe(move |cc| ViewerApp::new(cc, settings, None))
+}
+
+fn still() -> ViewSettings {
+    ViewSettings { animate: false, light_count: 50, ..ViewSettings::default() }
+}
+
+fn frame_pixels(h: &Harness<'_, ViewerApp>) -> Vec<u8> {
+    h.state().read_frame().expect("pixels")
+}
+
+#[test]
+fn switching_the_mode_changes_what_the_renderer_draws() {
+    let mut h = harness(still());
+    h.run_steps(3);
+    assert!(h.state().fatal.is_none(), "{:?}", h.state().fatal);
+    let ltc = frame_pixels(&h);
+    h.get_by_label("BRDF").click();
+    h.run_steps(3);
+    assert_eq!(h.state().core.as_ref().map(|c| c.settings.display), Some(DisplayMode::Brdf));
+    let brdf = frame_pixels(&h);
+    assert_eq!(ltc.len(), brdf.len());
+    assert_ne!(ltc, brdf, "LTC and BRDF frames are identical");
+    h.get_by_label("Difference").click();
+    h.run_steps(3);
+    let e = h.state().core.as_ref().and_then(|c| c.last_rel_l1).expect("relL1 in difference mode");
+    assert!(e > 0.0 && e < 0.1, "relL1 {e}");
+    assert!(h.query_by_label_contains("relL1 (LTC vs BRDF").is_some());
+}
+
+#[test]
+fn the_light_count_presets_change_the_light_buffer() {
+    let mut h = harness(still());
+    h.run_steps(2);
+    assert_eq!(h.state().core.as_ref().map(|c| c.renderer.lights().len()), Some(50));
+    h.get_by_label("5000").click();
+    h.run_steps(2);
+    let core = h.state().core.as_ref().expect("core");
+    assert_eq!(core.renderer.lights().len(), 5000);
+    assert_eq!(core.renderer.light_buffer().len(), 5000);
+    assert_eq!(core.renderer.light_buffer().batch_count(), 5);
+}
+
+#[test]
+fn a_bad_file_shows_an_error_in_the_ui() {
+    let mut h = harness(still());
+    h.run_steps(1);
+    h.input_mut().dropped_files.push(std::sync::Arc::new(MissingFile("/nonexistent/scene.glb".into())));
+    h.run_steps(2);
+    let label = h.query_by_label_contains("error: /nonexistent/scene.glb");
+    assert!(label.is_some(), "no error label after dropping a missing file");
+    assert!(h.state().fatal.is_none());
+}
+
+/// A dropped file that does not exist.
+#[derive(Debug)]
+struct MissingFile(std::path::PathBuf);
+
+impl egui::DroppedFile for MissingFile {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Err("missing".into())
+    }
+}
