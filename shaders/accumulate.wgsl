@@ -11,10 +11,7 @@ fn store_sums(p: vec2<u32>, acc: Sums) {
 @compute @workgroup_size(8, 8, 1)
 fn accumulate_ltc(@builtin(global_invocation_id) gid: vec3<u32>) {
     let p = gid.xy;
-    if p.x >= frame.size.x || p.y >= frame.size.y {
-        return;
-    }
-    let s = load_surface(p);
+    let s = pixel_surface(p);
     if !s.covered {
         return;
     }
@@ -29,10 +26,7 @@ fn accumulate_ltc(@builtin(global_invocation_id) gid: vec3<u32>) {
 @compute @workgroup_size(8, 8, 1)
 fn accumulate_brdf(@builtin(global_invocation_id) gid: vec3<u32>) {
     let p = gid.xy;
-    if p.x >= frame.size.x || p.y >= frame.size.y {
-        return;
-    }
-    let s = load_surface(p);
+    let s = pixel_surface(p);
     if !s.covered {
         return;
     }
@@ -47,10 +41,7 @@ fn accumulate_brdf(@builtin(global_invocation_id) gid: vec3<u32>) {
 @compute @workgroup_size(8, 8, 1)
 fn accumulate_floor(@builtin(global_invocation_id) gid: vec3<u32>) {
     let p = gid.xy;
-    if p.x >= frame.size.x || p.y >= frame.size.y {
-        return;
-    }
-    let s = load_surface(p);
+    let s = pixel_surface(p);
     if !s.covered {
         return;
     }

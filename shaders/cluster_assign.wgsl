@@ -22,12 +22,12 @@ struct ClusterStats {
 @group(0) @binding(5) var<storage, read_write> indices: array<u32>;
 @group(0) @binding(6) var<storage, read_write> stats: ClusterStats;
 
-@compute @workgroup_size(64, 1, 1)
-fn cluster_count(@builtin(global_invocation_id) gid: vec3<u32>) {
-    if gid.x >= grid.dims.w {
+// Visits every cluster light `i` reaches: counts it (pass 1) or writes it (pass 3).
+fn assign_light(i: u32, fill: bool) {
+    if i >= grid.dims.w {
         return;
     }
-    let light = all_lights[gid.x];
+    let light = all_lights[i];
     let b = light_cluster_box(grid, light);
     if !b.valid {
         return;
@@ -37,12 +37,28 @@ fn cluster_count(@builtin(global_invocation_id) gid: vec3<u32>) {
     for (var z = b.lo.z; z <= b.hi.z; z++) {
         for (var y = b.lo.y; y <= b.hi.y; y++) {
             for (var x = b.lo.x; x <= b.hi.x; x++) {
-                if r <= 0.0 || sphere_touches_froxel(grid, c, r, x, y, z) {
-                    atomicAdd(&counts[cluster_index(grid, x, y, z)], 1u);
+                if r > 0.0 && !sphere_touches_froxel(grid, c, r, x, y, z) {
+                    continue;
+                }
+                let cluster = cluster_index(grid, x, y, z);
+                if !fill {
+                    atomicAdd(&counts[cluster], 1u);
+                    continue;
+                }
+                let slot = atomicAdd(&cursors[cluster], 1u);
+                if slot < stats.capacity {
+                    indices[slot] = i;
+                } else {
+                    atomicStore(&stats.overflow, 1u);
                 }
             }
         }
     }
+}
+
+@compute @workgroup_size(64, 1, 1)
+fn cluster_count(@builtin(global_invocation_id) gid: vec3<u32>) {
+    assign_light(gid.x, false);
 }
 
 const SCAN_THREADS: u32 = 256u;
@@ -87,29 +103,5 @@ fn cluster_scan(@builtin(local_invocation_id) lid: vec3<u32>) {
 
 @compute @workgroup_size(64, 1, 1)
 fn cluster_fill(@builtin(global_invocation_id) gid: vec3<u32>) {
-    if gid.x >= grid.dims.w {
-        return;
-    }
-    let light = all_lights[gid.x];
-    let b = light_cluster_box(grid, light);
-    if !b.valid {
-        return;
-    }
-    let c = light_view_centre(grid, light);
-    let r = light.position_range.w;
-    for (var z = b.lo.z; z <= b.hi.z; z++) {
-        for (var y = b.lo.y; y <= b.hi.y; y++) {
-            for (var x = b.lo.x; x <= b.hi.x; x++) {
-                if r > 0.0 && !sphere_touches_froxel(grid, c, r, x, y, z) {
-                    continue;
-                }
-                let slot = atomicAdd(&cursors[cluster_index(grid, x, y, z)], 1u);
-                if slot < stats.capacity {
-                    indices[slot] = gid.x;
-                } else {
-                    atomicStore(&stats.overflow, 1u);
-                }
-            }
-        }
-    }
+    assign_light(gid.x, true);
 }

@@ -31,10 +31,7 @@ fn store_clustered(p: vec2<u32>, acc: Sums, lights_tested: u32) {
 @compute @workgroup_size(8, 8, 1)
 fn clustered_ltc(@builtin(global_invocation_id) gid: vec3<u32>) {
     let p = gid.xy;
-    if p.x >= frame.size.x || p.y >= frame.size.y {
-        return;
-    }
-    let s = load_surface(p);
+    let s = pixel_surface(p);
     if !s.covered {
         return;
     }
@@ -50,10 +47,7 @@ fn clustered_ltc(@builtin(global_invocation_id) gid: vec3<u32>) {
 @compute @workgroup_size(8, 8, 1)
 fn clustered_brdf(@builtin(global_invocation_id) gid: vec3<u32>) {
     let p = gid.xy;
-    if p.x >= frame.size.x || p.y >= frame.size.y {
-        return;
-    }
-    let s = load_surface(p);
+    let s = pixel_surface(p);
     if !s.covered {
         return;
     }
@@ -69,10 +63,7 @@ fn clustered_brdf(@builtin(global_invocation_id) gid: vec3<u32>) {
 @compute @workgroup_size(8, 8, 1)
 fn clustered_floor(@builtin(global_invocation_id) gid: vec3<u32>) {
     let p = gid.xy;
-    if p.x >= frame.size.x || p.y >= frame.size.y {
-        return;
-    }
-    let s = load_surface(p);
+    let s = pixel_surface(p);
     if !s.covered {
         return;
     }

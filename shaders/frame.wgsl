@@ -34,6 +34,16 @@ fn pixel_ray(p: vec2<u32>) -> vec3<f32> {
     return normalize(frame.forward.xyz + ndc.x * frame.right.xyz + ndc.y * frame.up.xyz);
 }
 
+// The surface of a compute invocation's pixel; not covered outside the frame.
+fn pixel_surface(p: vec2<u32>) -> Surface {
+    if p.x >= frame.size.x || p.y >= frame.size.y {
+        var none: Surface;
+        none.covered = false;
+        return none;
+    }
+    return load_surface(p);
+}
+
 fn load_surface(p: vec2<u32>) -> Surface {
     var s: Surface;
     let t = textureLoad(gbuf_distance, p, 0).x;

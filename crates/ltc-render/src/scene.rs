@@ -171,7 +171,7 @@ impl Scene {
             }
         }
         Scene {
-            meshes: vec![Mesh::plane(), Mesh::uv_sphere(32, 16)],
+            meshes: vec![Mesh::plane(), Mesh::uv_sphere(48, 24)],
             instances,
             camera: Camera {
                 position: Vec3::new(0.0, 5.2, 7.6),

@@ -50,6 +50,8 @@ pub struct ViewerApp {
     show_help: bool,
     screenshot: Option<ScreenshotRequest>,
     frames_rendered: usize,
+    /// When frame 10 was rendered, for the mean frame rate after warm-up.
+    warm_since: Option<(Instant, usize)>,
     screenshots_taken: usize,
     /// A message for the status line (screenshots written, …).
     pub status: Option<String>,
@@ -75,6 +77,7 @@ impl ViewerApp {
             show_help: false,
             screenshot,
             frames_rendered: 0,
+            warm_since: None,
             screenshots_taken: 0,
             status: None,
         };
@@ -277,6 +280,9 @@ impl ViewerApp {
             return;
         }
         self.frames_rendered += 1;
+        if self.frames_rendered == 10 {
+            self.warm_since = Some((Instant::now(), self.frames_rendered));
+        }
         let id = if core.settings.display == DisplayMode::Difference {
             let img = egui::ColorImage::from_rgba_unmultiplied(
                 [size.0 as usize, size.1 as usize],
@@ -349,7 +355,14 @@ impl ViewerApp {
         eprintln!("{}", self.status.as_deref().unwrap_or_default());
         self.screenshot = None;
         if req.exit_after {
-            eprintln!("{} frames, {:.1} fps (the viewer's frame timer)", self.frames_rendered, self.fps());
+            if let Some((t0, f0)) = self.warm_since {
+                let n = self.frames_rendered - f0;
+                eprintln!(
+                    "{} frames; after the first 10: {:.1} fps (the viewer's frame timer, mean over {n} frames)",
+                    self.frames_rendered,
+                    n as f32 / t0.elapsed().as_secs_f32().max(1e-6)
+                );
+            }
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
         }
     }

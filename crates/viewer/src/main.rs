@@ -58,7 +58,7 @@ struct Args {
     #[arg(long, value_enum, default_value_t = Tone::Aces)]
     tonemap: Tone,
     /// Render resolution relative to the view (lavapipe is slow; 1.0 is for GPUs).
-    #[arg(long, default_value_t = 0.3)]
+    #[arg(long, default_value_t = 0.25)]
     scale: f32,
     /// Clustered light culling.
     #[arg(long)]
@@ -143,6 +143,11 @@ fn main() -> Result<()> {
         renderer: eframe::Renderer::Wgpu,
         wgpu_options: egui_wgpu::WgpuConfiguration {
             wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup),
+            // Frames are paced by the renderer, not by the display's refresh.
+            surface: egui_wgpu::SurfaceConfig {
+                present_mode: wgpu::PresentMode::AutoNoVsync,
+                ..egui_wgpu::SurfaceConfig::HIGH_THROUGHPUT
+            },
             ..Default::default()
         },
         ..Default::default()

@@ -62,7 +62,7 @@ impl Default for ViewSettings {
             material_override: None,
             exposure: 1.0,
             tone_map: ToneMap::Aces,
-            render_scale: 0.3,
+            render_scale: 0.25,
             culling: Culling::BruteForce,
             light_range: 0.0,
             difference_scale: 4.0,

@@ -1,4 +1,4 @@
-use super::{storage_entry, FrameBindings};
+use super::{storage_entry, FrameBindings, ModePipelines};
 use crate::lights::{GpuPointLight, PointLight};
 use crate::{LtcGpuTables, RenderError};
 
@@ -183,9 +183,7 @@ impl LightBuffer {
 /// The accumulation pass: three compute pipelines (LTC, BRDF, floor) over one layout.
 pub struct AccumulatePass {
     layout: wgpu::BindGroupLayout,
-    ltc: wgpu::ComputePipeline,
-    brdf: wgpu::ComputePipeline,
-    floor: wgpu::ComputePipeline,
+    pipelines: ModePipelines,
     batch_size: u32,
 }
 
@@ -226,20 +224,8 @@ impl AccumulatePass {
             bind_group_layouts: &[Some(&frame.layout), Some(&tables.layout), Some(&layout)],
             immediate_size: 0,
         });
-        let make = |entry: &str| {
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(entry),
-                layout: Some(&pl),
-                module: &module,
-                entry_point: Some(entry),
-                compilation_options: Default::default(),
-                cache: None,
-            })
-        };
         Self {
-            ltc: make("accumulate_ltc"),
-            brdf: make("accumulate_brdf"),
-            floor: make("accumulate_floor"),
+            pipelines: ModePipelines::new(device, &pl, &module, "accumulate"),
             layout,
             batch_size: BATCH_SIZE,
         }
@@ -272,11 +258,7 @@ impl AccumulatePass {
             label: Some("accumulate"),
             timestamp_writes: timestamps,
         });
-        pass.set_pipeline(match mode {
-            ShadingMode::Ltc => &self.ltc,
-            ShadingMode::Brdf => &self.brdf,
-            ShadingMode::Floor => &self.floor,
-        });
+        pass.set_pipeline(self.pipelines.get(mode));
         pass.set_bind_group(0, frame.bind_group(), &[]);
         pass.set_bind_group(1, &tables.bind_group, &[]);
         for b in 0..lights.batch_count() {

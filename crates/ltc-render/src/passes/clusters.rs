@@ -1,4 +1,6 @@
-use super::{storage_entry, uniform_entry, FrameBindings, LightBuffer, ShadingMode};
+use super::{
+    compute_pipeline, storage_entry, uniform_entry, FrameBindings, LightBuffer, ModePipelines, ShadingMode,
+};
 use crate::{Camera, LtcGpuTables, RenderError};
 
 /// Screen tiles across.
@@ -46,9 +48,7 @@ pub struct ClusterPass {
     count: wgpu::ComputePipeline,
     scan: wgpu::ComputePipeline,
     fill: wgpu::ComputePipeline,
-    ltc: wgpu::ComputePipeline,
-    brdf: wgpu::ComputePipeline,
-    floor: wgpu::ComputePipeline,
+    shade: ModePipelines,
     grid: wgpu::Buffer,
     counts: wgpu::Buffer,
     offsets: wgpu::Buffer,
@@ -110,16 +110,6 @@ impl ClusterPass {
             bind_group_layouts: &[Some(&frame.layout), Some(&tables.layout), Some(&shade_layout)],
             immediate_size: 0,
         });
-        let make = |layout: &wgpu::PipelineLayout, module: &wgpu::ShaderModule, entry: &str| {
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(entry),
-                layout: Some(layout),
-                module,
-                entry_point: Some(entry),
-                compilation_options: Default::default(),
-                cache: None,
-            })
-        };
         let buf = |label, size: u64, usage| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -131,12 +121,10 @@ impl ClusterPass {
         let rw = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC;
         let capacity = capacity.clamp(1, max_refs(device));
         Self {
-            count: make(&assign_pl, &assign_module, "cluster_count"),
-            scan: make(&assign_pl, &assign_module, "cluster_scan"),
-            fill: make(&assign_pl, &assign_module, "cluster_fill"),
-            ltc: make(&shade_pl, &shade_module, "clustered_ltc"),
-            brdf: make(&shade_pl, &shade_module, "clustered_brdf"),
-            floor: make(&shade_pl, &shade_module, "clustered_floor"),
+            count: compute_pipeline(device, &assign_pl, &assign_module, "cluster_count"),
+            scan: compute_pipeline(device, &assign_pl, &assign_module, "cluster_scan"),
+            fill: compute_pipeline(device, &assign_pl, &assign_module, "cluster_fill"),
+            shade: ModePipelines::new(device, &shade_pl, &shade_module, "clustered"),
             grid: buf(
                 "cluster grid",
                 std::mem::size_of::<GridUniform>() as u64,
@@ -270,11 +258,7 @@ impl ClusterPass {
             label: Some("clustered accumulate"),
             timestamp_writes: timestamps,
         });
-        pass.set_pipeline(match mode {
-            ShadingMode::Ltc => &self.ltc,
-            ShadingMode::Brdf => &self.brdf,
-            ShadingMode::Floor => &self.floor,
-        });
+        pass.set_pipeline(self.shade.get(mode));
         pass.set_bind_group(0, frame.bind_group(), &[]);
         pass.set_bind_group(1, &tables.bind_group, &[]);
         pass.set_bind_group(2, &b.shade, &[]);

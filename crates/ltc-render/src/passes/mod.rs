@@ -63,3 +63,49 @@ pub(crate) fn texture_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgp
         count: None,
     }
 }
+
+/// A compute pipeline of an entry point.
+pub(crate) fn compute_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    module: &wgpu::ShaderModule,
+    entry: &str,
+) -> wgpu::ComputePipeline {
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(entry),
+        layout: Some(layout),
+        module,
+        entry_point: Some(entry),
+        compilation_options: Default::default(),
+        cache: None,
+    })
+}
+
+/// One compute pipeline per shading mode, entry points `<prefix>_ltc`, `_brdf` and `_floor`.
+pub(crate) struct ModePipelines {
+    ltc: wgpu::ComputePipeline,
+    brdf: wgpu::ComputePipeline,
+    floor: wgpu::ComputePipeline,
+}
+
+impl ModePipelines {
+    pub(crate) fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::PipelineLayout,
+        module: &wgpu::ShaderModule,
+        prefix: &str,
+    ) -> Self {
+        let make = |mode: ShadingMode| {
+            compute_pipeline(device, layout, module, &format!("{prefix}_{}", mode.name()))
+        };
+        Self { ltc: make(ShadingMode::Ltc), brdf: make(ShadingMode::Brdf), floor: make(ShadingMode::Floor) }
+    }
+
+    pub(crate) fn get(&self, mode: ShadingMode) -> &wgpu::ComputePipeline {
+        match mode {
+            ShadingMode::Ltc => &self.ltc,
+            ShadingMode::Brdf => &self.brdf,
+            ShadingMode::Floor => &self.floor,
+        }
+    }
+}
