@@ -13,6 +13,12 @@ struct Sums {
     diff: vec3<f32>,
 }
 
+// Whether a point at squared distance d2 is beyond a light's range (its window is 0 there), so
+// the per-light terms can be skipped.
+fn out_of_range(d2: f32, range: f32) -> bool {
+    return range > 0.0 && d2 >= range * range;
+}
+
 // KHR_lights_punctual's recommended window: clamp(1 - (d/range)^4, 0, 1)^2; 1 without a range.
 fn range_window(d2: f32, range: f32) -> f32 {
     if range <= 0.0 {

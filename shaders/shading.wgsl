@@ -41,10 +41,10 @@ fn ltc_pixel(s: Surface) -> LtcPixel {
 
 fn ltc_add_light(px: LtcPixel, light: Light, acc: ptr<function, Sums>) {
     let l = light.position_range.xyz - px.position;
-    if dot(px.n, l) <= 0.0 {
+    let d2 = dot(l, l);
+    if dot(px.n, l) <= 0.0 || out_of_range(d2, light.position_range.w) {
         return;
     }
-    let d2 = dot(l, l);
     let y = dot(px.t2, l);
     let y2 = y * y;
     let k = light.intensity.xyz * (sqrt(d2) * range_window(d2, light.position_range.w));
@@ -79,6 +79,9 @@ fn brdf_pixel(s: Surface) -> BrdfPixel {
 fn brdf_add_light(px: BrdfPixel, light: Light, acc: ptr<function, Sums>) {
     let l_raw = light.position_range.xyz - px.position;
     let d2 = dot(l_raw, l_raw);
+    if out_of_range(d2, light.position_range.w) {
+        return;
+    }
     let inv_d = inverseSqrt(d2);
     let l = l_raw * inv_d;
     let nl = dot(px.n, l);
@@ -97,6 +100,9 @@ fn brdf_add_light(px: BrdfPixel, light: Light, acc: ptr<function, Sums>) {
 fn floor_add_light(position: vec3<f32>, n: vec3<f32>, light: Light, acc: ptr<function, Sums>) {
     let l = light.position_range.xyz - position;
     let d2 = dot(l, l);
+    if out_of_range(d2, light.position_range.w) {
+        return;
+    }
     let inv_d = inverseSqrt(d2);
     (*acc).diff += light.intensity.xyz
         * (max(dot(n, l), 0.0) * inv_d * inv_d * inv_d * range_window(d2, light.position_range.w));
