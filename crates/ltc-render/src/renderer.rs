@@ -161,6 +161,20 @@ impl Renderer {
         Ok(())
     }
 
+    /// Shades with other tables than the embedded ones (e.g. a fit of another resolution);
+    /// pipelines are kept.
+    ///
+    /// # Panics
+    /// If the two tables differ in size.
+    pub fn set_tables(
+        &mut self,
+        device: &wgpu::Device,
+        specular: &ltc_fit::LtcTable,
+        diffuse: &ltc_fit::LtcTable,
+    ) {
+        self.tables.replace(device, specular, diffuse);
+    }
+
     /// Updates the light list: in place (one buffer write) when the count is unchanged, else as
     /// [`Renderer::set_lights`]. For animated lights.
     pub fn update_lights(

@@ -35,6 +35,29 @@ impl LtcGpuTables {
     /// # Panics
     /// If the two tables differ in size (they come from one fit).
     pub fn new(device: &wgpu::Device, specular: &LtcTable, diffuse: &LtcTable) -> Self {
+        let vis = wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT;
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("ltc tables"),
+            entries: &[crate::passes::uniform_entry(0, vis), crate::passes::storage_entry(1, vis, true)],
+        });
+        let bind_group = Self::bind(device, &layout, specular, diffuse);
+        Self { layout, bind_group }
+    }
+
+    /// Replaces the tables (any size the fitter writes), keeping the layout the pipelines use.
+    ///
+    /// # Panics
+    /// If the two tables differ in size.
+    pub fn replace(&mut self, device: &wgpu::Device, specular: &LtcTable, diffuse: &LtcTable) {
+        self.bind_group = Self::bind(device, &self.layout, specular, diffuse);
+    }
+
+    fn bind(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        specular: &LtcTable,
+        diffuse: &LtcTable,
+    ) -> wgpu::BindGroup {
         assert_eq!(
             (specular.n_roughness(), specular.n_theta()),
             (diffuse.n_roughness(), diffuse.n_theta()),
@@ -63,19 +86,13 @@ impl LtcGpuTables {
             contents: bytemuck::cast_slice(&nodes),
             usage: wgpu::BufferUsages::STORAGE,
         });
-        let vis = wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT;
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("ltc tables"),
-            entries: &[crate::passes::uniform_entry(0, vis), crate::passes::storage_entry(1, vis, true)],
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("ltc tables"),
-            layout: &layout,
+            layout,
             entries: &[
                 wgpu::BindGroupEntry { binding: 0, resource: info_buf.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 1, resource: node_buf.as_entire_binding() },
             ],
-        });
-        Self { layout, bind_group }
+        })
     }
 }
