@@ -40,21 +40,35 @@ pub fn rel_l1(a: &[[f32; 4]], b: &[[f32; 4]]) -> f64 {
     }
 }
 
+/// Per pixel, |a − b| summed over RGB, over the mean RGB sum of a pixel of `b` (so 1 means "as
+/// large as an average pixel of `b`").
+pub fn relative_difference(a: &[[f32; 4]], b: &[[f32; 4]]) -> Vec<f32> {
+    let mean = b.iter().map(|p| f64::from(p[0] + p[1] + p[2])).sum::<f64>() / b.len().max(1) as f64;
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| {
+            (f64::from((p[0] - q[0]).abs() + (p[1] - q[1]).abs() + (p[2] - q[2]).abs()) / mean.max(1e-30))
+                as f32
+        })
+        .collect()
+}
+
+/// Values as an RGBA8 heat map: black at 0, through red and yellow, to white at `scale`.
+pub fn heat_rgba(values: &[f32], scale: f32) -> Vec<u8> {
+    values
+        .iter()
+        .flat_map(|d| {
+            let t = (d / scale).clamp(0.0, 1.0);
+            let c = |x: f32| (255.0 * x.clamp(0.0, 1.0)) as u8;
+            [c(3.0 * t), c(3.0 * t - 1.0), c(3.0 * t - 2.0), 255]
+        })
+        .collect()
+}
+
 impl Comparison {
     /// The difference as an RGBA8 heat map (black → red → yellow → white at `scale`).
     pub fn difference_image(&self, scale: f32) -> Vec<u8> {
-        self.difference
-            .iter()
-            .flat_map(|d| {
-                let t = (d / scale).clamp(0.0, 1.0);
-                [
-                    (255.0 * (3.0 * t).min(1.0)) as u8,
-                    (255.0 * (3.0 * t - 1.0).clamp(0.0, 1.0)) as u8,
-                    (255.0 * (3.0 * t - 2.0).clamp(0.0, 1.0)) as u8,
-                    255,
-                ]
-            })
-            .collect()
+        heat_rgba(&self.difference, scale)
     }
 }
 
@@ -80,15 +94,7 @@ pub fn compare_modes(
         out.push((full, display, spec, diff));
     }
     let (b, a) = (out.pop().unwrap_or_default(), out.pop().unwrap_or_default());
-    let mean = b.0.iter().map(|p| f64::from(p[0] + p[1] + p[2])).sum::<f64>() / b.0.len().max(1) as f64;
-    let difference =
-        a.0.iter()
-            .zip(&b.0)
-            .map(|(p, q)| {
-                (((p[0] - q[0]).abs() + (p[1] - q[1]).abs() + (p[2] - q[2]).abs()) as f64 / mean.max(1e-30))
-                    as f32
-            })
-            .collect();
+    let difference = relative_difference(&a.0, &b.0);
     Ok(Comparison {
         rel_l1: rel_l1(&a.0, &b.0),
         rel_l1_specular: rel_l1(&a.2, &b.2),

@@ -178,19 +178,10 @@ impl ViewCore {
                 let a = self.render_mode(device, queue, &camera, ShadingMode::Ltc)?;
                 let b = self.render_mode(device, queue, &camera, ShadingMode::Brdf)?;
                 self.last_rel_l1 = Some(ltc_render::compare::rel_l1(&a, &b));
-                let mean =
-                    b.iter().map(|p| f64::from(p[0] + p[1] + p[2])).sum::<f64>() / b.len().max(1) as f64;
-                let scale = (mean * f64::from(self.settings.difference_scale)).max(1e-30);
-                self.difference_rgba = a
-                    .iter()
-                    .zip(&b)
-                    .flat_map(|(p, q)| {
-                        let d = f64::from((p[0] - q[0]).abs() + (p[1] - q[1]).abs() + (p[2] - q[2]).abs());
-                        let t = (d / scale).clamp(0.0, 1.0) as f32;
-                        let c = |x: f32| (255.0 * x.clamp(0.0, 1.0)) as u8;
-                        [c(3.0 * t), c(3.0 * t - 1.0), c(3.0 * t - 2.0), 255]
-                    })
-                    .collect();
+                self.difference_rgba = ltc_render::compare::heat_rgba(
+                    &ltc_render::compare::relative_difference(&a, &b),
+                    self.settings.difference_scale,
+                );
             }
             DisplayMode::Ltc | DisplayMode::LightCount => {
                 self.render_only(device, queue, &camera, ShadingMode::Ltc)?
