@@ -92,7 +92,7 @@ fn resolution() -> (u32, u32) {
 fn setup() -> Setup {
     let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
     let scene = Scene::sphere_grid();
-    let gpu_scene = GpuScene::new(&gpu.device, &scene);
+    let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let size = resolution();
     let renderer = Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb)
         .unwrap_or_else(|e| panic!("{e}"));

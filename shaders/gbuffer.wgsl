@@ -1,5 +1,5 @@
-// The G-buffer pass: instanced meshes write normal + roughness, base colour + metallic,
-// emissive and the distance along the camera ray.
+// The G-buffer pass: instanced meshes with glTF metallic-roughness materials write normal +
+// roughness, base colour + metallic, emissive + occlusion and the distance along the camera ray.
 
 struct Camera {
     view_proj: mat4x4<f32>,
@@ -8,61 +8,127 @@ struct Camera {
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 
+const ALPHA_OPAQUE: u32 = 0u;
+const ALPHA_MASK: u32 = 1u;
+const ALPHA_BLEND: u32 = 2u;
+
+struct MaterialUniform {
+    base_color: vec4<f32>,
+    // rgb emissive (factor x strength), a roughness factor
+    emissive_roughness: vec4<f32>,
+    // metallic factor, normal scale, occlusion strength, alpha cutoff
+    params: vec4<f32>,
+    // alpha mode, has normal map, 0, 0
+    flags: vec4<u32>,
+}
+
+@group(1) @binding(0) var<uniform> material: MaterialUniform;
+@group(1) @binding(1) var base_color_texture: texture_2d<f32>;
+@group(1) @binding(2) var base_color_sampler: sampler;
+@group(1) @binding(3) var metallic_roughness_texture: texture_2d<f32>;
+@group(1) @binding(4) var metallic_roughness_sampler: sampler;
+@group(1) @binding(5) var normal_texture: texture_2d<f32>;
+@group(1) @binding(6) var normal_sampler: sampler;
+@group(1) @binding(7) var occlusion_texture: texture_2d<f32>;
+@group(1) @binding(8) var occlusion_sampler: sampler;
+@group(1) @binding(9) var emissive_texture: texture_2d<f32>;
+@group(1) @binding(10) var emissive_sampler: sampler;
+
 struct VertexIn {
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
-    // Instance: model matrix columns, material.
-    @location(2) model0: vec4<f32>,
-    @location(3) model1: vec4<f32>,
-    @location(4) model2: vec4<f32>,
-    @location(5) model3: vec4<f32>,
-    // rgb base colour, a metallic
-    @location(6) base_metallic: vec4<f32>,
-    // rgb emissive, a roughness
-    @location(7) emissive_roughness: vec4<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) tangent: vec4<f32>,
+    // Instance: model matrix columns, then the normal matrix (inverse transpose) columns, whose
+    // first w is the sign of the model's determinant.
+    @location(4) model0: vec4<f32>,
+    @location(5) model1: vec4<f32>,
+    @location(6) model2: vec4<f32>,
+    @location(7) model3: vec4<f32>,
+    @location(8) normal0: vec4<f32>,
+    @location(9) normal1: vec4<f32>,
+    @location(10) normal2: vec4<f32>,
 }
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
     @location(1) normal: vec3<f32>,
-    @location(2) base_metallic: vec4<f32>,
-    @location(3) emissive_roughness: vec4<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) tangent: vec4<f32>,
 }
 
 @vertex
 fn vs_gbuffer(in: VertexIn) -> VertexOut {
     let model = mat4x4<f32>(in.model0, in.model1, in.model2, in.model3);
     let world = model * vec4<f32>(in.position, 1.0);
-    // Normal matrix: inverse transpose of the upper 3x3 (cofactor form, no division).
+    let normal_matrix = mat3x3<f32>(in.normal0.xyz, in.normal1.xyz, in.normal2.xyz);
     let m = mat3x3<f32>(in.model0.xyz, in.model1.xyz, in.model2.xyz);
-    let cof = mat3x3<f32>(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
     var out: VertexOut;
     out.clip = camera.view_proj * world;
     out.world = world.xyz;
-    out.normal = cof * in.normal;
-    out.base_metallic = in.base_metallic;
-    out.emissive_roughness = in.emissive_roughness;
+    out.normal = normal_matrix * in.normal;
+    out.uv = in.uv;
+    // A mirroring transform flips the bitangent (glTF: bitangent = cross(normal, tangent.xyz) * w).
+    out.tangent = vec4<f32>(m * in.tangent.xyz, in.tangent.w * in.normal0.w);
     return out;
 }
 
 struct GBuffer {
     @location(0) normal_roughness: vec4<f32>,
     @location(1) base_metallic: vec4<f32>,
-    @location(2) emissive: vec4<f32>,
+    @location(2) emissive_occlusion: vec4<f32>,
     @location(3) distance: f32,
+}
+
+// 4x4 ordered-dither threshold in (0, 1) of a pixel, for screen-door transparency (BLEND).
+fn dither_threshold(p: vec2<f32>) -> f32 {
+    let bayer = array<f32, 16>(0.0, 8.0, 2.0, 10.0, 12.0, 4.0, 14.0, 6.0, 3.0, 11.0, 1.0, 9.0, 15.0, 7.0, 13.0, 5.0);
+    let i = vec2<u32>(p) % vec2<u32>(4u);
+    return (bayer[i.y * 4u + i.x] + 0.5) / 16.0;
+}
+
+// glTF 2.0 §3.9.3: the tangent-space normal map, n = normalize(TBN ((2 t - 1) * (s, s, 1))).
+fn perturbed_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, scale: f32) -> vec3<f32> {
+    let t_len = length(tangent.xyz);
+    if t_len < 1e-8 {
+        return n;
+    }
+    let t = normalize(tangent.xyz - n * dot(n, tangent.xyz));
+    let b = cross(n, t) * select(-1.0, 1.0, tangent.w >= 0.0);
+    let m = (2.0 * texel - 1.0) * vec3<f32>(scale, scale, 1.0);
+    let p = t * m.x + b * m.y + n * m.z;
+    return select(n, normalize(p), dot(p, p) > 1e-12);
 }
 
 @fragment
 fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
-    var n = normalize(in.normal);
-    if !front {
-        n = -n;
+    // Every texture is sampled first, in uniform control flow (implicit derivatives).
+    let base_texel = textureSample(base_color_texture, base_color_sampler, in.uv);
+    let mr_texel = textureSample(metallic_roughness_texture, metallic_roughness_sampler, in.uv);
+    let normal_texel = textureSample(normal_texture, normal_sampler, in.uv).xyz;
+    let occlusion_texel = textureSample(occlusion_texture, occlusion_sampler, in.uv).x;
+    let emissive_texel = textureSample(emissive_texture, emissive_sampler, in.uv).xyz;
+
+    let base = material.base_color * base_texel;
+    let mode = material.flags.x;
+    if (mode == ALPHA_MASK && base.a < material.params.w)
+        || (mode == ALPHA_BLEND && base.a < dither_threshold(in.clip.xy)) {
+        discard;
     }
+    // Back faces (drawn only for double-sided materials) take the flipped frame.
+    let facing = select(-1.0, 1.0, front);
+    var n = normalize(in.normal) * facing;
+    if material.flags.y != 0u {
+        n = perturbed_normal(n, vec4<f32>(in.tangent.xyz * facing, in.tangent.w), normal_texel, material.params.y);
+    }
+    let roughness = clamp(material.emissive_roughness.w * mr_texel.y, 0.0, 1.0);
+    let metallic = clamp(material.params.x * mr_texel.z, 0.0, 1.0);
+    let occlusion = 1.0 + material.params.z * (occlusion_texel - 1.0);
     var out: GBuffer;
-    out.normal_roughness = vec4<f32>(n, in.emissive_roughness.w);
-    out.base_metallic = in.base_metallic;
-    out.emissive = vec4<f32>(in.emissive_roughness.xyz, 1.0);
+    out.normal_roughness = vec4<f32>(n, roughness);
+    out.base_metallic = vec4<f32>(base.rgb, metallic);
+    out.emissive_occlusion = vec4<f32>(material.emissive_roughness.xyz * emissive_texel, occlusion);
     out.distance = length(in.world - camera.position.xyz);
     return out;
 }

@@ -20,7 +20,7 @@ fn a_coarse_fit_from_ltc_fit_renders_and_matches_the_cpu_twin() {
 
     let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
     let scene = Scene::sphere_grid();
-    let gs = GpuScene::new(&gpu.device, &scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let size = (80, 56);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");

@@ -18,7 +18,7 @@ fn main() -> anyhow::Result<()> {
     println!("adapter: {}", adapter.get_info().name);
 
     let scene = Scene::sphere_grid();
-    let gpu_scene = GpuScene::new(&device, &scene);
+    let gpu_scene = GpuScene::new(&device, &queue, &scene);
     let lights = scene.random_lights(7, 500);
 
     // 2. The whole frame recorded into *your* encoder, between your own commands.

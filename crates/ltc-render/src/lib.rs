@@ -20,7 +20,7 @@
 //! let scene = Scene::sphere_grid();
 //! let mut renderer = Renderer::new(&gpu.device, &gpu.queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb)?;
 //! renderer.set_lights(&gpu.device, &scene.random_lights(42, 1000))?;
-//! let gpu_scene = GpuScene::new(&gpu.device, &scene);
+//! let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
 //! renderer.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &ResolveSettings::default())?;
 //! let pixels = renderer.read_display(&gpu.device, &gpu.queue)?;
 //! # Ok::<(), ltc_render::RenderError>(())
@@ -37,7 +37,7 @@ pub mod output;
 pub mod passes;
 pub mod readback;
 mod renderer;
-mod scene;
+pub mod scene;
 pub mod shaders;
 mod tables;
 pub mod timing;
@@ -55,6 +55,9 @@ pub use passes::{
     ShadingMode, ToneMap, View,
 };
 pub use renderer::Renderer;
-pub use scene::{Camera, GpuScene, Instance, Material, Mesh, Scene, Vertex, GRID_METALLIC, GRID_ROUGHNESS};
+pub use scene::{
+    AlphaMode, Bounds, Camera, GpuScene, Instance, Material, Mesh, Scene, Vertex, GRID_METALLIC,
+    GRID_ROUGHNESS,
+};
 pub use tables::LtcGpuTables;
 pub use timing::PassTimes;

@@ -17,7 +17,7 @@ use crate::{LtcGpuTables, PointLight, RenderError};
 /// use ltc_render::{GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode};
 /// let gpu = GpuContext::new()?;
 /// let scene = Scene::sphere_grid();
-/// let gpu_scene = GpuScene::new(&gpu.device, &scene);
+/// let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
 /// let mut r = Renderer::new(&gpu.device, &gpu.queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb)?;
 /// r.set_lights(&gpu.device, &scene.random_lights(1, 100))?;
 /// let settings = ResolveSettings { mode: ShadingMode::Ltc, ..Default::default() };

@@ -68,7 +68,7 @@ fn clustered_equals_brute_force_with_the_same_window() {
     for (name, eye) in [("default", scene.camera.position), ("close", Vec3::new(0.5, 0.9, 2.2))] {
         scene.camera.position = eye;
         let lights = hard_lights(&scene);
-        let gs = GpuScene::new(&gpu.device, &scene);
+        let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
         let mut r = Renderer::new(&gpu.device, &gpu.queue, (160, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
             .expect("renderer");
         r.set_lights(&gpu.device, &lights).expect("lights");
@@ -93,7 +93,7 @@ fn clustered_equals_brute_force_with_the_same_window() {
 fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
-    let gs = GpuScene::new(&gpu.device, &scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = Renderer::new(&gpu.device, &gpu.queue, (96, 64), wgpu::TextureFormat::Rgba8UnormSrgb)
         .expect("renderer");
     r.set_lights(&gpu.device, &scene.random_local_lights(3, 2000, 0.6, 0.3)).expect("lights");
@@ -118,7 +118,7 @@ fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
 fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
-    let gs = GpuScene::new(&gpu.device, &scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = Renderer::new(&gpu.device, &gpu.queue, (64, 48), wgpu::TextureFormat::Rgba8UnormSrgb)
         .expect("renderer");
     r.set_lights(&gpu.device, &scene.random_local_lights(4, 65_536, 0.2, 0.05)).expect("65,536 lights");

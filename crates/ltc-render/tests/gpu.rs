@@ -52,7 +52,7 @@ fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[PointLight], mode: Shad
     let size = (96, 64);
     let mut r = renderer(gpu, size);
     r.set_lights(&gpu.device, lights).expect("lights");
-    let gs = GpuScene::new(&gpu.device, scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, scene);
     // The floor has no specular lobe: only its full view is compared.
     let views: &[View] =
         if mode == ShadingMode::Floor { &[View::Full] } else { &[View::Full, View::Specular] };
@@ -111,7 +111,7 @@ fn ltc_is_within_five_percent_of_the_brdf_on_the_default_scene() {
     let scene = Scene::sphere_grid();
     let mut r = renderer(&gpu, (256, 256));
     r.set_lights(&gpu.device, &scene.random_lights(1, 100)).expect("lights");
-    let gs = GpuScene::new(&gpu.device, &scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let c = ltc_render::compare::compare_modes(&gpu, &mut r, &gs, &scene.camera, &settings(ShadingMode::Ltc))
         .expect("compare");
     println!(
@@ -144,8 +144,9 @@ fn edge_scene() -> (Scene, Vec<PointLight>) {
             mesh: 2,
             transform: Mat4::from_translation(Vec3::new(-2.0 + i as f32 * 1.3, 1.5, 2.0))
                 * Mat4::from_scale(Vec3::splat(0.3)),
-            material: Material { base_color: Vec3::ONE, metallic: m, roughness: r, emissive: Vec3::ZERO },
+            material: s.materials.len(),
         });
+        s.materials.push(Material::from_factors(Vec3::ONE, m, r));
     }
     s.camera.position = Vec3::new(0.0, 0.05, 6.0); // grazing over the plane
     s.camera.target = Vec3::new(0.0, 0.0, 0.0);
@@ -167,7 +168,7 @@ fn no_nan_or_infinity_in_any_output() {
     let (scene, lights) = edge_scene();
     let mut r = renderer(&gpu, (128, 96));
     r.set_lights(&gpu.device, &lights).expect("lights");
-    let gs = GpuScene::new(&gpu.device, &scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     for mode in ShadingMode::ALL {
         for view in [View::Full, View::Specular, View::Diffuse] {
             r.render(
@@ -194,10 +195,10 @@ fn no_nan_or_infinity_in_any_output() {
 fn zero_lights_give_black_and_many_lights_render_in_batches() {
     let gpu = gpu();
     let mut scene = Scene::sphere_grid();
-    for i in &mut scene.instances {
-        i.material.emissive = Vec3::ZERO;
+    for m in &mut scene.materials {
+        m.emissive = Vec3::ZERO;
     }
-    let gs = GpuScene::new(&gpu.device, &scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = renderer(&gpu, (64, 64));
     for mode in ShadingMode::ALL {
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode)).expect("render");
@@ -262,7 +263,7 @@ fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
 fn resize_keeps_rendering_and_rejects_zero_size() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
-    let gs = GpuScene::new(&gpu.device, &scene);
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = renderer(&gpu, (32, 32));
     r.set_lights(&gpu.device, &scene.random_lights(1, 10)).expect("lights");
     r.resize(&gpu.device, (48, 40)).expect("resize");

@@ -109,7 +109,7 @@ impl ViewCore {
     ) -> Result<Self, RenderError> {
         let scene = Scene::sphere_grid();
         let renderer = Renderer::new(device, queue, (size.0.max(1), size.1.max(1)), format)?;
-        let gpu_scene = GpuScene::new(device, &scene);
+        let gpu_scene = GpuScene::new(device, queue, &scene);
         Ok(Self {
             camera: OrbitCamera::from_camera(&scene.camera),
             settings,
@@ -166,7 +166,7 @@ impl ViewCore {
         }
         self.renderer.resize(device, size)?;
         if self.settings.material_override != self.applied_override {
-            self.apply_material_override(device);
+            self.apply_material_override(queue);
         }
         if self.settings.animate {
             self.time += dt;
@@ -214,17 +214,27 @@ impl ViewCore {
         self.renderer.read_radiance(device, queue)
     }
 
-    fn apply_material_override(&mut self, device: &wgpu::Device) {
-        let mut scene = Scene::sphere_grid();
+    fn apply_material_override(&mut self, queue: &wgpu::Queue) {
+        let mut materials = self.scene.materials.clone();
         if let Some((roughness, metallic)) = self.settings.material_override {
-            for i in &mut scene.instances {
-                i.material.roughness = roughness.clamp(0.0, 1.0);
-                i.material.metallic = metallic.clamp(0.0, 1.0);
+            for m in &mut materials {
+                m.roughness = roughness.clamp(0.0, 1.0);
+                m.metallic = metallic.clamp(0.0, 1.0);
             }
         }
-        self.gpu_scene = GpuScene::new(device, &scene);
-        self.scene.instances = scene.instances;
+        self.gpu_scene.write_materials(queue, &materials);
         self.applied_override = self.settings.material_override;
+    }
+
+    /// Shows another scene (a loaded glTF, say): uploads it, frames the camera from it and
+    /// rebuilds the light set inside its bounds. The scene's own lights are added to the random
+    /// ones.
+    pub fn set_scene(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: Scene) {
+        self.gpu_scene = GpuScene::new(device, queue, &scene);
+        self.camera = OrbitCamera::from_camera(&scene.camera);
+        self.scene = scene;
+        self.lights_key = (usize::MAX, 0, 0);
+        self.applied_override = None;
     }
 
     fn update_lights(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<(), RenderError> {
@@ -232,15 +242,20 @@ impl ViewCore {
         let n = s.light_count.min(MAX_LIGHTS);
         let key = (n, s.seed, s.light_range.to_bits());
         if key != self.lights_key {
-            self.base_lights = if s.light_range > 0.0 {
-                self.scene.random_local_lights(s.seed, n, s.light_range, 50.0 / n.max(1) as f32)
+            self.base_lights = self.scene.lights.clone();
+            self.base_lights.extend(if s.light_range > 0.0 {
+                let per = self.scene.light_intensity / n.max(1) as f32;
+                self.scene.random_local_lights(s.seed, n, s.light_range, per)
             } else {
                 self.scene.random_lights(s.seed, n)
-            };
+            });
             self.lights_key = key;
         }
         let culled = self.culled();
         let (t, k) = (self.time, s.intensity.max(0.0));
+        // Circles of 0.35 m in the built-in scene, scaled with the light box.
+        let (lo, hi) = self.scene.light_bounds;
+        let radius = 0.35 * (hi - lo).length() / 10.76;
         let lights: Vec<PointLight> = self
             .base_lights
             .iter()
@@ -249,7 +264,7 @@ impl ViewCore {
                 // Each light circles its home position at its own rate.
                 let phase = i as f32 * 2.399_963;
                 let w = 0.4 + 0.6 * ((i * 7919) % 97) as f32 / 97.0;
-                let offset = Vec3::new((t * w + phase).cos(), 0.0, (t * w + phase).sin()) * 0.35;
+                let offset = Vec3::new((t * w + phase).cos(), 0.0, (t * w + phase).sin()) * radius;
                 let l = PointLight { position: l.position + offset, intensity: l.intensity * k, ..*l };
                 if culled {
                     l.with_derived_range(ltc_render::DEFAULT_IRRADIANCE_CUTOFF)

@@ -98,7 +98,7 @@ fn run(a: Args) -> Result<()> {
     }
     let gpu = GpuContext::new()?;
     let scene = Scene::sphere_grid();
-    let gpu_scene = GpuScene::new(&gpu.device, &scene);
+    let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
     if !(a.light_range >= 0.0 && a.light_range.is_finite()) {

@@ -1,0 +1,386 @@
+//! Meshes, instances with glTF metallic-roughness materials and their textures, a camera, and
+//! the built-in procedural scene: a ground plane and a grid of spheres across roughness and
+//! metallic.
+//!
+//! A [`Scene`] lives on the CPU; [`GpuScene`] is its upload (mesh data once, one instance buffer,
+//! one bind group per material). glTF files become scenes through [`crate::gltf`].
+
+mod bounds;
+mod gpu;
+mod texture;
+
+pub use bounds::Bounds;
+pub use gpu::GpuScene;
+pub(crate) use gpu::{material_layout, InstanceRaw, MaterialVariant};
+pub use texture::{ColorSpace, Filter, Sampler, Texture, Wrap};
+
+use glam::{Mat4, Vec3, Vec4};
+
+/// A mesh vertex (48 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Vertex {
+    /// Object-space position.
+    pub position: [f32; 3],
+    /// Object-space normal.
+    pub normal: [f32; 3],
+    /// Texture coordinate (glTF TEXCOORD_0).
+    pub uv: [f32; 2],
+    /// Object-space tangent, w = ±1 the bitangent sign (glTF TANGENT); zero when the mesh has no
+    /// normal map.
+    pub tangent: [f32; 4],
+}
+
+impl Vertex {
+    /// A vertex with a position and a normal, no texture coordinate and no tangent.
+    ///
+    /// ```
+    /// let v = ltc_render::Vertex::new([0.0; 3], [0.0, 1.0, 0.0]);
+    /// assert_eq!(v.uv, [0.0; 2]);
+    /// ```
+    pub fn new(position: [f32; 3], normal: [f32; 3]) -> Self {
+        Self { position, normal, uv: [0.0; 2], tangent: [0.0; 4] }
+    }
+}
+
+/// An indexed triangle mesh with one material (a glTF primitive).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    /// Vertices.
+    pub vertices: Vec<Vertex>,
+    /// Triangle indices.
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    /// A UV sphere of radius 1.
+    ///
+    /// ```
+    /// let m = ltc_render::Mesh::uv_sphere(16, 8);
+    /// assert_eq!(m.indices.len(), 16 * 8 * 6);
+    /// ```
+    pub fn uv_sphere(segments: u32, rings: u32) -> Self {
+        let mut m = Mesh::default();
+        for r in 0..=rings {
+            let theta = std::f32::consts::PI * r as f32 / rings as f32;
+            for s in 0..=segments {
+                let phi = 2.0 * std::f32::consts::PI * s as f32 / segments as f32;
+                let n = [theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin()];
+                let uv = [s as f32 / segments as f32, r as f32 / rings as f32];
+                let tangent = [-phi.sin(), 0.0, phi.cos(), 1.0];
+                m.vertices.push(Vertex { position: n, normal: n, uv, tangent });
+            }
+        }
+        let w = segments + 1;
+        for r in 0..rings {
+            for s in 0..segments {
+                let (a, b) = (r * w + s, (r + 1) * w + s);
+                m.indices.extend_from_slice(&[a, a + 1, b, a + 1, b + 1, b]);
+            }
+        }
+        m
+    }
+
+    /// A square in the xz-plane, from −1 to 1, facing +y.
+    pub fn plane() -> Self {
+        let n = [0.0, 1.0, 0.0];
+        let v = |x: f32, z: f32| Vertex {
+            position: [x, 0.0, z],
+            normal: n,
+            uv: [0.5 * (x + 1.0), 0.5 * (z + 1.0)],
+            tangent: [1.0, 0.0, 0.0, 1.0],
+        };
+        Mesh {
+            vertices: vec![v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)],
+            indices: vec![0, 2, 1, 0, 3, 2],
+        }
+    }
+}
+
+/// How a material's alpha is used (glTF `alphaMode`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AlphaMode {
+    /// Alpha is ignored.
+    Opaque,
+    /// Fragments with alpha below the cutoff are discarded.
+    Mask {
+        /// glTF `alphaCutoff` (0.5 by default).
+        cutoff: f32,
+    },
+    /// Deferred shading keeps one surface per pixel, so blending is drawn as screen-door
+    /// transparency: a fragment is kept where alpha exceeds a 4×4 ordered-dither threshold, which
+    /// covers the same fraction of pixels as alpha would blend.
+    Blend,
+}
+
+/// A glTF metallic-roughness material: factors, and textures by index into [`Scene::textures`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Linear base colour (glTF `baseColorFactor` rgb).
+    pub base_color: Vec3,
+    /// Alpha (glTF `baseColorFactor` a).
+    pub alpha: f32,
+    /// Metallic factor.
+    pub metallic: f32,
+    /// Perceptual roughness factor.
+    pub roughness: f32,
+    /// Emissive radiance (glTF `emissiveFactor` × `KHR_materials_emissive_strength`).
+    pub emissive: Vec3,
+    /// sRGB base colour and alpha texture, multiplied by the factors.
+    pub base_color_texture: Option<usize>,
+    /// Linear texture: G = roughness, B = metallic, multiplied by the factors.
+    pub metallic_roughness_texture: Option<usize>,
+    /// Tangent-space normal map.
+    pub normal_texture: Option<usize>,
+    /// Scale of the normal map's x and y.
+    pub normal_scale: f32,
+    /// Ambient-occlusion texture (R).
+    pub occlusion_texture: Option<usize>,
+    /// Strength of the occlusion texture.
+    pub occlusion_strength: f32,
+    /// sRGB emissive texture, multiplied by [`Material::emissive`].
+    pub emissive_texture: Option<usize>,
+    /// Alpha mode.
+    pub alpha_mode: AlphaMode,
+    /// Both faces are drawn (back faces with the normal flipped); otherwise back faces are
+    /// culled.
+    pub double_sided: bool,
+}
+
+impl Default for Material {
+    /// glTF's defaults: white, metallic 1, roughness 1, no textures, opaque, single-sided.
+    fn default() -> Self {
+        Self {
+            base_color: Vec3::ONE,
+            alpha: 1.0,
+            metallic: 1.0,
+            roughness: 1.0,
+            emissive: Vec3::ZERO,
+            base_color_texture: None,
+            metallic_roughness_texture: None,
+            normal_texture: None,
+            normal_scale: 1.0,
+            occlusion_texture: None,
+            occlusion_strength: 1.0,
+            emissive_texture: None,
+            alpha_mode: AlphaMode::Opaque,
+            double_sided: false,
+        }
+    }
+}
+
+impl Material {
+    /// A double-sided, untextured material from its factors.
+    ///
+    /// ```
+    /// let m = ltc_render::Material::from_factors(glam::Vec3::ONE, 0.0, 0.5);
+    /// assert!(m.base_color_texture.is_none() && m.double_sided);
+    /// ```
+    pub fn from_factors(base_color: Vec3, metallic: f32, roughness: f32) -> Self {
+        Self { base_color, metallic, roughness, double_sided: true, ..Default::default() }
+    }
+
+    /// The base colour factor as glTF writes it (rgb, alpha).
+    pub fn base_color_factor(&self) -> Vec4 {
+        self.base_color.extend(self.alpha)
+    }
+}
+
+/// One drawn copy of a mesh.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Instance {
+    /// Index into [`Scene::meshes`].
+    pub mesh: usize,
+    /// Object-to-world transform.
+    pub transform: Mat4,
+    /// Index into [`Scene::materials`].
+    pub material: usize,
+}
+
+/// A perspective camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    /// Eye position.
+    pub position: Vec3,
+    /// Point looked at.
+    pub target: Vec3,
+    /// Vertical field of view in radians.
+    pub fov_y: f32,
+    /// Near plane distance.
+    pub near: f32,
+    /// Far plane distance.
+    pub far: f32,
+}
+
+impl Camera {
+    /// View-projection for an aspect ratio (width / height), wgpu depth range [0, 1].
+    ///
+    /// ```
+    /// let c = ltc_render::Scene::sphere_grid().camera;
+    /// let vp = c.view_proj(1.0);
+    /// let p = vp.project_point3(c.target);
+    /// assert!(p.x.abs() < 1e-5 && p.y.abs() < 1e-5);
+    /// ```
+    pub fn view_proj(&self, aspect: f32) -> Mat4 {
+        Mat4::perspective_rh(self.fov_y, aspect, self.near, self.far)
+            * Mat4::look_at_rh(self.position, self.target, Vec3::Y)
+    }
+}
+
+impl Camera {
+    /// (forward, right·tan(fov/2)·aspect, up·tan(fov/2)): the ray through NDC (x, y) is
+    /// `forward + x·right + y·up`, as `pixel_ray` in `frame.wgsl` builds it.
+    pub fn ray_basis(&self, aspect: f32) -> [Vec3; 3] {
+        let f = (self.target - self.position).normalize();
+        let r = f.cross(Vec3::Y).normalize();
+        let u = r.cross(f);
+        let t = (0.5 * self.fov_y).tan();
+        [f, r * (t * aspect), u * t]
+    }
+}
+
+/// Meshes, materials, textures, instances, a camera, the scene's own lights, and the box and
+/// intensity that random lights are made with.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Meshes.
+    pub meshes: Vec<Mesh>,
+    /// Materials.
+    pub materials: Vec<Material>,
+    /// Textures, decoded, with their samplers.
+    pub textures: Vec<Texture>,
+    /// Drawn instances.
+    pub instances: Vec<Instance>,
+    /// The default camera.
+    pub camera: Camera,
+    /// Lights that come with the scene (glTF `KHR_lights_punctual`), in world space.
+    pub lights: Vec<crate::PointLight>,
+    /// Box (min, max) random lights are placed in.
+    pub light_bounds: (Vec3, Vec3),
+    /// Total intensity in candela shared by [`Scene::random_lights`], scaled with the scene so
+    /// that a scene ten times larger gets a hundred times the intensity and looks alike.
+    pub light_intensity: f32,
+}
+
+/// Roughness values of the sphere grid's columns.
+pub const GRID_ROUGHNESS: [f32; 7] = [0.0, 1.0 / 6.0, 2.0 / 6.0, 0.5, 4.0 / 6.0, 5.0 / 6.0, 1.0];
+/// Total random-light intensity of the sphere grid, in candela.
+pub const SPHERE_GRID_LIGHT_INTENSITY: f32 = 50.0;
+/// Metallic values of the sphere grid's rows.
+pub const GRID_METALLIC: [f32; 4] = [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0];
+
+impl Scene {
+    /// The built-in scene: a 12 m × 8 m grey ground plane and 7 × 4 spheres of radius 0.4 m,
+    /// roughness 0 → 1 along x and metallic 0 → 1 along z, framed by the default camera.
+    pub fn sphere_grid() -> Self {
+        let mut materials = vec![Material::from_factors(Vec3::splat(0.5), 0.0, 0.6)];
+        let mut instances =
+            vec![Instance { mesh: 0, transform: Mat4::from_scale(Vec3::new(6.0, 1.0, 4.0)), material: 0 }];
+        for (j, &metallic) in GRID_METALLIC.iter().enumerate() {
+            for (i, &roughness) in GRID_ROUGHNESS.iter().enumerate() {
+                let pos = Vec3::new(i as f32 - 3.0, 0.4, j as f32 * 1.0 - 1.5);
+                let base = if j % 2 == 0 { Vec3::new(0.95, 0.64, 0.54) } else { Vec3::new(0.91, 0.92, 0.92) };
+                instances.push(Instance {
+                    mesh: 1,
+                    transform: Mat4::from_translation(pos) * Mat4::from_scale(Vec3::splat(0.4)),
+                    material: materials.len(),
+                });
+                materials.push(Material::from_factors(base, metallic, roughness));
+            }
+        }
+        Scene {
+            meshes: vec![Mesh::plane(), Mesh::uv_sphere(48, 24)],
+            materials,
+            textures: vec![],
+            instances,
+            camera: Camera {
+                position: Vec3::new(0.0, 5.2, 7.6),
+                target: Vec3::new(0.0, 0.2, 0.0),
+                fov_y: 45f32.to_radians(),
+                // Tight planes around the scene: the clusters' depth slices span near to far.
+                near: 0.5,
+                far: 30.0,
+            },
+            lights: vec![],
+            light_bounds: (Vec3::new(-4.5, 0.1, -2.8), Vec3::new(4.5, 2.0, 2.8)),
+            light_intensity: SPHERE_GRID_LIGHT_INTENSITY,
+        }
+    }
+
+    /// World-space bounds of every instance (transformed mesh bounds); `None` for an empty scene.
+    ///
+    /// ```
+    /// let b = ltc_render::Scene::sphere_grid().bounds().unwrap();
+    /// assert!((b.max.x - 6.0).abs() < 1e-5);
+    /// ```
+    pub fn bounds(&self) -> Option<Bounds> {
+        let mesh_bounds: Vec<Option<Bounds>> = self
+            .meshes
+            .iter()
+            .map(|m| Bounds::of_points(m.vertices.iter().map(|v| v.position.into())))
+            .collect();
+        self.instances
+            .iter()
+            .filter_map(|i| mesh_bounds.get(i.mesh).copied().flatten().map(|b| b.transformed(i.transform)))
+            .reduce(Bounds::union)
+    }
+
+    /// Places the camera, the random-light box and the random-light intensity from the scene's
+    /// bounds: the camera looks at the centre from the front and above, far enough to see the
+    /// bounding sphere; lights fill the box grown by 10 %, with an intensity that grows with the
+    /// square of the size. Scenes from millimetres to hundreds of metres come out alike.
+    ///
+    /// ```
+    /// let mut s = ltc_render::Scene::sphere_grid();
+    /// s.frame_from_bounds();
+    /// assert!(s.camera.near < s.camera.far);
+    /// ```
+    pub fn frame_from_bounds(&mut self) {
+        let Some(b) = self.bounds() else { return };
+        self.camera = b.framing_camera(45f32.to_radians());
+        self.frame_lights_from_bounds();
+    }
+
+    /// Places the random-light box and intensity from the scene's bounds (as
+    /// [`Scene::frame_from_bounds`] does), keeping the camera.
+    pub fn frame_lights_from_bounds(&mut self) {
+        let Some(b) = self.bounds() else { return };
+        let grow = b.size() * 0.1 + Vec3::splat(b.radius() * 0.02);
+        self.light_bounds = (b.min - grow, b.max + grow);
+        let grid_radius = 7.2; // the sphere grid's bounding radius, which 50 cd was chosen for
+        self.light_intensity = SPHERE_GRID_LIGHT_INTENSITY * (b.radius() / grid_radius).powi(2);
+    }
+
+    /// `count` seeded random lights in [`Scene::light_bounds`], each of `intensity` candela with
+    /// a range of `range` metres (KHR_lights_punctual window): with a small range each light
+    /// reaches a small part of the view (the clustered-culling benchmark scene).
+    ///
+    /// ```
+    /// let s = ltc_render::Scene::sphere_grid();
+    /// assert!(s.random_local_lights(1, 10, 0.35, 0.2).iter().all(|l| l.range == 0.35));
+    /// ```
+    pub fn random_local_lights(
+        &self,
+        seed: u64,
+        count: usize,
+        range: f32,
+        intensity: f32,
+    ) -> Vec<crate::PointLight> {
+        crate::random_lights(seed, count, self.light_bounds.0, self.light_bounds.1, intensity)
+            .into_iter()
+            .map(|l| crate::PointLight { range, ..l })
+            .collect()
+    }
+
+    /// `count` seeded random lights in [`Scene::light_bounds`], with a total intensity of
+    /// [`Scene::light_intensity`] shared among them (so images stay exposed alike at every count).
+    ///
+    /// ```
+    /// let s = ltc_render::Scene::sphere_grid();
+    /// assert_eq!(s.random_lights(1, 500).len(), 500);
+    /// ```
+    pub fn random_lights(&self, seed: u64, count: usize) -> Vec<crate::PointLight> {
+        let per = if count == 0 { 0.0 } else { self.light_intensity / count as f32 };
+        crate::random_lights(seed, count, self.light_bounds.0, self.light_bounds.1, per)
+    }
+}
