@@ -31,6 +31,7 @@
 pub mod compare;
 pub mod cpu;
 mod error;
+pub mod gltf;
 mod gpu;
 mod lights;
 pub mod output;

@@ -40,7 +40,7 @@ enum Tone {
     Aces,
 }
 
-/// Render one frame of the built-in sphere-grid scene.
+/// Render one frame of the built-in sphere-grid scene or of a glTF 2.0 file.
 #[derive(Parser)]
 #[command(name = "ltc-render", version)]
 struct Args {
@@ -53,6 +53,10 @@ struct Args {
     /// Height in pixels.
     #[arg(long, default_value_t = 256)]
     height: u32,
+    /// A glTF 2.0 scene (.gltf or .glb) instead of the built-in sphere grid; its point lights
+    /// (KHR_lights_punctual) are added to the random ones.
+    #[arg(long)]
+    scene: Option<PathBuf>,
     /// Number of random point lights.
     #[arg(long, default_value_t = 100)]
     lights: usize,
@@ -96,8 +100,17 @@ fn run(a: Args) -> Result<()> {
     if a.lights > 1 << 24 {
         bail!("--lights must be at most 16777216");
     }
+    let scene = match &a.scene {
+        Some(path) => {
+            let loaded = ltc_render::gltf::load(path)?;
+            for w in &loaded.warnings {
+                eprintln!("warning: {}: {w}", path.display());
+            }
+            loaded.scene
+        }
+        None => Scene::sphere_grid(),
+    };
     let gpu = GpuContext::new()?;
-    let scene = Scene::sphere_grid();
     let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
@@ -109,8 +122,10 @@ fn run(a: Args) -> Result<()> {
         CullingArg::Clustered => Culling::Clustered,
     };
     let lights: Vec<_> = scene
-        .random_lights(a.seed, a.lights)
-        .into_iter()
+        .lights
+        .iter()
+        .copied()
+        .chain(scene.random_lights(a.seed, a.lights))
         .map(|l| match (a.light_range > 0.0, culling) {
             (true, _) => PointLight { range: a.light_range, ..l },
             (false, Culling::Clustered) => l.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF),

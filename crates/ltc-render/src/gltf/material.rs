@@ -1,0 +1,183 @@
+//! glTF materials, textures and samplers to [`Material`]s and [`Texture`]s.
+
+use super::Problems;
+use crate::scene::{AlphaMode, ColorSpace, Filter, Material, Sampler, Texture, Wrap};
+use glam::Vec3;
+use gltf::texture::{MagFilter, MinFilter, WrappingMode};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// A decoded image: width, height, RGBA8 texels.
+type DecodedImage = (u32, u32, std::sync::Arc<Vec<u8>>);
+
+/// Builds scene textures on demand: each glTF image is decoded once, each (texture, colour
+/// space) pair becomes one [`Texture`].
+pub(super) struct TextureCache<'a> {
+    base: Option<&'a Path>,
+    buffers: &'a [gltf::buffer::Data],
+    images: HashMap<usize, Option<DecodedImage>>,
+    made: HashMap<(usize, ColorSpace), Option<usize>>,
+    /// The textures made so far.
+    pub textures: Vec<Texture>,
+}
+
+impl<'a> TextureCache<'a> {
+    pub fn new(base: Option<&'a Path>, buffers: &'a [gltf::buffer::Data]) -> Self {
+        Self { base, buffers, images: HashMap::new(), made: HashMap::new(), textures: vec![] }
+    }
+
+    fn image(&mut self, image: gltf::Image<'_>, problems: &mut Problems) -> Option<DecodedImage> {
+        let index = image.index();
+        if let Some(done) = self.images.get(&index) {
+            return done.clone();
+        }
+        let name = match image.source() {
+            gltf::image::Source::Uri { uri, .. } if !uri.starts_with("data:") => {
+                format!("image {index} ('{uri}')")
+            }
+            _ => format!("image {index}"),
+        };
+        let decoded = match gltf::image::Data::from_source(image.source(), self.base, self.buffers) {
+            Ok(data) => match to_rgba8(&data) {
+                Some(rgba) => Some((data.width, data.height, std::sync::Arc::new(rgba))),
+                None => {
+                    problems.warn(format!("{name}: pixel format {:?} is not supported", data.format));
+                    None
+                }
+            },
+            Err(e) => {
+                problems
+                    .warn(format!("{name} could not be loaded ({e}); materials use their factors instead"));
+                None
+            }
+        };
+        let decoded = decoded.filter(|(w, h, _)| *w > 0 && *h > 0);
+        self.images.insert(index, decoded.clone());
+        decoded
+    }
+
+    /// The scene texture of a glTF texture in a colour space, decoding its image if needed.
+    pub fn texture(
+        &mut self,
+        texture: gltf::Texture<'_>,
+        tex_coord: u32,
+        color_space: ColorSpace,
+        problems: &mut Problems,
+    ) -> Option<usize> {
+        if tex_coord != 0 {
+            problems.warn(format!(
+                "texture {} uses TEXCOORD_{tex_coord}; only TEXCOORD_0 is loaded, so it is sampled with that",
+                texture.index()
+            ));
+        }
+        let key = (texture.index(), color_space);
+        if let Some(&done) = self.made.get(&key) {
+            return done;
+        }
+        let made = self.image(texture.source(), problems).map(|(width, height, rgba)| {
+            self.textures.push(Texture {
+                width,
+                height,
+                rgba8: rgba.as_ref().clone(),
+                color_space,
+                sampler: sampler(&texture.sampler()),
+            });
+            self.textures.len() - 1
+        });
+        self.made.insert(key, made);
+        made
+    }
+}
+
+/// Any of glTF's decoded pixel formats as RGBA8 (16-bit channels keep their high byte).
+fn to_rgba8(d: &gltf::image::Data) -> Option<Vec<u8>> {
+    use gltf::image::Format::*;
+    let n = d.width as usize * d.height as usize;
+    let px = &d.pixels;
+    let out: Vec<u8> = match d.format {
+        R8G8B8A8 => px.clone(),
+        R8G8B8 => px.chunks_exact(3).flat_map(|c| [c[0], c[1], c[2], 255]).collect(),
+        R8G8 => px.chunks_exact(2).flat_map(|c| [c[0], c[1], 0, 255]).collect(),
+        R8 => px.iter().flat_map(|&c| [c, c, c, 255]).collect(),
+        R16G16B16A16 => px.chunks_exact(8).flat_map(|c| [c[1], c[3], c[5], c[7]]).collect(),
+        R16G16B16 => px.chunks_exact(6).flat_map(|c| [c[1], c[3], c[5], 255]).collect(),
+        R16G16 => px.chunks_exact(4).flat_map(|c| [c[1], c[3], 0, 255]).collect(),
+        R16 => px.chunks_exact(2).flat_map(|c| [c[1], c[1], c[1], 255]).collect(),
+        _ => return None,
+    };
+    (out.len() == n * 4).then_some(out)
+}
+
+fn sampler(s: &gltf::texture::Sampler<'_>) -> Sampler {
+    let wrap = |w: WrappingMode| match w {
+        WrappingMode::ClampToEdge => Wrap::ClampToEdge,
+        WrappingMode::MirroredRepeat => Wrap::MirroredRepeat,
+        WrappingMode::Repeat => Wrap::Repeat,
+    };
+    let mag = match s.mag_filter() {
+        Some(MagFilter::Nearest) => Filter::Nearest,
+        _ => Filter::Linear,
+    };
+    let (min, mipmap) = match s.min_filter() {
+        Some(MinFilter::Nearest) => (Filter::Nearest, None),
+        Some(MinFilter::Linear) => (Filter::Linear, None),
+        Some(MinFilter::NearestMipmapNearest) => (Filter::Nearest, Some(Filter::Nearest)),
+        Some(MinFilter::LinearMipmapNearest) => (Filter::Linear, Some(Filter::Nearest)),
+        Some(MinFilter::NearestMipmapLinear) => (Filter::Nearest, Some(Filter::Linear)),
+        Some(MinFilter::LinearMipmapLinear) | None => (Filter::Linear, Some(Filter::Linear)),
+    };
+    Sampler { wrap_u: wrap(s.wrap_s()), wrap_v: wrap(s.wrap_t()), mag, min, mipmap }
+}
+
+/// A glTF material as a scene [`Material`].
+pub(super) fn material(
+    m: &gltf::Material<'_>,
+    cache: &mut TextureCache<'_>,
+    problems: &mut Problems,
+) -> Material {
+    let pbr = m.pbr_metallic_roughness();
+    let [r, g, b, a] = pbr.base_color_factor();
+    let mut tex = |info: Option<(gltf::Texture<'_>, u32)>, space, problems: &mut Problems| {
+        info.and_then(|(t, uv)| cache.texture(t, uv, space, problems))
+    };
+    let base_color_texture =
+        tex(pbr.base_color_texture().map(|i| (i.texture(), i.tex_coord())), ColorSpace::Srgb, problems);
+    let metallic_roughness_texture = tex(
+        pbr.metallic_roughness_texture().map(|i| (i.texture(), i.tex_coord())),
+        ColorSpace::Linear,
+        problems,
+    );
+    let normal = m.normal_texture();
+    let normal_scale = normal.as_ref().map_or(1.0, |n| n.scale());
+    let normal_texture = tex(normal.map(|i| (i.texture(), i.tex_coord())), ColorSpace::Linear, problems);
+    let occlusion = m.occlusion_texture();
+    let occlusion_strength = occlusion.as_ref().map_or(1.0, |o| o.strength());
+    let occlusion_texture =
+        tex(occlusion.map(|i| (i.texture(), i.tex_coord())), ColorSpace::Linear, problems);
+    let emissive_texture =
+        tex(m.emissive_texture().map(|i| (i.texture(), i.tex_coord())), ColorSpace::Srgb, problems);
+    let strength = m.emissive_strength().unwrap_or(1.0);
+    let finite = |x: f32, default: f32| if x.is_finite() { x } else { default };
+    Material {
+        base_color: Vec3::new(finite(r, 1.0), finite(g, 1.0), finite(b, 1.0)).clamp(Vec3::ZERO, Vec3::ONE),
+        alpha: finite(a, 1.0).clamp(0.0, 1.0),
+        metallic: finite(pbr.metallic_factor(), 1.0).clamp(0.0, 1.0),
+        roughness: finite(pbr.roughness_factor(), 1.0).clamp(0.0, 1.0),
+        emissive: Vec3::from(m.emissive_factor()).max(Vec3::ZERO) * finite(strength, 1.0).max(0.0),
+        base_color_texture,
+        metallic_roughness_texture,
+        normal_texture,
+        normal_scale: finite(normal_scale, 1.0),
+        occlusion_texture,
+        occlusion_strength: finite(occlusion_strength, 1.0).clamp(0.0, 1.0),
+        emissive_texture,
+        alpha_mode: match m.alpha_mode() {
+            gltf::material::AlphaMode::Opaque => AlphaMode::Opaque,
+            gltf::material::AlphaMode::Mask => {
+                AlphaMode::Mask { cutoff: finite(m.alpha_cutoff().unwrap_or(0.5), 0.5) }
+            }
+            gltf::material::AlphaMode::Blend => AlphaMode::Blend,
+        },
+        double_sided: m.double_sided(),
+    }
+}

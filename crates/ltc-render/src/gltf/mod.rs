@@ -1,0 +1,341 @@
+//! glTF 2.0 scenes (`.gltf` with external or embedded buffers and images, and `.glb`) as
+//! [`Scene`]s: meshes, metallic-roughness materials with their textures, `KHR_lights_punctual`
+//! point lights and the first perspective camera.
+//!
+//! A bad file gives one [`GltfError`] that names the file and the problem; what can still be
+//! drawn loads with [`LoadedScene::warnings`] (points and lines, spot and directional lights, an
+//! image that does not decode). The loader reads only the CPU side, so it runs without a GPU (and
+//! under a fuzzer); [`crate::GpuScene::new`] uploads the result.
+//!
+//! ```no_run
+//! let loaded = ltc_render::gltf::load("MetalRoughSpheresNoTextures.glb")?;
+//! for w in &loaded.warnings {
+//!     eprintln!("warning: {w}");
+//! }
+//! let scene = loaded.scene; // camera framed from the bounds, lights scaled to them
+//! # Ok::<(), ltc_render::gltf::GltfError>(())
+//! ```
+
+mod material;
+mod mesh;
+
+use crate::scene::{Camera, Instance, Material, Scene};
+use crate::PointLight;
+use glam::{Mat4, Vec3};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// A glTF file that could not be loaded: which file, and what is wrong with it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{file}: {problem}")]
+pub struct GltfError {
+    /// The file (or the name given to [`load_slice`]).
+    pub file: String,
+    /// What is wrong, in one sentence.
+    pub problem: String,
+}
+
+/// A loaded scene and what of the file it could not draw.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadedScene {
+    /// The scene, with its camera and random-light box placed from its bounds.
+    pub scene: Scene,
+    /// Things in the file that are not drawn, or drawn differently, one sentence each.
+    pub warnings: Vec<String>,
+}
+
+/// Extensions that may be required: the loader implements them.
+pub const SUPPORTED_REQUIRED_EXTENSIONS: [&str; 2] =
+    ["KHR_lights_punctual", "KHR_materials_emissive_strength"];
+
+/// The most instances a node hierarchy may expand to (a guard against hostile files).
+const MAX_INSTANCES: usize = 1 << 20;
+
+pub(crate) struct Problems {
+    warnings: Vec<String>,
+}
+
+impl Problems {
+    fn warn(&mut self, w: String) {
+        if !self.warnings.contains(&w) {
+            self.warnings.push(w);
+        }
+    }
+}
+
+/// Loads a `.gltf` or `.glb` file; external buffers and images are read beside it.
+///
+/// ```
+/// let e = ltc_render::gltf::load("no/such/file.glb").unwrap_err();
+/// assert!(e.to_string().starts_with("no/such/file.glb: cannot read the file"));
+/// ```
+pub fn load(path: impl AsRef<Path>) -> Result<LoadedScene, GltfError> {
+    let path = path.as_ref();
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path)
+        .map_err(|e| GltfError { file: file.clone(), problem: format!("cannot read the file ({e})") })?;
+    let base = path.parent().map(|p| if p.as_os_str().is_empty() { Path::new(".") } else { p });
+    load_bytes(&bytes, base, &file)
+}
+
+/// Loads a glTF from memory. `base` is the folder external files are read from; with `None`,
+/// only embedded (GLB or `data:`) buffers and images load. `name` is used in messages.
+///
+/// ```
+/// let e = ltc_render::gltf::load_slice(b"not a scene", None, "x.glb").unwrap_err();
+/// assert!(e.to_string().starts_with("x.glb: not a glTF 2.0 file"));
+/// ```
+pub fn load_slice(bytes: &[u8], base: Option<&Path>, name: &str) -> Result<LoadedScene, GltfError> {
+    load_bytes(bytes, base, name)
+}
+
+fn describe_extension(name: &str) -> &'static str {
+    match name {
+        "KHR_draco_mesh_compression" => " (Draco mesh compression)",
+        "EXT_meshopt_compression" | "KHR_meshopt_compression" => " (meshoptimizer compression)",
+        "KHR_texture_basisu" => " (KTX2/Basis Universal textures)",
+        "EXT_texture_webp" => " (WebP textures)",
+        _ => "",
+    }
+}
+
+fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedScene, GltfError> {
+    let err = |problem: String| GltfError { file: file.to_string(), problem };
+    let looks_binary = bytes.starts_with(b"glTF");
+    let looks_json = bytes.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{');
+    if !looks_binary && !looks_json {
+        return Err(err("not a glTF 2.0 file: neither a .glb (magic 'glTF') nor .gltf JSON".into()));
+    }
+    let gltf::Gltf { document, blob } = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| {
+        err(if looks_binary {
+            format!("not a valid .glb (truncated or corrupt: {e})")
+        } else {
+            format!("not a glTF 2.0 file: the JSON does not parse ({e})")
+        })
+    })?;
+    if let Some(ext) = document.extensions_required().find(|e| !SUPPORTED_REQUIRED_EXTENSIONS.contains(e)) {
+        return Err(err(format!(
+            "requires the extension {ext}{}, which this loader does not support",
+            describe_extension(ext)
+        )));
+    }
+    let document =
+        gltf::Document::from_json(document.into_json()).map_err(|e| err(format!("invalid glTF ({e})")))?;
+    let mut blob = blob;
+    let mut buffers = vec![];
+    for b in document.buffers() {
+        let what = match b.source() {
+            gltf::buffer::Source::Bin => format!("buffer {} (the GLB binary chunk)", b.index()),
+            gltf::buffer::Source::Uri(u) if u.starts_with("data:") => {
+                format!("buffer {} (data URI)", b.index())
+            }
+            gltf::buffer::Source::Uri(u) => format!("buffer {} ('{u}')", b.index()),
+        };
+        let data = gltf::buffer::Data::from_source_and_blob(b.source(), base, &mut blob)
+            .map_err(|e| err(format!("{what} cannot be loaded ({e})")))?;
+        if data.len() < b.length() {
+            return Err(err(format!("{what} holds {} bytes; the file says {}", data.len(), b.length())));
+        }
+        buffers.push(data);
+    }
+    mesh::check_views(&document, &buffers).map_err(err)?;
+    build_scene(&document, base, &buffers).map_err(err)
+}
+
+/// A glTF perspective projection.
+struct Perspective {
+    yfov: f32,
+    znear: f32,
+    zfar: Option<f32>,
+}
+
+struct Builder<'a> {
+    buffers: &'a [gltf::buffer::Data],
+    textures: material::TextureCache<'a>,
+    problems: Problems,
+    scene: Scene,
+    materials: HashMap<Option<usize>, usize>,
+    // (mesh, primitive) -> scene mesh index, None when not drawn
+    meshes: HashMap<(usize, usize), Option<usize>>,
+    camera: Option<(Mat4, Perspective)>,
+    visits: usize,
+}
+
+fn build_scene(
+    doc: &gltf::Document,
+    base: Option<&Path>,
+    buffers: &[gltf::buffer::Data],
+) -> Result<LoadedScene, String> {
+    let mut b = Builder {
+        buffers,
+        textures: material::TextureCache::new(base, buffers),
+        problems: Problems { warnings: vec![] },
+        scene: Scene {
+            meshes: vec![],
+            materials: vec![],
+            textures: vec![],
+            instances: vec![],
+            camera: Scene::sphere_grid().camera,
+            lights: vec![],
+            light_bounds: (Vec3::ZERO, Vec3::ONE),
+            light_intensity: crate::scene::SPHERE_GRID_LIGHT_INTENSITY,
+        },
+        materials: HashMap::new(),
+        meshes: HashMap::new(),
+        camera: None,
+        visits: 0,
+    };
+    let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or("the file has no scene")?;
+    let mut on_path = vec![false; doc.nodes().len()];
+    for node in scene.nodes() {
+        b.node(&node, Mat4::IDENTITY, &mut on_path)?;
+    }
+    let Builder { textures, mut problems, mut scene, camera, .. } = b;
+    scene.textures = textures.textures;
+    if scene.instances.is_empty() {
+        problems.warn("the scene has no triangles to draw".into());
+    }
+    scene.frame_from_bounds();
+    if let Some((m, p)) = camera {
+        scene.camera = gltf_camera(&scene, m, &p);
+    }
+    Ok(LoadedScene { scene, warnings: problems.warnings })
+}
+
+/// A glTF perspective camera (looking down its −z, +y up) as a [`Camera`], with its far plane
+/// (infinite in the file when absent) from the scene's bounds.
+fn gltf_camera(scene: &Scene, m: Mat4, p: &Perspective) -> Camera {
+    let position = m.transform_point3(Vec3::ZERO);
+    let mut forward = m.transform_vector3(-Vec3::Z).normalize_or(-Vec3::Z);
+    if forward.y.abs() > 0.9999 {
+        forward = (forward + Vec3::new(0.0, 0.0, -1e-3)).normalize(); // our camera keeps +y up
+    }
+    let (center, radius) = scene.bounds().map_or((Vec3::ZERO, 1.0), |b| (b.center(), b.radius()));
+    let along = (center - position).dot(forward);
+    let near = if p.znear.is_finite() && p.znear > 0.0 { p.znear } else { radius * 0.01 };
+    let far = p
+        .zfar
+        .filter(|f| f.is_finite() && *f > near)
+        .unwrap_or_else(|| (center - position).length() + 2.0 * radius);
+    Camera {
+        position,
+        target: position + forward * along.max(radius * 0.1),
+        fov_y: if p.yfov.is_finite() && p.yfov > 0.0 && p.yfov < 3.1 { p.yfov } else { 45f32.to_radians() },
+        near,
+        far: far.max(near * 1.001),
+    }
+}
+
+impl<'a> Builder<'a> {
+    fn node(&mut self, node: &gltf::Node<'a>, parent: Mat4, on_path: &mut [bool]) -> Result<(), String> {
+        let i = node.index();
+        self.visits += 1;
+        if self.visits > MAX_INSTANCES {
+            return Err(format!("the node hierarchy expands to more than {MAX_INSTANCES} nodes"));
+        }
+        if on_path[i] {
+            return Err(format!("node {i} is its own ancestor (the node hierarchy has a cycle)"));
+        }
+        let local = Mat4::from_cols_array_2d(&node.transform().matrix());
+        let world = parent * local;
+        if !world.is_finite() {
+            return Err(format!("node {i} has a transform that is not finite"));
+        }
+        if let Some(mesh) = node.mesh() {
+            self.mesh(&mesh, world)?;
+        }
+        if let Some(camera) = node.camera() {
+            match camera.projection() {
+                gltf::camera::Projection::Perspective(p) if self.camera.is_none() => {
+                    self.camera = Some((world, Perspective { yfov: p.yfov(), znear: p.znear(), zfar: p.zfar() }))
+                }
+                gltf::camera::Projection::Perspective(_) => {}
+                gltf::camera::Projection::Orthographic(_) => self.problems.warn(format!(
+                    "camera {} is orthographic, which is not supported yet; the view is framed from the bounds",
+                    camera.index()
+                )),
+            }
+        }
+        if let Some(light) = node.light() {
+            self.light(&light, world);
+        }
+        on_path[i] = true;
+        for child in node.children() {
+            self.node(&child, world, on_path)?;
+        }
+        on_path[i] = false;
+        Ok(())
+    }
+
+    fn light(&mut self, light: &gltf::khr_lights_punctual::Light<'_>, world: Mat4) {
+        let name = light.name().map_or(format!("light {}", light.index()), |n| format!("light '{n}'"));
+        match light.kind() {
+            gltf::khr_lights_punctual::Kind::Point => {
+                let intensity = light.intensity();
+                if !intensity.is_finite() || intensity < 0.0 {
+                    self.problems.warn(format!("{name} has an invalid intensity and is not drawn"));
+                    return;
+                }
+                self.scene.lights.push(PointLight {
+                    position: world.transform_point3(Vec3::ZERO),
+                    color: Vec3::from(light.color()).max(Vec3::ZERO),
+                    intensity,
+                    range: light.range().filter(|r| r.is_finite() && *r > 0.0).unwrap_or(0.0),
+                });
+            }
+            gltf::khr_lights_punctual::Kind::Spot { .. } => self
+                .problems
+                .warn(format!("{name} is a spot light; spot lights are not supported yet (not drawn)")),
+            gltf::khr_lights_punctual::Kind::Directional => self.problems.warn(format!(
+                "{name} is a directional light; directional lights are not supported yet (not drawn)"
+            )),
+        }
+    }
+
+    fn material(&mut self, m: &gltf::Material<'_>) -> usize {
+        if let Some(&i) = self.materials.get(&m.index()) {
+            return i;
+        }
+        let material = material::material(m, &mut self.textures, &mut self.problems);
+        self.scene.materials.push(material);
+        let i = self.scene.materials.len() - 1;
+        self.materials.insert(m.index(), i);
+        i
+    }
+
+    fn mesh(&mut self, mesh: &gltf::Mesh<'_>, world: Mat4) -> Result<(), String> {
+        let name = mesh.name().map_or(mesh.index().to_string(), |n| format!("{} ('{n}')", mesh.index()));
+        for prim in mesh.primitives() {
+            let material = self.material(&prim.material());
+            let key = (mesh.index(), prim.index());
+            let index = match self.meshes.get(&key) {
+                Some(&done) => done,
+                None => {
+                    let needs = mesh::PrimitiveNeeds {
+                        tangents: self
+                            .scene
+                            .materials
+                            .get(material)
+                            .is_some_and(|m: &Material| m.normal_texture.is_some()),
+                    };
+                    let read = mesh::read_primitive(&prim, &name, self.buffers, needs, &mut self.problems)?;
+                    let index = read.map(|m| {
+                        self.scene.meshes.push(m);
+                        self.scene.meshes.len() - 1
+                    });
+                    self.meshes.insert(key, index);
+                    index
+                }
+            };
+            if let Some(mesh) = index {
+                if self.scene.instances.len() >= MAX_INSTANCES {
+                    return Err(format!(
+                        "the node hierarchy expands to more than {MAX_INSTANCES} mesh instances"
+                    ));
+                }
+                self.scene.instances.push(Instance { mesh, transform: world, material });
+            }
+        }
+        Ok(())
+    }
+}
