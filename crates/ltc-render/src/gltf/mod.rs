@@ -119,8 +119,9 @@ fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedSce
             describe_extension(ext)
         )));
     }
-    let document =
-        gltf::Document::from_json(document.into_json()).map_err(|e| err(format!("invalid glTF ({e})")))?;
+    let json = document.into_json();
+    precheck(&json).map_err(err)?;
+    let document = gltf::Document::from_json(json).map_err(|e| err(format!("invalid glTF ({e})")))?;
     let mut blob = blob;
     let mut buffers = vec![];
     for b in document.buffers() {
@@ -147,6 +148,63 @@ struct Perspective {
     yfov: f32,
     znear: f32,
     zfar: Option<f32>,
+}
+
+/// What gltf 1.4.1 assumes rather than checks (it panics otherwise; the mutation test found
+/// each): the POSITION accessor exists (the validator indexes it), and an image has a URI or a
+/// buffer view with a MIME type (`Image::source` unwraps them), and a relative URI
+/// percent-decodes to UTF-8 (the importer unwraps that).
+fn precheck(json: &gltf::json::Root) -> Result<(), String> {
+    let buffers = json.buffers.iter().enumerate().map(|(i, b)| ("buffer", i, &b.uri));
+    let uris = buffers.chain(json.images.iter().enumerate().map(|(i, im)| ("image", i, &im.uri)));
+    for (what, i, uri) in uris {
+        if let Some(uri) = uri.as_deref().filter(|u| !u.contains(':')) {
+            if !percent_decodes_to_utf8(uri) {
+                return Err(format!("{what} {i}: the uri {uri:?} does not decode to UTF-8"));
+            }
+        }
+    }
+    for (mi, m) in json.meshes.iter().enumerate() {
+        for (pi, prim) in m.primitives.iter().enumerate() {
+            let position =
+                prim.attributes.get(&gltf::json::validation::Checked::Valid(gltf::Semantic::Positions));
+            if let Some(a) = position.filter(|a| a.value() >= json.accessors.len()) {
+                return Err(format!(
+                    "mesh {mi} primitive {pi}: POSITION refers to accessor {}, which does not exist",
+                    a.value()
+                ));
+            }
+        }
+    }
+    for (i, image) in json.images.iter().enumerate() {
+        match (&image.uri, &image.buffer_view, &image.mime_type) {
+            (_, Some(_), None) => return Err(format!("image {i} is in a buffer view but has no mimeType")),
+            (None, None, _) => return Err(format!("image {i} has neither a uri nor a bufferView")),
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+/// Whether %XX escapes in a URI decode to valid UTF-8.
+fn percent_decodes_to_utf8(uri: &str) -> bool {
+    let b = uri.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        let hex = |c: u8| (c as char).to_digit(16);
+        match (b[i], b.get(i + 1).copied().and_then(hex), b.get(i + 2).copied().and_then(hex)) {
+            (b'%', Some(h), Some(l)) => {
+                out.push((h * 16 + l) as u8);
+                i += 3;
+            }
+            (c, _, _) => {
+                out.push(c);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8(out).is_ok()
 }
 
 struct Builder<'a> {
