@@ -7,7 +7,9 @@
 //!   against LTC and BRDF with clustered culling; the light-assignment pass is timed apart.
 //!
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
-//! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken).
+//! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken), `LTC_SWEEP_SCENE=file.glb`
+//! (a glTF scene instead of the built-in sphere grid; the culling lights' range and intensity
+//! scale with its bounds).
 //! Under `cargo test` (criterion's test mode) each case renders once and no report is written.
 
 use criterion::{criterion_group, Criterion};
@@ -22,7 +24,12 @@ const LOCAL_RANGE: f32 = 0.35;
 const LOCAL_INTENSITY: f32 = 0.25;
 const SEED: u64 = 2024;
 
+/// Bounding radius of the built-in scene, which the culling lights' range was chosen for.
+const SPHERE_GRID_RADIUS: f32 = 7.22;
+
 struct Setup {
+    /// Scene size relative to the built-in one.
+    scale: f32,
     gpu: GpuContext,
     scene: Scene,
     gpu_scene: GpuScene,
@@ -91,18 +98,27 @@ fn resolution() -> (u32, u32) {
 
 fn setup() -> Setup {
     let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    let scene = Scene::sphere_grid();
+    let (scene, scale) = match std::env::var_os("LTC_SWEEP_SCENE") {
+        Some(path) => {
+            let loaded = ltc_render::gltf::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            let radius = loaded.scene.bounds().map_or(1.0, |b| b.radius());
+            (loaded.scene, radius / SPHERE_GRID_RADIUS)
+        }
+        None => (Scene::sphere_grid(), 1.0),
+    };
     let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let size = resolution();
     let renderer = Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb)
         .unwrap_or_else(|e| panic!("{e}"));
-    Setup { gpu, scene, gpu_scene, renderer, size }
+    Setup { gpu, scene, gpu_scene, renderer, size, scale }
 }
 
 fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<PointLight> {
     match kind {
         Lights::Unbounded => s.scene.random_lights(SEED, n),
-        Lights::Local => s.scene.random_local_lights(SEED, n, LOCAL_RANGE, LOCAL_INTENSITY),
+        Lights::Local => {
+            s.scene.random_local_lights(SEED, n, LOCAL_RANGE * s.scale, LOCAL_INTENSITY * s.scale * s.scale)
+        }
     }
 }
 
