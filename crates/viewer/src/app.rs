@@ -58,6 +58,14 @@ pub struct ViewerApp {
 }
 
 impl ViewerApp {
+    /// Opens a glTF scene file in the view (command line, dropped file); errors show in the
+    /// side panel.
+    pub fn open_scene(&mut self, path: &std::path::Path) {
+        if let (Some(core), Some(rs)) = (self.core.as_mut(), self.render_state.as_ref()) {
+            core.load_scene_file(&rs.device, &rs.queue, path);
+        }
+    }
+
     /// Builds the app on eframe's wgpu device.
     pub fn new(
         cc: &eframe::CreationContext<'_>,
@@ -165,9 +173,25 @@ impl ViewerApp {
     fn side_panel(&mut self, ui: &mut egui::Ui, dt: f32) {
         let fps = self.fps();
         let Some(core) = self.core.as_mut() else { return };
-        let s = &mut core.settings;
         ui.heading("LTC point lights");
         ui.label(format!("adapter: {}", self.adapter));
+        ui.horizontal(|ui| {
+            ui.label(format!("scene: {}", core.scene_name));
+            if core.scene_name != crate::view::BUILT_IN_SCENE && ui.button("built-in").clicked() {
+                if let Some(rs) = self.render_state.as_ref() {
+                    core.show_built_in_scene(&rs.device, &rs.queue);
+                }
+            }
+        });
+        if !core.warnings.is_empty() {
+            ui.collapsing(format!("{} warning(s) from the scene file", core.warnings.len()), |ui| {
+                for w in &core.warnings {
+                    ui.label(w);
+                }
+            });
+        }
+        ui.small("drop a .gltf or .glb file on the window to open it");
+        let s = &mut core.settings;
         ui.separator();
         ui.label("shading");
         ui.horizontal_wrapped(|ui| {
@@ -412,8 +436,8 @@ impl eframe::App for ViewerApp {
         }
         let dropped: Vec<PathBuf> =
             ctx.input(|i| i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).collect());
-        if let (Some(core), Some(p)) = (self.core.as_mut(), dropped.first()) {
-            core.load_scene_file(p);
+        if let Some(p) = dropped.first() {
+            self.open_scene(p);
         }
         self.handle_keys(&ctx);
         egui::Panel::left("settings").resizable(true).default_size(300.0).show(ui, |ui| {

@@ -65,10 +65,12 @@ impl OrbitCamera {
 
     /// Zooms by scroll steps (positive: closer).
     pub fn zoom(&mut self, steps: f32) {
-        self.distance = (self.distance * (-steps * 0.1).exp()).clamp(0.6, 200.0);
+        let home = self.home.3;
+        self.distance = (self.distance * (-steps * 0.1).exp()).clamp(home * 0.066, home * 22.0);
     }
 
-    /// The camera for rendering; near and far planes follow the distance.
+    /// The camera for rendering; near and far planes follow the distance, in proportion to the
+    /// scene's framing (so a 7 mm scene behaves as a 10 m one).
     pub fn camera(&self) -> Camera {
         let dir =
             Vec3::new(self.pitch.cos() * self.yaw.sin(), self.pitch.sin(), self.pitch.cos() * self.yaw.cos());
@@ -76,8 +78,8 @@ impl OrbitCamera {
             position: self.target + dir * self.distance,
             target: self.target,
             fov_y: self.fov_y,
-            near: (self.distance * 0.05).clamp(0.05, 0.5),
-            far: self.distance * 4.0 + 20.0,
+            near: (self.distance * 0.05).clamp(self.home.3 * 0.0055, self.home.3 * 0.055),
+            far: self.distance * 4.0 + self.home.3 * 2.2,
         }
     }
 }

@@ -28,7 +28,7 @@ enum Tone {
 #[derive(Parser)]
 #[command(name = "viewer", version)]
 struct Args {
-    /// A glTF scene to open (reported as not supported yet; the built-in scene is shown).
+    /// A glTF 2.0 scene (.gltf or .glb) to open instead of the built-in sphere grid.
     scene: Option<PathBuf>,
     /// Shading mode / view.
     #[arg(long, value_enum, default_value_t = Mode::Ltc)]
@@ -163,8 +163,8 @@ fn main() -> Result<()> {
         options,
         Box::new(move |cc| {
             let mut app = ViewerApp::new(cc, settings, screenshot);
-            if let (Some(core), Some(p)) = (app.core.as_mut(), scene) {
-                core.load_scene_file(&p);
+            if let Some(p) = scene {
+                app.open_scene(&p);
             }
             Ok(Box::new(app))
         }),

@@ -96,7 +96,14 @@ pub struct ViewCore {
     pub difference_rgba: Vec<u8>,
     /// The last error (shown by the UI), if any.
     pub error: Option<String>,
+    /// Name of the scene shown (a file name, or [`BUILT_IN_SCENE`]).
+    pub scene_name: String,
+    /// What the loaded scene file could not show, one sentence each.
+    pub warnings: Vec<String>,
 }
+
+/// The name the built-in scene is shown under.
+pub const BUILT_IN_SCENE: &str = "built-in sphere grid";
 
 impl ViewCore {
     /// A core on the built-in scene, rendering at `size`.
@@ -124,19 +131,44 @@ impl ViewCore {
             last_pass_times: None,
             difference_rgba: vec![],
             error: None,
+            scene_name: BUILT_IN_SCENE.into(),
+            warnings: vec![],
         })
     }
 
-    /// Reports that a scene file cannot be shown (glTF loading is not part of the renderer yet).
-    pub fn load_scene_file(&mut self, path: &std::path::Path) {
-        let what = match std::fs::metadata(path) {
-            Err(e) => format!("{}: {e}", path.display()),
-            Ok(_) => format!(
-                "{}: loading glTF scenes is not supported yet; showing the built-in scene",
-                path.display()
-            ),
-        };
-        self.error = Some(what);
+    /// Opens a glTF 2.0 scene (`.gltf` or `.glb`) and shows it, framed from its bounds; its own
+    /// lights join the random ones. A file that does not load leaves the current scene and sets
+    /// [`ViewCore::error`] to one sentence naming the file and the problem. Returns whether it
+    /// loaded.
+    pub fn load_scene_file(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        path: &std::path::Path,
+    ) -> bool {
+        match ltc_render::gltf::load(path) {
+            Ok(loaded) => {
+                self.set_scene(device, queue, loaded.scene);
+                self.scene_name = path
+                    .file_name()
+                    .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into());
+                self.warnings = loaded.warnings;
+                self.error = None;
+                true
+            }
+            Err(e) => {
+                self.error = Some(e.to_string());
+                false
+            }
+        }
+    }
+
+    /// Goes back to the built-in sphere grid.
+    pub fn show_built_in_scene(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) {
+        self.set_scene(device, queue, Scene::sphere_grid());
+        self.scene_name = BUILT_IN_SCENE.into();
+        self.warnings.clear();
+        self.error = None;
     }
 
     fn resolve_settings(&self, mode: ShadingMode) -> ResolveSettings {

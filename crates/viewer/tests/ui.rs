@@ -57,18 +57,51 @@ fn the_light_count_presets_change_the_light_buffer() {
 fn a_bad_file_shows_an_error_in_the_ui() {
     let mut h = harness(still());
     h.run_steps(1);
-    h.input_mut().dropped_files.push(std::sync::Arc::new(MissingFile("/nonexistent/scene.glb".into())));
+    h.input_mut().dropped_files.push(std::sync::Arc::new(DroppedPath("/nonexistent/scene.glb".into())));
     h.run_steps(2);
-    let label = h.query_by_label_contains("error: /nonexistent/scene.glb");
+    let label = h.query_by_label_contains("error: /nonexistent/scene.glb: cannot read the file");
     assert!(label.is_some(), "no error label after dropping a missing file");
     assert!(h.state().fatal.is_none());
+    // A file that exists but is not a valid glb: the error names the problem, the scene stays.
+    let bad = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("truncated.glb");
+    let good = std::fs::read(scenes().join("box/Box.glb")).expect("Box.glb");
+    std::fs::write(&bad, &good[..good.len() / 2]).expect("write");
+    h.input_mut().dropped_files.push(std::sync::Arc::new(DroppedPath(bad)));
+    h.run_steps(2);
+    assert!(h.query_by_label_contains("truncated or corrupt").is_some(), "no error for a truncated glb");
+    assert_eq!(h.state().core.as_ref().map(|c| c.scene_name.as_str()), Some(viewer::BUILT_IN_SCENE));
 }
 
-/// A dropped file that does not exist.
-#[derive(Debug)]
-struct MissingFile(std::path::PathBuf);
+fn scenes() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ltc-render/tests/scenes")
+}
 
-impl egui::DroppedFile for MissingFile {
+#[test]
+fn a_dropped_gltf_is_shown_and_the_built_in_scene_comes_back() {
+    let mut h = harness(still());
+    h.run_steps(2);
+    let grid = frame_pixels(&h);
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(DroppedPath(scenes().join("box_textured/BoxTextured.gltf"))));
+    h.run_steps(3);
+    let core = h.state().core.as_ref().expect("core");
+    assert_eq!(core.error, None);
+    assert_eq!(core.scene_name, "BoxTextured.gltf");
+    assert_eq!(core.scene.textures.len(), 1);
+    assert!(h.query_by_label_contains("scene: BoxTextured.gltf").is_some());
+    let boxed = frame_pixels(&h);
+    assert_ne!(grid, boxed, "the frame did not change with the scene");
+    h.get_by_label("built-in").click();
+    h.run_steps(3);
+    assert_eq!(h.state().core.as_ref().map(|c| c.scene_name.as_str()), Some(viewer::BUILT_IN_SCENE));
+}
+
+/// A dropped file, by path.
+#[derive(Debug)]
+struct DroppedPath(std::path::PathBuf);
+
+impl egui::DroppedFile for DroppedPath {
     fn path(&self) -> &std::path::Path {
         &self.0
     }
