@@ -18,9 +18,19 @@ struct MaterialUniform {
     emissive_roughness: vec4<f32>,
     // metallic factor, normal scale, occlusion strength, alpha cutoff
     params: vec4<f32>,
-    // alpha mode, has normal map, 0, 0
+    // alpha mode, has normal map, textures present (TEXTURE_* bits), 0
     flags: vec4<u32>,
 }
+
+// false for the pipeline of untextured, opaque materials: the texture reads and the discard are
+// compiled out (a discard alone keeps a CPU rasterizer from testing depth early).
+override MATERIAL_FULL: bool = true;
+
+const TEXTURE_BASE_COLOR: u32 = 1u;
+const TEXTURE_METALLIC_ROUGHNESS: u32 = 2u;
+const TEXTURE_NORMAL: u32 = 4u;
+const TEXTURE_OCCLUSION: u32 = 8u;
+const TEXTURE_EMISSIVE: u32 = 16u;
 
 @group(1) @binding(0) var<uniform> material: MaterialUniform;
 @group(1) @binding(1) var base_color_texture: texture_2d<f32>;
@@ -103,23 +113,40 @@ fn perturbed_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, scale: f
 
 @fragment
 fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
-    // Every texture is sampled first, in uniform control flow (implicit derivatives).
-    let base_texel = textureSample(base_color_texture, base_color_sampler, in.uv);
-    let mr_texel = textureSample(metallic_roughness_texture, metallic_roughness_sampler, in.uv);
-    let normal_texel = textureSample(normal_texture, normal_sampler, in.uv).xyz;
-    let occlusion_texel = textureSample(occlusion_texture, occlusion_sampler, in.uv).x;
-    let emissive_texel = textureSample(emissive_texture, emissive_sampler, in.uv).xyz;
+    // Only the textures a material has are sampled (the branches are on a uniform, so derivatives
+    // stay defined); texture sampling dominates this pass on a CPU rasterizer.
+    let has = select(0u, material.flags.z, MATERIAL_FULL);
+    var base_texel = vec4<f32>(1.0);
+    var mr_texel = vec4<f32>(1.0);
+    var normal_texel = vec3<f32>(0.5, 0.5, 1.0);
+    var occlusion_texel = 1.0;
+    var emissive_texel = vec3<f32>(1.0);
+    if (has & TEXTURE_BASE_COLOR) != 0u {
+        base_texel = textureSample(base_color_texture, base_color_sampler, in.uv);
+    }
+    if (has & TEXTURE_METALLIC_ROUGHNESS) != 0u {
+        mr_texel = textureSample(metallic_roughness_texture, metallic_roughness_sampler, in.uv);
+    }
+    if (has & TEXTURE_NORMAL) != 0u {
+        normal_texel = textureSample(normal_texture, normal_sampler, in.uv).xyz;
+    }
+    if (has & TEXTURE_OCCLUSION) != 0u {
+        occlusion_texel = textureSample(occlusion_texture, occlusion_sampler, in.uv).x;
+    }
+    if (has & TEXTURE_EMISSIVE) != 0u {
+        emissive_texel = textureSample(emissive_texture, emissive_sampler, in.uv).xyz;
+    }
 
     let base = material.base_color * base_texel;
     let mode = material.flags.x;
-    if (mode == ALPHA_MASK && base.a < material.params.w)
-        || (mode == ALPHA_BLEND && base.a < dither_threshold(in.clip.xy)) {
+    if MATERIAL_FULL && ((mode == ALPHA_MASK && base.a < material.params.w)
+        || (mode == ALPHA_BLEND && base.a < dither_threshold(in.clip.xy))) {
         discard;
     }
     // Back faces (drawn only for double-sided materials) take the flipped frame.
     let facing = select(-1.0, 1.0, front);
     var n = normalize(in.normal) * facing;
-    if material.flags.y != 0u {
+    if MATERIAL_FULL && material.flags.y != 0u {
         n = perturbed_normal(n, vec4<f32>(in.tangent.xyz * facing, in.tangent.w), normal_texel, material.params.y);
     }
     let roughness = clamp(material.emissive_roughness.w * mr_texel.y, 0.0, 1.0);

@@ -1,5 +1,5 @@
 //! glTF scenes rendered in both modes and compared with committed reference images by FLIP
-//! (NVIDIA's perceptual image-difference metric, via `nv-flip`): mean FLIP ≤ 0.02 per image.
+//! (NVIDIA's perceptual image-difference metric, via `nv-flip`): mean FLIP ≤ 0.01 per image.
 //! A failure writes `-actual`, `-reference` and `-difference` (FLIP heat map) PNGs under
 //! `target/test-output/`. `LTC_BLESS=1` rewrites the references (review them before committing).
 //!
@@ -15,7 +15,7 @@ use serde_json::json;
 use std::path::{Path, PathBuf};
 
 const SIZE: (u32, u32) = (128, 128);
-const MAX_MEAN_FLIP: f32 = 0.02;
+const MAX_MEAN_FLIP: f32 = 0.01;
 
 fn manifest() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -73,10 +73,11 @@ struct CameraUniform {
     position: [f32; 4],
 }
 
-/// The G-buffer pass: four render pipelines (back faces culled or not × front-face winding, for
-/// mirroring transforms), shared by every instanced mesh; materials are bind group 1.
+/// The G-buffer pass: eight render pipelines (back faces culled or not × front-face winding, for
+/// mirroring transforms × textured/alpha-tested or factors-only), shared by every instanced
+/// mesh; materials are bind group 1.
 pub struct GBufferPass {
-    pipelines: [wgpu::RenderPipeline; 4],
+    pipelines: [wgpu::RenderPipeline; MaterialVariant::COUNT],
     camera: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
 }
@@ -150,7 +151,10 @@ impl GBufferPass {
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
                     entry_point: Some("fs_gbuffer"),
-                    compilation_options: Default::default(),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &[("MATERIAL_FULL", f64::from(u8::from(v.full)))],
+                        ..Default::default()
+                    },
                     targets: &[
                         target(NORMAL_ROUGHNESS_FORMAT),
                         target(BASE_METALLIC_FORMAT),
@@ -162,7 +166,7 @@ impl GBufferPass {
                 cache: None,
             })
         };
-        let pipelines = MaterialVariant::ALL.map(pipeline);
+        let pipelines = std::array::from_fn(|i| pipeline(MaterialVariant::from_index(i)));
         Self { pipelines, camera, bind_group }
     }
 

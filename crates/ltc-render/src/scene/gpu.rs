@@ -23,11 +23,26 @@ struct MaterialUniform {
     emissive_roughness: [f32; 4],
     // metallic, normal scale, occlusion strength, alpha cutoff
     params: [f32; 4],
-    // alpha mode (0 opaque, 1 mask, 2 blend), has normal map, 0, 0
+    // alpha mode (0 opaque, 1 mask, 2 blend), has normal map, textures present (bits: base
+    // colour, metallic-roughness, normal, occlusion, emissive), 0
     flags: [u32; 4],
 }
 
 impl MaterialUniform {
+    fn texture_bits(m: &Material) -> u32 {
+        [
+            m.base_color_texture,
+            m.metallic_roughness_texture,
+            m.normal_texture,
+            m.occlusion_texture,
+            m.emissive_texture,
+        ]
+        .iter()
+        .enumerate()
+        .map(|(bit, t)| u32::from(t.is_some()) << bit)
+        .sum()
+    }
+
     fn new(m: &Material) -> Self {
         let (mode, cutoff) = match m.alpha_mode {
             AlphaMode::Opaque => (0, 0.0),
@@ -39,7 +54,7 @@ impl MaterialUniform {
             base_color: m.base_color_factor().to_array(),
             emissive_roughness: [e.x, e.y, e.z, m.roughness],
             params: [m.metallic, m.normal_scale, m.occlusion_strength, cutoff],
-            flags: [mode, u32::from(m.normal_texture.is_some()), 0, 0],
+            flags: [mode, u32::from(m.normal_texture.is_some()), Self::texture_bits(m), 0],
         }
     }
 }
@@ -47,25 +62,33 @@ impl MaterialUniform {
 /// Uniform offsets are aligned to this many bytes (the WebGPU minimum guarantee).
 const MATERIAL_STRIDE: u64 = 256;
 
-/// Which G-buffer pipeline draws a material: back faces culled or not, and the front-face winding
-/// (a mirroring transform, negative determinant, flips it).
+/// Which G-buffer pipeline draws a material: back faces culled or not, the front-face winding
+/// (a mirroring transform, negative determinant, flips it), and whether the material needs the
+/// full shader (textures, alpha test) or the factors-only one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) struct MaterialVariant {
     pub double_sided: bool,
     pub mirrored: bool,
+    pub full: bool,
 }
 
 impl MaterialVariant {
-    /// Every variant, in [`MaterialVariant::index`] order.
-    pub const ALL: [MaterialVariant; 4] = [
-        MaterialVariant { double_sided: false, mirrored: false },
-        MaterialVariant { double_sided: false, mirrored: true },
-        MaterialVariant { double_sided: true, mirrored: false },
-        MaterialVariant { double_sided: true, mirrored: true },
-    ];
+    /// Number of variants.
+    pub const COUNT: usize = 8;
+
+    /// The variant of an index (the inverse of [`MaterialVariant::index`]).
+    pub fn from_index(i: usize) -> Self {
+        Self { mirrored: i & 1 != 0, double_sided: i & 2 != 0, full: i & 4 != 0 }
+    }
 
     pub fn index(self) -> usize {
-        usize::from(self.double_sided) * 2 + usize::from(self.mirrored)
+        usize::from(self.full) * 4 + usize::from(self.double_sided) * 2 + usize::from(self.mirrored)
+    }
+
+    /// The variant that draws a material under a transform.
+    pub fn of(m: &Material, mirrored: bool) -> Self {
+        let full = MaterialUniform::texture_bits(m) != 0 || m.alpha_mode != AlphaMode::Opaque;
+        Self { double_sided: m.double_sided, mirrored, full }
     }
 }
 
@@ -185,7 +208,7 @@ impl GpuScene {
             }
             let n = m3.inverse().transpose();
             let sign = det.signum();
-            let variant = MaterialVariant { double_sided: material.double_sided, mirrored: det < 0.0 };
+            let variant = MaterialVariant::of(material, det < 0.0);
             groups.entry((variant.index(), inst.material, inst.mesh)).or_default().push(InstanceRaw {
                 model: inst.transform.to_cols_array_2d(),
                 normal: [
@@ -306,7 +329,11 @@ impl GpuScene {
     }
 
     /// Records the draws; `pipelines` are indexed by [`MaterialVariant::index`].
-    pub(crate) fn draw(&self, pass: &mut wgpu::RenderPass<'_>, pipelines: &[wgpu::RenderPipeline; 4]) {
+    pub(crate) fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        pipelines: &[wgpu::RenderPipeline; MaterialVariant::COUNT],
+    ) {
         pass.set_vertex_buffer(1, self.instances.slice(..));
         let (mut variant, mut material, mut mesh) = (usize::MAX, usize::MAX, usize::MAX);
         for d in &self.draws {
