@@ -10,6 +10,10 @@
 //! 2. [`AccumulatePass`] (compute): the per-light sums, in batches, into a storage buffer.
 //! 3. [`ResolvePass`] (fragment, full screen): sums → radiance, emissive, exposure, tone map.
 //!
+//! Scenes are the built-in [`Scene::sphere_grid`] or glTF 2.0 files through [`gltf::load`]
+//! (meshes, metallic-roughness materials and textures, point lights, cameras), uploaded once by
+//! [`GpuScene::new`].
+//!
 //! [`Renderer`] ties them together for one view; library users with their own device call
 //! [`Renderer::new`] with it and record frames into their own encoder. [`cpu`] is the CPU twin
 //! of the lighting, used by the tests.
