@@ -246,6 +246,26 @@ fn scenes_with_warnings_render_without_validation_errors() {
     gpu.check().expect("no validation error");
 }
 
+#[test]
+fn a_primitive_without_a_whole_triangle_draws_nothing_and_raises_no_validation_error() {
+    let path = quad_file("two-indices", 16, |root, w| {
+        let two = w.indices(&[0, 1], 16);
+        let mut degenerate = root["meshes"][0]["primitives"][0].clone();
+        degenerate["indices"] = json!(two);
+        root["meshes"] = json!([{ "primitives": [degenerate] }]);
+    });
+    let loaded = load(&path).expect("loads");
+    assert!(loaded.scene.meshes.iter().all(|m| m.indices.is_empty()));
+    let gpu = ltc_render::GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let gs = ltc_render::GpuScene::new(&gpu.device, &gpu.queue, &loaded.scene);
+    assert_eq!(gs.draw_count(), 0);
+    let mut r =
+        ltc_render::Renderer::new(&gpu.device, &gpu.queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb)
+            .expect("renderer");
+    r.render(&gpu.device, &gpu.queue, &gs, &loaded.scene.camera, &Default::default()).expect("render");
+    gpu.check().expect("no validation error");
+}
+
 /// The fuzz target's body (`fuzz/fuzz_targets/gltf_load.rs`) on seeded mutations of real files:
 /// flipped bytes, overwritten words and truncations must give an error or a scene, never a panic.
 #[test]
