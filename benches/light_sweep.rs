@@ -24,9 +24,6 @@ const LOCAL_RANGE: f32 = 0.35;
 const LOCAL_INTENSITY: f32 = 0.25;
 const SEED: u64 = 2024;
 
-/// Bounding radius of the built-in scene, which the culling lights' range was chosen for.
-const SPHERE_GRID_RADIUS: f32 = 7.22;
-
 struct Setup {
     /// Scene size relative to the built-in one.
     scale: f32,
@@ -102,7 +99,7 @@ fn setup() -> Setup {
         Some(path) => {
             let loaded = ltc_render::gltf::load(&path).unwrap_or_else(|e| panic!("{e}"));
             let radius = loaded.scene.bounds().map_or(1.0, |b| b.radius());
-            (loaded.scene, radius / SPHERE_GRID_RADIUS)
+            (loaded.scene, radius / ltc_render::scene::SPHERE_GRID_RADIUS)
         }
         None => (Scene::sphere_grid(), 1.0),
     };

@@ -253,22 +253,22 @@ fn build_scene(
     if scene.instances.is_empty() {
         problems.warn("the scene has no triangles to draw".into());
     }
-    scene.frame_from_bounds();
+    let bounds = scene.frame_from_bounds();
     if let Some((m, p)) = camera {
-        scene.camera = gltf_camera(&scene, m, &p);
+        scene.camera = gltf_camera(bounds, m, &p);
     }
     Ok(LoadedScene { scene, warnings: problems.warnings })
 }
 
 /// A glTF perspective camera (looking down its −z, +y up) as a [`Camera`], with its far plane
 /// (infinite in the file when absent) from the scene's bounds.
-fn gltf_camera(scene: &Scene, m: Mat4, p: &Perspective) -> Camera {
+fn gltf_camera(bounds: Option<crate::scene::Bounds>, m: Mat4, p: &Perspective) -> Camera {
     let position = m.transform_point3(Vec3::ZERO);
     let mut forward = m.transform_vector3(-Vec3::Z).normalize_or(-Vec3::Z);
     if forward.y.abs() > 0.9999 {
         forward = (forward + Vec3::new(0.0, 0.0, -1e-3)).normalize(); // our camera keeps +y up
     }
-    let (center, radius) = scene.bounds().map_or((Vec3::ZERO, 1.0), |b| (b.center(), b.radius()));
+    let (center, radius) = bounds.map_or((Vec3::ZERO, 1.0), |b| (b.center(), b.radius()));
     let along = (center - position).dot(forward);
     let near = if p.znear.is_finite() && p.znear > 0.0 { p.znear } else { radius * 0.01 };
     let far = p

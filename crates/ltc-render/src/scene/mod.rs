@@ -264,6 +264,9 @@ pub struct Scene {
 
 /// Roughness values of the sphere grid's columns.
 pub const GRID_ROUGHNESS: [f32; 7] = [0.0, 1.0 / 6.0, 2.0 / 6.0, 0.5, 4.0 / 6.0, 5.0 / 6.0, 1.0];
+/// Bounding radius of the sphere grid in metres (half its diagonal): the size that
+/// [`SPHERE_GRID_LIGHT_INTENSITY`] and the benchmarks' light ranges were chosen for.
+pub const SPHERE_GRID_RADIUS: f32 = 7.22;
 /// Total random-light intensity of the sphere grid, in candela.
 pub const SPHERE_GRID_LIGHT_INTENSITY: f32 = 50.0;
 /// Metallic values of the sphere grid's rows.
@@ -328,27 +331,21 @@ impl Scene {
     /// Places the camera, the random-light box and the random-light intensity from the scene's
     /// bounds: the camera looks at the centre from the front and above, far enough to see the
     /// bounding sphere; lights fill the box grown by 10 %, with an intensity that grows with the
-    /// square of the size. Scenes from millimetres to hundreds of metres come out alike.
+    /// square of the size. Scenes from millimetres to hundreds of metres come out alike. Returns
+    /// the bounds used (`None`, and nothing changed, for an empty scene).
     ///
     /// ```
     /// let mut s = ltc_render::Scene::sphere_grid();
-    /// s.frame_from_bounds();
-    /// assert!(s.camera.near < s.camera.far);
+    /// let b = s.frame_from_bounds().unwrap();
+    /// assert!(s.camera.near < s.camera.far && (b.radius() - ltc_render::scene::SPHERE_GRID_RADIUS).abs() < 0.01);
     /// ```
-    pub fn frame_from_bounds(&mut self) {
-        let Some(b) = self.bounds() else { return };
+    pub fn frame_from_bounds(&mut self) -> Option<Bounds> {
+        let b = self.bounds()?;
         self.camera = b.framing_camera(45f32.to_radians());
-        self.frame_lights_from_bounds();
-    }
-
-    /// Places the random-light box and intensity from the scene's bounds (as
-    /// [`Scene::frame_from_bounds`] does), keeping the camera.
-    pub fn frame_lights_from_bounds(&mut self) {
-        let Some(b) = self.bounds() else { return };
         let grow = b.size() * 0.1 + Vec3::splat(b.radius() * 0.02);
         self.light_bounds = (b.min - grow, b.max + grow);
-        let grid_radius = 7.2; // the sphere grid's bounding radius, which 50 cd was chosen for
-        self.light_intensity = SPHERE_GRID_LIGHT_INTENSITY * (b.radius() / grid_radius).powi(2);
+        self.light_intensity = SPHERE_GRID_LIGHT_INTENSITY * (b.radius() / SPHERE_GRID_RADIUS).powi(2);
+        Some(b)
     }
 
     /// `count` seeded random lights in [`Scene::light_bounds`], each of `intensity` candela with
