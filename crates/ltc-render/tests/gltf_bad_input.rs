@@ -79,6 +79,17 @@ fn a_missing_image_is_a_warning_and_the_factors_are_used() {
 }
 
 #[test]
+fn a_buffer_uri_naming_a_folder_or_a_device_is_an_error_not_a_hang() {
+    let path = quad_file("dev-zero", 16, |_, _| {});
+    let mut root: Value = serde_json::from_str(&std::fs::read_to_string(&path).expect("read")).expect("json");
+    for uri in ["file:///dev/zero", "."] {
+        root["buffers"][0]["uri"] = json!(uri);
+        std::fs::write(&path, root.to_string()).expect("write");
+        assert_names(&error_of(&path), &path, &format!("buffer 0: '{uri}' is not a regular file"));
+    }
+}
+
+#[test]
 fn an_accessor_out_of_range_is_an_error() {
     let path = quad_file("accessor-range", 16, |root, _| root["accessors"] = json!(null));
     // The writer fills accessors in; make POSITION claim more elements than its view holds.

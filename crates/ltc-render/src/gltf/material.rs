@@ -37,6 +37,15 @@ impl<'a> TextureCache<'a> {
             }
             _ => format!("image {index}"),
         };
+        let source = match image.source() {
+            gltf::image::Source::Uri { uri, .. } => super::check_external(self.base, uri),
+            gltf::image::Source::View { .. } => Ok(()),
+        };
+        if let Err(e) = source {
+            problems.warn(format!("{name}: {e}; materials use their factors instead"));
+            self.images.insert(index, None);
+            return None;
+        }
         let decoded = match gltf::image::Data::from_source(image.source(), self.base, self.buffers) {
             Ok(data) => match to_rgba8(&data) {
                 Some(rgba) => Some((data.width, data.height, std::sync::Arc::new(rgba))),

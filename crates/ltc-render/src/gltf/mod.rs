@@ -132,6 +132,9 @@ fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedSce
             }
             gltf::buffer::Source::Uri(u) => format!("buffer {} ('{u}')", b.index()),
         };
+        if let gltf::buffer::Source::Uri(u) = b.source() {
+            check_external(base, u).map_err(|e| err(format!("buffer {}: {e}", b.index())))?;
+        }
         let data = gltf::buffer::Data::from_source_and_blob(b.source(), base, &mut blob)
             .map_err(|e| err(format!("{what} cannot be loaded ({e})")))?;
         if data.len() < b.length() {
@@ -186,8 +189,8 @@ fn precheck(json: &gltf::json::Root) -> Result<(), String> {
     Ok(())
 }
 
-/// Whether %XX escapes in a URI decode to valid UTF-8.
-fn percent_decodes_to_utf8(uri: &str) -> bool {
+/// A URI with its %XX escapes decoded; `None` if that is not valid UTF-8.
+fn percent_decode(uri: &str) -> Option<String> {
     let b = uri.as_bytes();
     let mut out = Vec::with_capacity(b.len());
     let mut i = 0;
@@ -204,7 +207,32 @@ fn percent_decodes_to_utf8(uri: &str) -> bool {
             }
         }
     }
-    String::from_utf8(out).is_ok()
+    String::from_utf8(out).ok()
+}
+
+fn percent_decodes_to_utf8(uri: &str) -> bool {
+    percent_decode(uri).is_some()
+}
+
+/// The file an external URI names, as gltf's importer resolves it (relative to `base`, or a
+/// `file:` URI); `None` for `data:` and other schemes.
+fn external_path(base: Option<&Path>, uri: &str) -> Option<std::path::PathBuf> {
+    if let Some(rest) = uri.strip_prefix("file://").or_else(|| uri.strip_prefix("file:")) {
+        return Some(rest.into());
+    }
+    if uri.contains(':') {
+        return None;
+    }
+    Some(base?.join(percent_decode(uri)?))
+}
+
+/// Refuses an external URI that names something other than a regular file (a folder, a device
+/// such as `/dev/zero`, a FIFO), which would otherwise fail late or never finish reading.
+pub(crate) fn check_external(base: Option<&Path>, uri: &str) -> Result<(), String> {
+    match external_path(base, uri) {
+        Some(p) if p.exists() && !p.is_file() => Err(format!("'{uri}' is not a regular file")),
+        _ => Ok(()),
+    }
 }
 
 struct Builder<'a> {
