@@ -98,7 +98,8 @@ impl<'a> TextureCache<'a> {
     }
 }
 
-/// Any of glTF's decoded pixel formats as RGBA8 (16-bit channels keep their high byte).
+/// Any of glTF's decoded pixel formats as RGBA8 (16-bit channels keep their high byte). Two
+/// channels are luminance and alpha: gltf decodes a grey + alpha PNG to `R8G8`.
 fn to_rgba8(d: &gltf::image::Data) -> Option<Vec<u8>> {
     use gltf::image::Format::*;
     let n = d.width as usize * d.height as usize;
@@ -106,11 +107,11 @@ fn to_rgba8(d: &gltf::image::Data) -> Option<Vec<u8>> {
     let out: Vec<u8> = match d.format {
         R8G8B8A8 => px.clone(),
         R8G8B8 => px.chunks_exact(3).flat_map(|c| [c[0], c[1], c[2], 255]).collect(),
-        R8G8 => px.chunks_exact(2).flat_map(|c| [c[0], c[1], 0, 255]).collect(),
+        R8G8 => px.chunks_exact(2).flat_map(|c| [c[0], c[0], c[0], c[1]]).collect(),
         R8 => px.iter().flat_map(|&c| [c, c, c, 255]).collect(),
         R16G16B16A16 => px.chunks_exact(8).flat_map(|c| [c[1], c[3], c[5], c[7]]).collect(),
         R16G16B16 => px.chunks_exact(6).flat_map(|c| [c[1], c[3], c[5], 255]).collect(),
-        R16G16 => px.chunks_exact(4).flat_map(|c| [c[1], c[3], 0, 255]).collect(),
+        R16G16 => px.chunks_exact(4).flat_map(|c| [c[1], c[1], c[1], c[3]]).collect(),
         R16 => px.chunks_exact(2).flat_map(|c| [c[1], c[1], c[1], 255]).collect(),
         _ => return None,
     };
@@ -188,5 +189,26 @@ pub(super) fn material(
             gltf::material::AlphaMode::Blend => AlphaMode::Blend,
         },
         double_sided: m.double_sided(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn data(format: gltf::image::Format, pixels: Vec<u8>) -> gltf::image::Data {
+        gltf::image::Data { pixels, format, width: 1, height: 1 }
+    }
+
+    #[test]
+    fn every_decoded_format_becomes_rgba8() {
+        use gltf::image::Format::*;
+        assert_eq!(to_rgba8(&data(R8, vec![7])), Some(vec![7, 7, 7, 255]));
+        assert_eq!(to_rgba8(&data(R8G8, vec![7, 9])), Some(vec![7, 7, 7, 9]), "grey + alpha");
+        assert_eq!(to_rgba8(&data(R8G8B8, vec![1, 2, 3])), Some(vec![1, 2, 3, 255]));
+        assert_eq!(to_rgba8(&data(R16G16B16A16, vec![0, 1, 0, 2, 0, 3, 0, 4])), Some(vec![1, 2, 3, 4]));
+        assert_eq!(to_rgba8(&data(R16G16, vec![0, 5, 0, 6])), Some(vec![5, 5, 5, 6]));
+        assert_eq!(to_rgba8(&data(R8G8B8A8, vec![1, 2])), None, "short pixel data");
+        assert_eq!(to_rgba8(&data(R32G32B32FLOAT, vec![0; 12])), None);
     }
 }
