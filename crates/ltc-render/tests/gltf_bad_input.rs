@@ -277,6 +277,30 @@ fn a_primitive_without_a_whole_triangle_draws_nothing_and_raises_no_validation_e
     gpu.check().expect("no validation error");
 }
 
+#[test]
+fn a_scene_built_by_hand_with_bad_texture_data_renders_with_defaults() {
+    use ltc_render::scene::{ColorSpace, Sampler, Texture};
+    let mut scene = ltc_render::Scene::sphere_grid();
+    scene.textures.push(Texture {
+        width: 4,
+        height: 4,
+        rgba8: vec![0; 7],
+        color_space: ColorSpace::Srgb,
+        sampler: Sampler::default(),
+    });
+    scene.materials[0].base_color_texture = Some(0); // data too short
+    scene.materials[1].normal_texture = Some(5); // no such texture
+    assert!(!scene.textures[0].is_valid() && scene.textures[0].mip_chain().is_empty());
+    let gpu = ltc_render::GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let gs = ltc_render::GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r =
+        ltc_render::Renderer::new(&gpu.device, &gpu.queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb)
+            .expect("renderer");
+    r.set_lights(&gpu.device, &scene.random_lights(1, 10)).expect("lights");
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &Default::default()).expect("render");
+    gpu.check().expect("no validation error");
+}
+
 /// The fuzz target's body (`fuzz/fuzz_targets/gltf_load.rs`) on seeded mutations of real files:
 /// flipped bytes, overwritten words and truncations must give an error or a scene, never a panic.
 #[test]

@@ -160,7 +160,9 @@ pub struct GpuScene {
 
 impl GpuScene {
     /// Uploads a scene: meshes, instances, material uniforms, and textures with their mip chains.
-    /// An instance whose mesh or material index is out of range is not drawn.
+    /// An instance whose mesh or material index is out of range is not drawn; a texture index out
+    /// of range, or a texture whose data does not match its size, samples as white (a flat normal
+    /// for normal maps).
     ///
     /// ```no_run
     /// let gpu = ltc_render::GpuContext::new()?;
@@ -258,9 +260,10 @@ impl GpuScene {
         let layout = material_layout(device);
         let white = Texture::solid([255; 4], ColorSpace::Linear);
         let flat_normal = Texture::solid([128, 128, 255, 255], ColorSpace::Linear);
-        let defaults = [white.upload(device, queue), flat_normal.upload(device, queue)];
-        let default_sampler = device.create_sampler(&white.sampler.descriptor());
-        let views: Vec<wgpu::TextureView> = scene.textures.iter().map(|t| t.upload(device, queue)).collect();
+        let defaults = [white, flat_normal].map(|t| t.upload(device, queue).expect("a 1×1 texture is valid"));
+        let default_sampler = device.create_sampler(&super::Sampler::default().descriptor());
+        let views: Vec<Option<wgpu::TextureView>> =
+            scene.textures.iter().map(|t| t.upload(device, queue)).collect();
         let mut samplers = HashMap::new();
         for t in &scene.textures {
             samplers.entry(t.sampler).or_insert_with(|| device.create_sampler(&t.sampler.descriptor()));
@@ -286,8 +289,10 @@ impl GpuScene {
                     }),
                 }];
                 for (slot, (texture, default)) in slots.into_iter().enumerate() {
-                    let (view, sampler) = match texture.filter(|&t| t < views.len()) {
-                        Some(t) => (&views[t], &samplers[&scene.textures[t].sampler]),
+                    let uploaded =
+                        texture.and_then(|t| Some((views.get(t)?.as_ref()?, &scene.textures[t].sampler)));
+                    let (view, sampler) = match uploaded {
+                        Some((view, sampler)) => (view, &samplers[sampler]),
                         None => (&defaults[default], &default_sampler),
                     };
                     let binding = 1 + 2 * slot as u32;

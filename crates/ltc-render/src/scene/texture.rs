@@ -89,7 +89,8 @@ fn linear_to_srgb(c: f32) -> f32 {
 
 impl Texture {
     /// The mip chain down to 1×1, each level a 2×2 box filter of the one above (odd edges
-    /// clamp). sRGB colour is averaged in linear light; alpha and linear data as stored.
+    /// clamp). sRGB colour is averaged in linear light; alpha and linear data as stored. Empty for
+    /// a texture that is not [`Texture::is_valid`].
     ///
     /// ```
     /// use ltc_render::scene::{ColorSpace, Sampler, Texture};
@@ -99,6 +100,9 @@ impl Texture {
     /// assert!(mips[2].2.iter().all(|&x| x == 255));
     /// ```
     pub fn mip_chain(&self) -> Vec<(u32, u32, Vec<u8>)> {
+        if !self.is_valid() {
+            return vec![];
+        }
         let decode: Vec<f32> = (0..256u32)
             .map(|i| match self.color_space {
                 ColorSpace::Srgb => srgb_to_linear(i as f32 / 255.0),
@@ -133,8 +137,19 @@ impl Texture {
         levels
     }
 
+    /// Whether the texel data matches the size (width × height × 4 bytes, neither zero).
+    pub fn is_valid(&self) -> bool {
+        self.width > 0
+            && self.height > 0
+            && self.rgba8.len() as u64 == u64::from(self.width) * u64::from(self.height) * 4
+    }
+
     /// Uploads the texture with its mip chain; levels larger than the device allows are left out.
-    pub(crate) fn upload(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> wgpu::TextureView {
+    /// `None` for a texture that is not [`Texture::is_valid`].
+    pub(crate) fn upload(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Option<wgpu::TextureView> {
+        if !self.is_valid() {
+            return None;
+        }
         let max = device.limits().max_texture_dimension_2d;
         let levels: Vec<_> = self.mip_chain().into_iter().filter(|l| l.0 <= max && l.1 <= max).collect();
         let format = match self.color_space {
@@ -169,7 +184,7 @@ impl Texture {
                 wgpu::Extent3d { width: *lw, height: *lh, depth_or_array_layers: 1 },
             );
         }
-        texture.create_view(&wgpu::TextureViewDescriptor::default())
+        Some(texture.create_view(&wgpu::TextureViewDescriptor::default()))
     }
 
     /// A 1×1 texture of one texel, sampled with the default sampler.
