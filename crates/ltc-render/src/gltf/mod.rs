@@ -162,7 +162,7 @@ fn precheck(json: &gltf::json::Root) -> Result<(), String> {
     let uris = buffers.chain(json.images.iter().enumerate().map(|(i, im)| ("image", i, &im.uri)));
     for (what, i, uri) in uris {
         if let Some(uri) = uri.as_deref().filter(|u| !u.contains(':')) {
-            if !percent_decodes_to_utf8(uri) {
+            if percent_decode(uri).is_none() {
                 return Err(format!("{what} {i}: the uri {uri:?} does not decode to UTF-8"));
             }
         }
@@ -208,10 +208,6 @@ fn percent_decode(uri: &str) -> Option<String> {
         }
     }
     String::from_utf8(out).ok()
-}
-
-fn percent_decodes_to_utf8(uri: &str) -> bool {
-    percent_decode(uri).is_some()
 }
 
 /// The file an external URI names, as gltf's importer resolves it (relative to `base`, or a

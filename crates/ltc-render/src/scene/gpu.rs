@@ -2,7 +2,7 @@
 
 use super::{AlphaMode, ColorSpace, Material, Scene, Texture};
 use glam::Mat3;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::ops::Range;
 use wgpu::util::DeviceExt;
 
@@ -192,8 +192,9 @@ impl GpuScene {
             })
             .collect();
 
-        // Group instances by (pipeline variant, material, mesh) so that each group is one draw.
-        let mut groups: HashMap<(usize, usize, usize), Vec<InstanceRaw>> = HashMap::new();
+        // Group instances by (pipeline variant, material, mesh), in that order, so that each group
+        // is one draw and pipeline and material changes are fewest.
+        let mut groups: BTreeMap<(usize, usize, usize), Vec<InstanceRaw>> = BTreeMap::new();
         for inst in &scene.instances {
             let (Some(mesh), Some(material)) =
                 (scene.meshes.get(inst.mesh), scene.materials.get(inst.material))
@@ -220,13 +221,11 @@ impl GpuScene {
                 ],
             });
         }
-        let mut keys: Vec<_> = groups.keys().copied().collect();
-        keys.sort_unstable();
         let mut raw = vec![];
         let mut draws = vec![];
-        for key in keys {
+        for (key, instances) in groups {
             let start = raw.len() as u32;
-            raw.extend_from_slice(&groups[&key]);
+            raw.extend(instances);
             draws.push(Draw {
                 variant: key.0,
                 material: key.1,

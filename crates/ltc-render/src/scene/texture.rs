@@ -147,16 +147,13 @@ impl Texture {
     /// Uploads the texture with its mip chain; levels larger than the device allows are left out.
     /// `None` for a texture that is not [`Texture::is_valid`].
     pub(crate) fn upload(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Option<wgpu::TextureView> {
-        if !self.is_valid() {
-            return None;
-        }
         let max = device.limits().max_texture_dimension_2d;
         let levels: Vec<_> = self.mip_chain().into_iter().filter(|l| l.0 <= max && l.1 <= max).collect();
+        let &(w, h, _) = levels.first()?; // empty for an invalid texture; 1×1 always fits
         let format = match self.color_space {
             ColorSpace::Srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
             ColorSpace::Linear => wgpu::TextureFormat::Rgba8Unorm,
         };
-        let (w, h) = (levels[0].0, levels[0].1);
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("material texture"),
             size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
