@@ -286,8 +286,9 @@ impl ViewCore {
         let culled = self.culled();
         let (t, k) = (self.time, s.intensity.max(0.0));
         // Circles of 0.35 m in the built-in scene, scaled with the light box.
-        let (lo, hi) = self.scene.light_bounds;
-        let radius = 0.35 * (hi - lo).length() / 10.76;
+        let diagonal = |(lo, hi): (Vec3, Vec3)| (hi - lo).length();
+        let radius =
+            0.35 * diagonal(self.scene.light_bounds) / diagonal(ltc_render::scene::SPHERE_GRID_LIGHT_BOUNDS);
         let lights: Vec<PointLight> = self
             .base_lights
             .iter()

@@ -267,6 +267,8 @@ pub const GRID_ROUGHNESS: [f32; 7] = [0.0, 1.0 / 6.0, 2.0 / 6.0, 0.5, 4.0 / 6.0,
 /// Bounding radius of the sphere grid in metres (half its diagonal): the size that
 /// [`SPHERE_GRID_LIGHT_INTENSITY`] and the benchmarks' light ranges were chosen for.
 pub const SPHERE_GRID_RADIUS: f32 = 7.22;
+/// The box (min, max) the sphere grid's random lights are placed in, metres.
+pub const SPHERE_GRID_LIGHT_BOUNDS: (Vec3, Vec3) = (Vec3::new(-4.5, 0.1, -2.8), Vec3::new(4.5, 2.0, 2.8));
 /// Total random-light intensity of the sphere grid, in candela.
 pub const SPHERE_GRID_LIGHT_INTENSITY: f32 = 50.0;
 /// Metallic values of the sphere grid's rows.
@@ -305,7 +307,7 @@ impl Scene {
                 far: 30.0,
             },
             lights: vec![],
-            light_bounds: (Vec3::new(-4.5, 0.1, -2.8), Vec3::new(4.5, 2.0, 2.8)),
+            light_bounds: SPHERE_GRID_LIGHT_BOUNDS,
             light_intensity: SPHERE_GRID_LIGHT_INTENSITY,
         }
     }
