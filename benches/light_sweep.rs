@@ -14,7 +14,7 @@
 
 use criterion::{criterion_group, Criterion};
 use ltc_render::{
-    wgpu, Culling, GpuContext, GpuScene, PassTimes, PointLight, Renderer, ResolveSettings, Scene, ShadingMode,
+    wgpu, FrameSettings, GpuContext, GpuScene, LightLoop, PassTimes, PointLight, Renderer, Scene, ShadingMode,
 };
 use std::time::{Duration, Instant};
 
@@ -44,33 +44,48 @@ enum Lights {
 struct Case {
     name: &'static str,
     mode: ShadingMode,
-    culling: Culling,
+    light_loop: LightLoop,
     lights: Lights,
 }
 
 const TABLE1: [Case; 3] = [
-    Case { name: "brdf", mode: ShadingMode::Brdf, culling: Culling::BruteForce, lights: Lights::Unbounded },
-    Case { name: "ltc", mode: ShadingMode::Ltc, culling: Culling::BruteForce, lights: Lights::Unbounded },
-    Case { name: "floor", mode: ShadingMode::Floor, culling: Culling::BruteForce, lights: Lights::Unbounded },
+    Case {
+        name: "brdf",
+        mode: ShadingMode::Brdf,
+        light_loop: LightLoop::BruteForce,
+        lights: Lights::Unbounded,
+    },
+    Case {
+        name: "ltc",
+        mode: ShadingMode::Ltc,
+        light_loop: LightLoop::BruteForce,
+        lights: Lights::Unbounded,
+    },
+    Case {
+        name: "floor",
+        mode: ShadingMode::Floor,
+        light_loop: LightLoop::BruteForce,
+        lights: Lights::Unbounded,
+    },
 ];
 
 const CULLING: [Case; 3] = [
     Case {
         name: "ltc-brute-local",
         mode: ShadingMode::Ltc,
-        culling: Culling::BruteForce,
+        light_loop: LightLoop::BruteForce,
         lights: Lights::Local,
     },
     Case {
         name: "ltc-clustered",
         mode: ShadingMode::Ltc,
-        culling: Culling::Clustered,
+        light_loop: LightLoop::Clustered,
         lights: Lights::Local,
     },
     Case {
         name: "brdf-clustered",
         mode: ShadingMode::Brdf,
-        culling: Culling::Clustered,
+        light_loop: LightLoop::Clustered,
         lights: Lights::Local,
     },
 ];
@@ -122,7 +137,7 @@ fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<PointLight> {
 /// One frame's pass times: GPU timestamps, or wall time around a blocking poll (all of it
 /// counted as accumulation) where the adapter has none.
 fn frame(s: &mut Setup, case: &Case) -> (PassTimes, bool) {
-    let settings = ResolveSettings { mode: case.mode, culling: case.culling, ..Default::default() };
+    let settings = FrameSettings { mode: case.mode, light_loop: case.light_loop, ..Default::default() };
     let t0 = Instant::now();
     s.renderer
         .render(&s.gpu.device, &s.gpu.queue, &s.gpu_scene, &s.scene.camera, &settings)
@@ -209,7 +224,7 @@ fn report() {
             s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
             for case in TABLE1.iter().chain(&CULLING).filter(|c| c.lights == kind) {
                 row.push(measure(&mut s, case, frames, &mut timestamps));
-                if case.culling == Culling::Clustered && case.mode == ShadingMode::Ltc {
+                if case.light_loop == LightLoop::Clustered && case.mode == ShadingMode::Ltc {
                     refs.push(s.renderer.cluster_stats().unwrap_or_default());
                 }
             }

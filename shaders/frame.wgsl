@@ -68,7 +68,7 @@ fn shading_n_dot_v(s: Surface) -> f32 {
     return clamp(dot(s.normal, s.view), 1e-4, 1.0);
 }
 
-// The local frame of NOTES.md: t1 = normalize(v - n (n.v)), t2 = n x t1. Where v is along n,
+// The local frame (docs/method.md, §3): t1 = normalize(v - n (n.v)), t2 = n x t1. Where v is along n,
 // any unit t1 orthogonal to n (Duff et al. 2017).
 fn tangent_t1(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let t = v - n * dot(n, v);

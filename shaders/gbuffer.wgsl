@@ -1,5 +1,6 @@
 // The G-buffer pass: instanced meshes with glTF metallic-roughness materials write normal +
 // roughness, base colour + metallic, emissive + occlusion and the distance along the camera ray.
+// ALPHA_* and TEXTURE_* come from the generated constants (ltc_render::shaders::constants).
 
 struct Camera {
     view_proj: mat4x4<f32>,
@@ -7,10 +8,6 @@ struct Camera {
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
-
-const ALPHA_OPAQUE: u32 = 0u;
-const ALPHA_MASK: u32 = 1u;
-const ALPHA_BLEND: u32 = 2u;
 
 struct MaterialUniform {
     base_color: vec4<f32>,
@@ -25,12 +22,6 @@ struct MaterialUniform {
 // false for the pipeline of untextured, opaque materials: the texture reads and the discard are
 // compiled out (a discard alone keeps a CPU rasterizer from testing depth early).
 override MATERIAL_FULL: bool = true;
-
-const TEXTURE_BASE_COLOR: u32 = 1u;
-const TEXTURE_METALLIC_ROUGHNESS: u32 = 2u;
-const TEXTURE_NORMAL: u32 = 4u;
-const TEXTURE_OCCLUSION: u32 = 8u;
-const TEXTURE_EMISSIVE: u32 = 16u;
 
 @group(1) @binding(0) var<uniform> material: MaterialUniform;
 @group(1) @binding(1) var base_color_texture: texture_2d<f32>;

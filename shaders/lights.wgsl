@@ -8,6 +8,15 @@ struct Light {
     intensity: vec4<f32>,
 }
 
+// A light as one shading point sees it, once it reaches the point: L = p_light - p
+// (unnormalized), d2 = L.L, n.L (unnormalized, > 0) and the range window.
+struct LightSample {
+    l: vec3<f32>,
+    d2: f32,
+    n_dot_l: f32,
+    window: f32,
+}
+
 struct Sums {
     spec: vec3<f32>,
     diff: vec3<f32>,

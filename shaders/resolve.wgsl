@@ -1,17 +1,8 @@
 // The resolve pass (full-screen): turns the per-pixel sums into radiance.
-// Composed after frame.wgsl, ltc.wgsl and tonemap.wgsl.
 //
 // LTC mode (Eq. 27): L = (F0 n_D + (1 - F0) f_D) |M_s^-1|/pi S_spec + c n_d |M_d^-1|/pi S_diff.
 // BRDF mode (Eq. 28): L = S_spec + c S_diff.  Floor: L = S_diff.
 // Emissive is added, then exposure and the tone map for the display target.
-
-const MODE_LTC: u32 = 0u;
-const MODE_BRDF: u32 = 1u;
-const MODE_FLOOR: u32 = 2u;
-const VIEW_FULL: u32 = 0u;
-const VIEW_SPECULAR: u32 = 1u;
-const VIEW_DIFFUSE: u32 = 2u;
-const VIEW_LIGHT_COUNT: u32 = 3u;
 
 struct Resolve {
     // mode, view, tone map, 0
@@ -20,8 +11,8 @@ struct Resolve {
     params: vec4<f32>,
 }
 
-@group(2) @binding(0) var<storage, read> sums: array<vec4<f32>>;
-@group(2) @binding(1) var<uniform> resolve: Resolve;
+@group(2) @binding(0) var<uniform> resolve: Resolve;
+@group(2) @binding(1) var<storage, read> sums: array<vec4<f32>>;
 
 struct VertexOut {
     @builtin(position) position: vec4<f32>,
@@ -71,9 +62,9 @@ fn fs_resolve(in: VertexOut) -> Targets {
     if s.covered {
         let lobes = resolve_lobes(s, sums[o].xyz, sums[o + 1u].xyz, resolve.flags.x);
         switch resolve.flags.y {
-            case 1u: { radiance = lobes[0]; }
-            case 2u: { radiance = lobes[1]; }
-            default: { radiance = lobes[0] + lobes[1] + s.emissive; }
+            case VIEW_SPECULAR: { radiance = lobes[0]; }
+            case VIEW_DIFFUSE: { radiance = lobes[1]; }
+            case VIEW_FULL, default: { radiance = lobes[0] + lobes[1] + s.emissive; }
         }
     }
     let display = tonemap(radiance * resolve.params.x, resolve.flags.z);

@@ -1,8 +1,4 @@
-// Named tone maps for the display target.
-
-const TONEMAP_CLAMP: u32 = 0u;
-const TONEMAP_REINHARD: u32 = 1u;
-const TONEMAP_ACES: u32 = 2u;
+// Named tone maps for the display target (TONEMAP_* codes: ltc_render::ToneMap).
 
 // Reinhard 2002, x / (1 + x), per channel.
 fn tonemap_reinhard(x: vec3<f32>) -> vec3<f32> {
@@ -21,8 +17,8 @@ fn tonemap_aces(x: vec3<f32>) -> vec3<f32> {
 
 fn tonemap(x: vec3<f32>, op: u32) -> vec3<f32> {
     switch op {
-        case 1u: { return tonemap_reinhard(x); }
-        case 2u: { return tonemap_aces(x); }
-        default: { return clamp(x, vec3<f32>(0.0), vec3<f32>(1.0)); }
+        case TONEMAP_REINHARD: { return tonemap_reinhard(x); }
+        case TONEMAP_ACES: { return tonemap_aces(x); }
+        case TONEMAP_CLAMP, default: { return clamp(x, vec3<f32>(0.0), vec3<f32>(1.0)); }
     }
 }

@@ -4,7 +4,7 @@
 use ltc_fit::fit::{fit_table, FitConfig};
 use ltc_fit::Lobe;
 use ltc_render::cpu::shade_image;
-use ltc_render::{wgpu, GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode};
+use ltc_render::{wgpu, FrameSettings, GpuContext, GpuScene, Renderer, Scene, ShadingMode};
 
 #[test]
 fn a_coarse_fit_from_ltc_fit_renders_and_matches_the_cpu_twin() {
@@ -26,7 +26,7 @@ fn a_coarse_fit_from_ltc_fit_renders_and_matches_the_cpu_twin() {
         Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
     let lights = scene.random_lights(21, 60);
     r.set_lights(&gpu.device, &lights).expect("lights");
-    let settings = ResolveSettings { mode: ShadingMode::Ltc, ..Default::default() };
+    let settings = FrameSettings { mode: ShadingMode::Ltc, ..Default::default() };
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
     let embedded = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
 

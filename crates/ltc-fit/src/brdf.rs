@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 /// peak of D at 1/(πα²) ≈ 3.2e7, well inside f32 range on the GPU.
 pub const ALPHA_MIN: f64 = 1e-4;
 
-/// α = max(r², `ALPHA_MIN`): the perceptual-to-linear roughness remapping (NOTES.md, "Roughness").
+/// α = max(r², `ALPHA_MIN`): the perceptual-to-linear roughness remapping (docs/method.md, §1).
 ///
 /// ```
 /// assert_eq!(ltc_fit::brdf::alpha_from_roughness(0.5), 0.25);
@@ -106,7 +106,7 @@ pub fn visibility_smith_ggx_correlated(n_dot_v: f64, n_dot_l: f64, alpha: f64) -
 }
 
 /// Schlick's Fresnel approximation — Schlick 1994; chapter Eq. 6 (with the 5th power on
-/// (1 − v·h), as NOTES.md corrects): F = F0 + (1 − F0)(1 − v·h)⁵.
+/// (1 − v·h); docs/method.md, §6): F = F0 + (1 − F0)(1 − v·h)⁵.
 ///
 /// ```
 /// use glam::DVec3;
@@ -157,7 +157,7 @@ pub struct Material {
 }
 
 impl Material {
-    /// Diffuse colour c = baseColor · (1 − metallic) (NOTES.md, "Metallic workflow").
+    /// Diffuse colour c = baseColor · (1 − metallic) (docs/method.md, §1).
     ///
     /// ```
     /// use glam::DVec3;
@@ -260,7 +260,7 @@ pub fn diffuse_lobe(v: DVec3, l: DVec3, roughness: f64) -> f64 {
     diffuse_burley(v.z, l.z, l.dot(h).max(0.0), roughness) * l.z
 }
 
-/// The view direction of the local frame for a view cosine: v = (sinθ, 0, cosθ) (NOTES.md, "Frame").
+/// The view direction of the local frame for a view cosine: v = (sinθ, 0, cosθ) (docs/method.md, §3).
 ///
 /// ```
 /// let v = ltc_fit::brdf::local_view(1.0);
@@ -274,7 +274,7 @@ pub fn local_view(cos_theta: f64) -> DVec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fit::Target;
+    use crate::lobe::Target;
     use crate::table::Lobe;
 
     const ROUGHNESS: [f64; 8] = [0.0, 0.01, 0.05, 0.1, 0.25, 0.5, 0.75, 1.0];

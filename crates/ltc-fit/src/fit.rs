@@ -11,15 +11,10 @@
 //! rougher neighbour; the rough column is fitted first, marching in θ. Rows run in parallel
 //! (rayon) and are collected in order, so the result does not depend on the thread count.
 
-use crate::brdf::{diffuse_lobe, local_view, pow5_one_minus, specular_lobe};
+use crate::lobe::{SampleSet, Target};
 use crate::ltc::Ltc;
 use crate::optimize::nelder_mead;
-use crate::sampling::{
-    hammersley, pdf_cosine, pdf_ggx_reflection, pdf_uniform, sample_cosine, sample_ggx_reflection,
-    sample_uniform,
-};
 use crate::table::{cos_theta_of_index, Lobe, LtcTable, TableNode, DEFAULT_ALPHA_MIN};
-use glam::DVec3;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
@@ -62,143 +57,33 @@ impl Default for FitConfig {
     }
 }
 
-/// The lobe at one node, as the fitter sees it.
-#[derive(Clone, Copy, Debug)]
-pub struct Target {
-    /// Which lobe.
-    pub lobe: Lobe,
-    /// Perceptual roughness.
-    pub roughness: f64,
-    /// α (with the floor applied).
-    pub alpha: f64,
-    /// Local view direction (sinθ, 0, cosθ).
-    pub view: DVec3,
-}
-
-impl Target {
-    /// The target at a roughness and view cosine.
-    pub fn new(lobe: Lobe, roughness: f64, cos_theta: f64, alpha_min: f64) -> Self {
-        let r = roughness.clamp(0.0, 1.0);
-        Self { lobe, roughness: r, alpha: (r * r).max(alpha_min), view: local_view(cos_theta) }
+/// The objective for an LTC scaled by `magnitude`, over a node's sample set.
+fn objective_error(set: &SampleSet, ltc: &Ltc, magnitude: f64, objective: Objective) -> f64 {
+    // The physical branch: the normal lies inside the lobe's support (m22 > 0). A second
+    // minimum with m22 < 0 hides its surplus below the horizon; it fits a node as well but
+    // cannot be interpolated with its neighbours.
+    if !ltc.is_valid() || ltc.m22 <= 0.0 {
+        return 1e300;
     }
-
-    /// The lobe's value in direction `l` (0 below the horizon).
-    pub fn eval(&self, l: DVec3) -> f64 {
-        match self.lobe {
-            Lobe::Specular => specular_lobe(self.view, l, self.alpha),
-            Lobe::Diffuse => diffuse_lobe(self.view, l, self.roughness),
-        }
-    }
-
-    /// A direction drawn by importance sampling of the lobe (GGX reflection or cosine).
-    pub fn sample(&self, u: (f64, f64)) -> DVec3 {
-        match self.lobe {
-            Lobe::Specular => sample_ggx_reflection(self.view, self.alpha, u),
-            Lobe::Diffuse => sample_cosine(u),
-        }
-    }
-
-    /// Density of [`Target::sample`].
-    pub fn pdf(&self, l: DVec3) -> f64 {
-        match self.lobe {
-            Lobe::Specular => pdf_ggx_reflection(self.view, l, self.alpha),
-            Lobe::Diffuse => pdf_cosine(l),
-        }
-    }
-
-    /// Factor applied to row 2 of M⁻¹ in the fit's parameters (α for specular, 1 for diffuse),
-    /// so that all four parameters stay of order one at every roughness.
-    fn row2_scale(&self) -> f64 {
-        match self.lobe {
-            Lobe::Specular => self.alpha,
-            Lobe::Diffuse => 1.0,
-        }
-    }
-
-    /// Magnitude and Fresnel integrals over the upper hemisphere, by importance sampling of the
-    /// lobe mixed with uniform directions (which keep the estimate converging at grazing views,
-    /// where reflected directions pile up at the horizon): (∫B, ∫B·(1 − v·h)⁵) for specular,
-    /// (∫(f_d/c)(n·l), 0) for diffuse.
-    pub fn magnitudes(&self, n: u32) -> (f64, f64) {
-        let set = SampleSet::new(self, n);
-        let (mut m, mut f) = (0.0, 0.0);
-        for i in 0..set.x.len() {
-            let b = set.weight[i] * set.target[i];
-            m += b;
-            if self.lobe == Lobe::Specular {
-                let l = DVec3::new(set.x[i], set.y2[i].sqrt(), set.z[i]);
-                f += b * pow5_one_minus(self.view.dot((self.view + l).normalize_or_zero()));
-            }
-        }
-        (m, f)
-    }
-}
-
-/// A fixed set of upper-hemisphere directions with estimator weights and target values.
-struct SampleSet {
-    x: Vec<f64>,
-    y2: Vec<f64>,
-    z: Vec<f64>,
-    weight: Vec<f64>,
-    target: Vec<f64>,
-}
-
-impl SampleSet {
-    /// 3/4 of the directions importance-sample the target, 1/4 are uniform (a defensive mixture,
-    /// so that an LTC lobe that strays from the target is still seen).
-    fn new(t: &Target, n: u32) -> Self {
-        let n_main = n * 3 / 4;
-        let n_uni = n - n_main;
-        let (c_main, c_uni) = (f64::from(n_main) / f64::from(n), f64::from(n_uni) / f64::from(n));
-        let mut s = SampleSet { x: vec![], y2: vec![], z: vec![], weight: vec![], target: vec![] };
-        let dirs = (0..n_main)
-            .map(|i| t.sample(hammersley(i, n_main, (0.0, 0.0))))
-            .chain((0..n_uni).map(|i| sample_uniform(hammersley(i, n_uni, (0.5, 0.5)))));
-        for l in dirs {
-            if l.z <= 0.0 {
-                continue;
-            }
-            let p = c_main * t.pdf(l) + c_uni * pdf_uniform(l);
-            if p <= 0.0 {
-                continue;
-            }
-            s.x.push(l.x);
-            s.y2.push(l.y * l.y);
-            s.z.push(l.z);
-            s.weight.push(1.0 / (f64::from(n) * p));
-            s.target.push(t.eval(l));
-        }
-        s
-    }
-
-    /// The objective for an LTC scaled by `magnitude`.
-    fn error(&self, ltc: &Ltc, magnitude: f64, objective: Objective) -> f64 {
-        // The physical branch: the normal lies inside the lobe's support (m22 > 0). A second
-        // minimum with m22 < 0 hides its surplus below the horizon; it fits a node as well but
-        // cannot be interpolated with its neighbours.
-        if !ltc.is_valid() || ltc.m22 <= 0.0 {
-            return 1e300;
-        }
-        let k = magnitude * ltc.det_inverse() / PI;
-        let mut e = 0.0;
-        for i in 0..self.x.len() {
-            let wx = ltc.m00 * self.x[i] + ltc.m02 * self.z[i];
-            let wz = ltc.m20 * self.x[i] + ltc.m22 * self.z[i];
-            let g = if wz > 0.0 {
-                let ww = wx * wx + self.y2[i] + wz * wz;
-                k * wz / (ww * ww)
-            } else {
-                0.0
+    let k = magnitude * ltc.det_inverse() / PI;
+    let mut e = 0.0;
+    for i in 0..set.x.len() {
+        let wx = ltc.m00 * set.x[i] + ltc.m02 * set.z[i];
+        let wz = ltc.m20 * set.x[i] + ltc.m22 * set.z[i];
+        let g = if wz > 0.0 {
+            let ww = wx * wx + set.y2[i] + wz * wz;
+            k * wz / (ww * ww)
+        } else {
+            0.0
+        };
+        let d = (g - set.target[i]).abs();
+        e += set.weight[i]
+            * match objective {
+                Objective::PointL1 => d,
+                Objective::AreaL3 => d * d * d,
             };
-            let d = (g - self.target[i]).abs();
-            e += self.weight[i]
-                * match objective {
-                    Objective::PointL1 => d,
-                    Objective::AreaL3 => d * d * d,
-                };
-        }
-        e
     }
+    e
 }
 
 fn ltc_from_params(p: &[f64; 4], row2: f64) -> Ltc {
@@ -212,7 +97,7 @@ fn params_from_ltc(l: &Ltc, row2: f64) -> [f64; 4] {
 /// Fits one node, starting from `init` (an LTC, usually the neighbour's).
 ///
 /// ```
-/// use ltc_fit::{fit::{fit_node, FitConfig, Target}, Lobe, Ltc};
+/// use ltc_fit::{fit::{fit_node, FitConfig}, lobe::Target, Lobe, Ltc};
 /// let cfg = FitConfig { samples: 1024, magnitude_samples: 4096, ..FitConfig::default() };
 /// let t = Target::new(Lobe::Specular, 1.0, 1.0, cfg.alpha_min);
 /// let node = fit_node(&t, Ltc::IDENTITY, &cfg);
@@ -222,7 +107,7 @@ pub fn fit_node(target: &Target, init: Ltc, config: &FitConfig) -> TableNode {
     let (magnitude, fresnel) = target.magnitudes(config.magnitude_samples);
     let set = SampleSet::new(target, config.samples);
     let row2 = target.row2_scale();
-    let f = |p: &[f64; 4]| set.error(&ltc_from_params(p, row2), magnitude, config.objective);
+    let f = |p: &[f64; 4]| objective_error(&set, &ltc_from_params(p, row2), magnitude, config.objective);
     let mut x = params_from_ltc(&init, row2);
     let mut fx = f(&x);
     // Restarts from the best point with a fresh simplex guard against early collapse.

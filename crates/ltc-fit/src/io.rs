@@ -16,8 +16,10 @@
 //! # EXR
 //! One float32 layer per table, named `specular` or `diffuse`, `n_roughness` pixels wide and
 //! `n_theta` high (pixel (a, t) is node (a, t)), with channels `m00 m02 m20 m22 magnitude fresnel`
-//! and the layer attributes `ltc_alpha_min` (f64) and `ltc_interpolation` (`plain` or
-//! `alpha_factored`).
+//! and one text layer attribute, `ltc_table`: `interpolation=plain|alpha_factored alpha_min=<f64>`
+//! (one attribute, because the EXR writer orders several by hash and the file would differ
+//! between runs). The chunks are written in order, so a file is byte-identical for the same
+//! tables.
 
 use crate::table::{Interpolation, Lobe, LtcTable};
 use std::path::Path;
@@ -100,6 +102,7 @@ fn lobe_code(l: Lobe) -> u32 {
     }
 }
 
+#[cfg(feature = "exr")]
 fn interp_name(i: Interpolation) -> &'static str {
     match i {
         Interpolation::Plain => "plain",
@@ -203,7 +206,11 @@ pub fn read_table(path: &Path, lobe: Lobe) -> Result<LtcTable, TableError> {
     let name = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|source| TableError::Io { path: name.clone(), source })?;
     if bytes.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
+        #[cfg(not(feature = "exr"))]
+        return Err(TableError::Exr { path: name, what: "EXR tables need ltc-fit's `exr` feature".into() });
+        #[cfg(feature = "exr")]
         let tables = read_exr(path)?;
+        #[cfg(feature = "exr")]
         return tables
             .into_iter()
             .find(|t| t.lobe() == lobe)
@@ -225,9 +232,11 @@ pub fn write_table(path: &Path, table: &LtcTable) -> Result<(), TableError> {
         .map_err(|source| TableError::Io { path: path.display().to_string(), source })
 }
 
+#[cfg(feature = "exr")]
 const CHANNELS: [&str; 6] = ["m00", "m02", "m20", "m22", "magnitude", "fresnel"];
 
 /// Writes tables as layers of one float32 EXR file.
+#[cfg(feature = "exr")]
 pub fn write_exr(path: &Path, tables: &[&LtcTable]) -> Result<(), TableError> {
     use exr::prelude::*;
     let name = path.display().to_string();
@@ -246,19 +255,48 @@ pub fn write_exr(path: &Path, tables: &[&LtcTable]) -> Result<(), TableError> {
                 })
                 .collect::<SmallVec<[AnyChannel<FlatSamples>; 4]>>();
             let mut attrs = LayerAttributes::named(t.lobe().name());
-            attrs.other.insert(Text::from("ltc_alpha_min"), AttributeValue::F64(t.alpha_min()));
-            attrs.other.insert(
-                Text::from("ltc_interpolation"),
-                AttributeValue::Text(Text::from(interp_name(t.interpolation()))),
-            );
+            // One attribute: exr writes `other` in hash-map order, which differs between runs.
+            let params =
+                format!("interpolation={} alpha_min={}", interp_name(t.interpolation()), t.alpha_min());
+            attrs
+                .other
+                .insert(Text::from(TABLE_ATTRIBUTE), AttributeValue::Text(Text::from(params.as_str())));
             Layer::new((w, h), attrs, Encoding::SMALL_LOSSLESS, AnyChannels::sort(channels))
         })
         .collect();
     let image = Image::from_layers(ImageAttributes::new(IntegerBounds::from_dimensions((w, h))), layers);
-    image.write().to_file(path).map_err(|e| TableError::Exr { path: name, what: e.to_string() })
+    // One thread: a parallel writer orders the chunks as they finish, so two runs would differ.
+    image
+        .write()
+        .non_parallel()
+        .to_file(path)
+        .map_err(|e| TableError::Exr { path: name, what: e.to_string() })
+}
+
+#[cfg(feature = "exr")]
+/// The layer attribute of an EXR table: `interpolation=alpha_factored|plain alpha_min=<f64>`.
+const TABLE_ATTRIBUTE: &str = "ltc_table";
+
+#[cfg(feature = "exr")]
+fn interp_from_name(s: &str) -> Option<Interpolation> {
+    [Interpolation::AlphaFactored, Interpolation::Plain].into_iter().find(|i| interp_name(*i) == s)
+}
+
+#[cfg(feature = "exr")]
+fn parse_table_attribute(s: &str) -> Option<(Interpolation, f64)> {
+    let (mut interpolation, mut alpha_min) = (None, None);
+    for field in s.split_whitespace() {
+        match field.split_once('=')? {
+            ("interpolation", v) => interpolation = interp_from_name(v),
+            ("alpha_min", v) => alpha_min = v.parse::<f64>().ok().filter(|a| a.is_finite() && *a > 0.0),
+            _ => {}
+        }
+    }
+    Some((interpolation?, alpha_min?))
 }
 
 /// Reads every table layer of an EXR written by [`write_exr`].
+#[cfg(feature = "exr")]
 pub fn read_exr(path: &Path) -> Result<Vec<LtcTable>, TableError> {
     use exr::prelude::*;
     let name = path.display().to_string();
@@ -283,15 +321,11 @@ pub fn read_exr(path: &Path) -> Result<Vec<LtcTable>, TableError> {
         if w < 2 || h < 2 {
             return Err(bad(format!("layer `{lname}` is smaller than 2×2")));
         }
-        let alpha_min = match layer.attributes.other.get(&Text::from("ltc_alpha_min")) {
-            Some(AttributeValue::F64(a)) => *a,
-            Some(AttributeValue::F32(a)) => f64::from(*a),
-            _ => return Err(bad(format!("layer `{lname}` lacks the ltc_alpha_min attribute"))),
-        };
-        let interpolation = match layer.attributes.other.get(&Text::from("ltc_interpolation")) {
-            Some(AttributeValue::Text(t)) if t == "alpha_factored" => Interpolation::AlphaFactored,
-            Some(AttributeValue::Text(t)) if t == "plain" => Interpolation::Plain,
-            _ => return Err(bad(format!("layer `{lname}` lacks the ltc_interpolation attribute"))),
+        let (interpolation, alpha_min) = match layer.attributes.other.get(&Text::from(TABLE_ATTRIBUTE)) {
+            Some(AttributeValue::Text(t)) => parse_table_attribute(&t.to_string()).ok_or_else(|| {
+                bad(format!("layer `{lname}`: cannot read its {TABLE_ATTRIBUTE} attribute `{t}`"))
+            })?,
+            _ => return Err(bad(format!("layer `{lname}` lacks the {TABLE_ATTRIBUTE} attribute"))),
         };
         let mut nodes = vec![[0f32; 6]; w * h];
         for (k, c) in CHANNELS.iter().enumerate() {

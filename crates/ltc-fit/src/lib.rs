@@ -6,7 +6,7 @@
 //! Fresnel term, for the specular and the diffuse lobe.
 //!
 //! - [`brdf`]: the BRDF terms, one function each, with their equation numbers.
-//! - [`Ltc`]: the isotropic LTC and its point-light evaluation (Eq. 25 with the 1/π of NOTES.md).
+//! - [`Ltc`]: the isotropic LTC and its point-light evaluation (Eq. 25 with the 1/π the printed equation drops).
 //! - [`fit`]: the fitter (pointwise L1 by default, Heitz's L3 as an option).
 //! - [`LtcTable`]: axes, normalization and the lookup the shaders mirror (see [`table`]).
 //! - [`io`]: the binary form embedded in the renderer, the EXR and the CSV export.
@@ -27,6 +27,7 @@
 pub mod brdf;
 pub mod fit;
 pub mod io;
+pub mod lobe;
 pub mod ltc;
 pub mod optimize;
 pub mod reference;

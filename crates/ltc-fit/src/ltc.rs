@@ -66,7 +66,7 @@ impl Ltc {
         DVec3::new(self.m00 * w.x + self.m02 * w.z, w.y, self.m20 * w.x + self.m22 * w.z)
     }
 
-    /// The point-light LTC lobe of Eq. 25 with the 1/π that Eq. 23 drops (NOTES.md):
+    /// The point-light LTC lobe of Eq. 25 with the 1/π that Eq. 23 drops (docs/method.md, §6):
     /// D_o(ω) = max(0, w.z) · |M⁻¹| / (π (w·w)²), w = M⁻¹ω, for a unit direction ω.
     /// It integrates to 1 over the sphere.
     ///
@@ -96,6 +96,6 @@ impl Ltc {
     /// Max of `eval` over directions in the plane of incidence (y = 0), by a grid and a
     /// golden-section refinement: the peak of the lobe, used by the accuracy report.
     pub fn peak_in_plane(&self) -> f64 {
-        crate::report::peak_in_plane(|l| self.eval(l))
+        crate::optimize::peak_in_plane(|l| self.eval(l))
     }
 }

@@ -1,4 +1,8 @@
-//! A small, deterministic Nelder–Mead simplex minimizer (Lagarias et al. 1998 coefficients).
+//! Small, deterministic optimizers: a Nelder–Mead simplex minimizer (Lagarias et al. 1998
+//! coefficients) and the maximum of a lobe over the plane of incidence.
+
+use glam::DVec3;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Minimizes `f` from `x0`, with an initial simplex of `x0 + step[i]·e_i`.
 ///
@@ -85,4 +89,31 @@ pub fn nelder_mead<const N: usize>(
         sort(&mut pts);
     }
     (pts[0].0, pts[0].1)
+}
+
+/// Max of `f` over directions l = (sin t, 0, cos t) of the plane of incidence, t in (−90°, 90°):
+/// a grid of 8192 angles, then a golden-section search between the best one's neighbours.
+pub fn peak_in_plane(f: impl Fn(DVec3) -> f64) -> f64 {
+    let n = 8192;
+    let h = PI / n as f64;
+    let at = |t: f64| f(DVec3::new(t.sin(), 0.0, t.cos()));
+    let mut best = (0.0, f64::NEG_INFINITY);
+    for i in 0..n {
+        let t = -FRAC_PI_2 + (i as f64 + 0.5) * h;
+        let v = at(t);
+        if v > best.1 {
+            best = (t, v);
+        }
+    }
+    let (mut lo, mut hi) = (best.0 - h, best.0 + h);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..80 {
+        let (m1, m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if at(m1) > at(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    best.1.max(at(0.5 * (lo + hi)))
 }

@@ -1,7 +1,8 @@
 //! Accuracy of a table as point lights see it: relL1 and peak ratio against the exact lobe,
 //! on the nodes and between them, and an independent integral of the magnitudes.
 
-use crate::fit::Target;
+use crate::lobe::Target;
+use crate::optimize::peak_in_plane;
 use crate::sampling::{hammersley, pdf_uniform, sample_uniform};
 use crate::table::{Lobe, LtcSample, LtcTable};
 use glam::DVec3;
@@ -12,7 +13,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 /// sets independent of the fitter's.
 ///
 /// ```
-/// use ltc_fit::{fit::Target, report::rel_l1, Lobe, Ltc, LtcSample};
+/// use ltc_fit::{lobe::Target, report::rel_l1, Lobe, Ltc, LtcSample};
 /// // A cosine lobe against the Burley lobe of a smooth surface seen head-on: a few percent.
 /// let t = Target::new(Lobe::Diffuse, 0.0, 1.0, 1e-4);
 /// let (m, _) = t.magnitudes(8192);
@@ -49,33 +50,6 @@ pub fn rel_l1(target: &Target, sample: &LtcSample, n: u32) -> f64 {
     } else {
         0.0
     }
-}
-
-/// Max of `f` over directions l = (sin t, 0, cos t) of the plane of incidence, t in (−90°, 90°):
-/// a grid of 8192 angles, then a golden-section search between the best one's neighbours.
-pub fn peak_in_plane(f: impl Fn(DVec3) -> f64) -> f64 {
-    let n = 8192;
-    let h = PI / n as f64;
-    let at = |t: f64| f(DVec3::new(t.sin(), 0.0, t.cos()));
-    let mut best = (0.0, f64::NEG_INFINITY);
-    for i in 0..n {
-        let t = -FRAC_PI_2 + (i as f64 + 0.5) * h;
-        let v = at(t);
-        if v > best.1 {
-            best = (t, v);
-        }
-    }
-    let (mut lo, mut hi) = (best.0 - h, best.0 + h);
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..80 {
-        let (m1, m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
-        if at(m1) > at(m2) {
-            hi = m2;
-        } else {
-            lo = m1;
-        }
-    }
-    best.1.max(at(0.5 * (lo + hi)))
 }
 
 /// Peak of n·D_LTC over the peak of the exact lobe, in the plane of incidence.

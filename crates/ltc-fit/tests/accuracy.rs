@@ -2,7 +2,7 @@
 //! the nodes and half-way between them (a deterministic subsample of the report's points; the
 //! README's figures are the report on all of them).
 
-use ltc_fit::fit::Target;
+use ltc_fit::lobe::Target;
 use ltc_fit::report::{evaluate, evaluation_points, magnitudes_by_quadrature, summarize};
 use ltc_fit::{embedded_table, reference, Lobe};
 

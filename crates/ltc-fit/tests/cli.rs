@@ -87,3 +87,40 @@ fn fit_writes_tables_that_lookup_and_export_read() {
         ltc_fit(&["lookup", "--lobe", "specular", "--table", exr.to_str().expect("utf8")], "1 1\n");
     assert!(ok && out.split(' ').count() == 11);
 }
+
+/// Every file `fit` writes (the binary tables and the EXR) is byte-identical for any thread
+/// count and between runs: 48 view-angle rows make the EXR several compressed chunks, whose
+/// order a parallel writer would leave to thread timing.
+#[test]
+fn fit_output_files_are_byte_identical_for_any_thread_count() {
+    let files = ["ggx_specular.ltcb", "burley_diffuse.ltcb", "ltc.exr"];
+    let run = |threads: &str, k: usize| {
+        let dir = std::env::temp_dir().join(format!("ltc-cli-threads-{}-{threads}-{k}", std::process::id()));
+        let d = dir.to_str().expect("utf8");
+        let args = [
+            "fit",
+            "--out",
+            d,
+            "--roughness-nodes",
+            "8",
+            "--theta-nodes",
+            "48",
+            "--samples",
+            "128",
+            "--threads",
+            threads,
+        ];
+        let (ok, _, err) = ltc_fit(&args, "");
+        assert!(ok, "{err}");
+        let bytes: Vec<Vec<u8>> =
+            files.iter().map(|f| std::fs::read(dir.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"))).collect();
+        let _ = std::fs::remove_dir_all(&dir);
+        bytes
+    };
+    let one = run("1", 0);
+    for (threads, k) in [("2", 0), ("2", 1), ("3", 0)] {
+        for (f, (a, b)) in files.iter().zip(one.iter().zip(run(threads, k))) {
+            assert!(*a == b, "{f} differs between 1 and {threads} threads (run {k})");
+        }
+    }
+}

@@ -5,7 +5,7 @@
 //! `cargo bench -p ltc-render --bench gltf_load`. Under `cargo test` each case runs once.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use ltc_render::{gltf, wgpu, GpuContext, GpuScene, Renderer, ResolveSettings};
+use ltc_render::{gltf, wgpu, FrameSettings, GpuContext, GpuScene, Renderer};
 use std::path::Path;
 use std::time::Duration;
 
@@ -36,7 +36,7 @@ fn bench(c: &mut Criterion) {
             let s = gltf::load(&path).unwrap_or_else(|e| panic!("{e}")).scene;
             let gs = GpuScene::new(&gpu.device, &gpu.queue, &s);
             r.set_lights(&gpu.device, &s.random_lights(1, 100)).unwrap_or_else(|e| panic!("{e}"));
-            r.render(&gpu.device, &gpu.queue, &gs, &s.camera, &ResolveSettings::default())
+            r.render(&gpu.device, &gpu.queue, &gs, &s.camera, &FrameSettings::default())
                 .unwrap_or_else(|e| panic!("{e}"));
             r.read_display(&gpu.device, &gpu.queue).unwrap_or_else(|e| panic!("{e}"))
         })

@@ -1,13 +1,9 @@
 //! Using ltc-render inside your own wgpu renderer: your instance, adapter, device and queue,
-//! your command encoder, and (second half) your own G-buffer textures with the passes used one
-//! by one.
+//! your command encoder, and (last) the lighting alone over a G-buffer your own pass fills.
 //!
 //! Run with `cargo run --release -p ltc-render --example own_device`.
 
-use ltc_render::passes::{FrameBindings, FrameUniform, GBuffer, GBufferPass};
-use ltc_render::{
-    wgpu, AccumulatePass, GpuScene, LtcGpuTables, Renderer, ResolvePass, ResolveSettings, Scene, ShadingMode,
-};
+use ltc_render::{wgpu, FrameSettings, GpuScene, LightLoop, Renderer, Scene, ShadingMode};
 
 fn main() -> anyhow::Result<()> {
     // 1. Your own device (any wgpu device with default limits works).
@@ -29,11 +25,11 @@ fn main() -> anyhow::Result<()> {
         device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("my frame") });
     // ... your passes before ...
     renderer.encode_frame(
-        &queue,
+        &device,
         &mut encoder,
         &gpu_scene,
         &scene.camera,
-        &ResolveSettings { mode: ShadingMode::Ltc, ..Default::default() },
+        &FrameSettings { mode: ShadingMode::Ltc, ..Default::default() },
     );
     // ... your passes after (post-processing of renderer.radiance_texture(), UI, ...) ...
     queue.submit([encoder.finish()]);
@@ -41,39 +37,21 @@ fn main() -> anyhow::Result<()> {
     let centre = radiance[(size.1 / 2 * size.0 + size.0 / 2) as usize];
     println!("LTC radiance at the centre: {:?}", &centre[..3]);
 
-    // 3. Your own G-buffer: allocate (or wrap) textures in the documented formats, fill them
-    //    (here with our G-buffer pass; yours would be your own render pass), then light them.
-    let tables = LtcGpuTables::embedded(&device);
-    let mut frame = FrameBindings::new(&device);
-    let my_gbuffer = GBuffer::new(&device, size);
-    frame.bind(&device, &my_gbuffer);
-    let fill = GBufferPass::new(&device);
-    let accumulate = AccumulatePass::new(&device, &frame, &tables);
-    let resolve = ResolvePass::new(&device, &frame, &tables, wgpu::TextureFormat::Rgba8UnormSrgb);
-    let light_buffer = accumulate.create_lights(&device, &lights, u64::from(size.0 * size.1))?;
-    let sums = resolve.bind_sums(&device, &light_buffer);
-    let (_hdr_tex, hdr) = resolve.create_radiance_target(&device, size);
-    let (_ldr_tex, ldr) =
-        ltc_render::passes::gbuffer_target(&device, "my display", size, wgpu::TextureFormat::Rgba8UnormSrgb);
-    let vp = scene.camera.view_proj(size.0 as f32 / size.1 as f32);
-    fill.set_camera(&queue, vp, scene.camera.position);
-    queue.write_buffer(
-        &frame.uniform,
-        0,
-        bytemuck::bytes_of(&FrameUniform::new(&scene.camera, size.0, size.1)),
-    );
-    let settings = ResolveSettings { mode: ShadingMode::Brdf, ..Default::default() };
-    resolve.set_settings(&queue, &settings);
+    // 3. Lighting only, over a G-buffer your own pass filled: write `renderer.gbuffer()`'s
+    //    textures (their formats are in `ltc_render::passes`) in your render pass, then record
+    //    the lighting. Here the G-buffer still holds the frame above; it is lit again with the
+    //    exact BRDF and the clustered light loop.
+    let settings =
+        FrameSettings { mode: ShadingMode::Brdf, light_loop: LightLoop::Clustered, ..Default::default() };
     let mut encoder = device.create_command_encoder(&Default::default());
-    fill.encode(&mut encoder, &my_gbuffer, &gpu_scene, None);
-    accumulate.encode(&mut encoder, settings.mode, &frame, &tables, &light_buffer, size, None);
-    resolve.encode(&mut encoder, &frame, &tables, &sums, &hdr, &ldr, None);
+    renderer.encode_lighting(&device, &mut encoder, &scene.camera, &settings);
     queue.submit([encoder.finish()]);
-    device.poll(wgpu::PollType::wait_indefinitely())?;
+    let stats = renderer.read_cluster_stats(&device)?;
     println!(
-        "lit a caller-owned G-buffer with {} lights in {} batches",
-        light_buffer.len(),
-        light_buffer.batch_count()
+        "lit the G-buffer again: {} lights, {} light references in the clusters (overflowed: {})",
+        renderer.light_set().len(),
+        stats.total,
+        stats.overflowed
     );
     Ok(())
 }

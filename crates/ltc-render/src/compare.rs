@@ -1,7 +1,7 @@
 //! LTC against the exact BRDF on the same frame: relL1 over the linear radiance, per lobe, and a
 //! difference heat map.
 
-use crate::{GpuContext, GpuScene, RenderError, Renderer, ResolveSettings, ShadingMode, View};
+use crate::{FrameSettings, GpuContext, GpuScene, RenderError, Renderer, ShadingMode, View};
 
 /// The two renderings of one frame and their difference.
 pub struct Comparison {
@@ -78,18 +78,21 @@ pub fn compare_modes(
     renderer: &mut Renderer,
     scene: &GpuScene,
     camera: &crate::Camera,
-    settings: &ResolveSettings,
+    settings: &FrameSettings,
 ) -> Result<Comparison, RenderError> {
     let (d, q) = (&gpu.device, &gpu.queue);
     let mut out = vec![];
     for mode in [ShadingMode::Ltc, ShadingMode::Brdf] {
-        let s = ResolveSettings { mode, view: View::Full, ..*settings };
+        let mut s = FrameSettings { mode, ..*settings };
+        s.output.view = View::Full;
         renderer.render(d, q, scene, camera, &s)?;
         let full = renderer.read_radiance(d, q)?;
         let display = renderer.read_display(d, q)?;
-        renderer.resolve_again(d, q, &ResolveSettings { view: View::Specular, ..s });
+        s.output.view = View::Specular;
+        renderer.resolve_again(d, q, &s);
         let spec = renderer.read_radiance(d, q)?;
-        renderer.resolve_again(d, q, &ResolveSettings { view: View::Diffuse, ..s });
+        s.output.view = View::Diffuse;
+        renderer.resolve_again(d, q, &s);
         let diff = renderer.read_radiance(d, q)?;
         out.push((full, display, spec, diff));
     }

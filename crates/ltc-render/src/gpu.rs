@@ -35,7 +35,7 @@ impl GpuContext {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
         let adapter = wgpu::util::initialize_adapter_from_env_or_default(&instance, None)
             .await
-            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+            .map_err(RenderError::NoAdapter)?;
         Self::from_adapter(adapter).await
     }
 
@@ -52,7 +52,7 @@ impl GpuContext {
         let (device, queue) = adapter
             .request_device(&desc)
             .await
-            .map_err(|e| RenderError::Device { adapter: adapter.get_info().name, reason: e.to_string() })?;
+            .map_err(|source| RenderError::Device { adapter: adapter.get_info().name, source })?;
         let errors = Arc::new(Mutex::new(Vec::new()));
         let sink = errors.clone();
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {

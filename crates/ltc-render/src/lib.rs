@@ -5,10 +5,16 @@
 //! same pipeline, with the exact microfacet BRDF (Eq. 28), so both can be compared pixel for
 //! pixel and timed side by side.
 //!
-//! A frame is three passes ([`passes`]), each a struct that owns its pipelines:
+//! A frame is four passes ([`passes`]), each a struct that owns its pipelines:
 //! 1. [`GBufferPass`] (fragment): normal, roughness, base colour, metallic, emissive, distance.
-//! 2. [`AccumulatePass`] (compute): the per-light sums, in batches, into a storage buffer.
-//! 3. [`ResolvePass`] (fragment, full screen): sums → radiance, emissive, exposure, tone map.
+//! 2. [`LightAssignPass`] (compute, clustered loop only): the per-cluster light lists.
+//! 3. [`LightingPass`] (compute): the light loop, written once, specialised per
+//!    [`ShadingMode`] and [`LightLoop`]; it adds the per-pixel sums into a storage buffer.
+//! 4. [`ResolvePass`] (fragment, full screen): sums → radiance, emissive, exposure, tone map.
+//!
+//! What a frame does is one [`FrameSettings`] ([`settings`]); what it is made of is grouped by
+//! lifetime in [`frame`]: [`FrameTargets`] (the frame size) and [`LightSet`] (the light list).
+//! The method and its equations are written up in the repository's `docs/method.md`.
 //!
 //! Scenes are the built-in [`Scene::sphere_grid`] or glTF 2.0 files through [`gltf::load`]
 //! (meshes, metallic-roughness materials and textures, point lights, cameras), uploaded once by
@@ -19,13 +25,13 @@
 //! of the lighting, used by the tests.
 //!
 //! ```no_run
-//! use ltc_render::{GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode};
+//! use ltc_render::{FrameSettings, GpuContext, GpuScene, Renderer, Scene};
 //! let gpu = GpuContext::new()?; // follows WGPU_BACKEND / WGPU_ADAPTER_NAME
 //! let scene = Scene::sphere_grid();
 //! let mut renderer = Renderer::new(&gpu.device, &gpu.queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb)?;
 //! renderer.set_lights(&gpu.device, &scene.random_lights(42, 1000))?;
 //! let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-//! renderer.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &ResolveSettings::default())?;
+//! renderer.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &FrameSettings::default())?;
 //! let pixels = renderer.read_display(&gpu.device, &gpu.queue)?;
 //! # Ok::<(), ltc_render::RenderError>(())
 //! ```
@@ -35,6 +41,7 @@
 pub mod compare;
 pub mod cpu;
 mod error;
+pub mod frame;
 pub mod gltf;
 mod gpu;
 mod lights;
@@ -43,26 +50,26 @@ pub mod passes;
 pub mod readback;
 mod renderer;
 pub mod scene;
+pub mod settings;
 pub mod shaders;
-mod tables;
+pub(crate) mod tables;
 pub mod timing;
 
 /// The wgpu this crate is built on, re-exported so that callers use the same version.
 pub use wgpu;
 
-pub use error::RenderError;
+pub use error::{ReadbackError, RenderError};
+pub use frame::{FrameTargets, LightSet, PixelSums};
 pub use gpu::GpuContext;
 pub use lights::{
-    random_lights, range_window, GpuPointLight, PointLight, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
+    random_lights, range_window, GpuPointLight, LightRange, PointLight, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
 };
-pub use passes::{
-    AccumulatePass, ClusterPass, ClusterStats, Culling, GBufferPass, ResolvePass, ResolveSettings,
-    ShadingMode, ToneMap, View,
-};
+pub use passes::{ClusterStats, GBufferPass, LightAssignPass, LightingPass, ResolvePass, BATCH_SIZE};
 pub use renderer::Renderer;
 pub use scene::{
     AlphaMode, Bounds, Camera, GpuScene, Instance, Material, Mesh, Scene, Vertex, GRID_METALLIC,
     GRID_ROUGHNESS,
 };
+pub use settings::{FrameSettings, LightLoop, Output, ShadingMode, ToneMap, View};
 pub use tables::LtcGpuTables;
 pub use timing::PassTimes;

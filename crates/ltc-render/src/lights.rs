@@ -70,7 +70,52 @@ impl PointLight {
     }
 }
 
-/// The GPU layout of a light: 32 bytes.
+/// The range policy of a frame's lights, shared by the CLI and the viewer: which range each
+/// light is drawn with.
+///
+/// ```
+/// use ltc_render::{LightLoop, LightRange, PointLight};
+/// let l = PointLight { position: glam::Vec3::ZERO, color: glam::Vec3::ONE, intensity: 4.0, range: 0.0 };
+/// assert_eq!(LightRange::Own.apply(l, LightLoop::BruteForce).range, 0.0);
+/// // A cluster list needs a bounded light: √(4 / 1e-3) ≈ 63 m.
+/// assert!((LightRange::Own.apply(l, LightLoop::Clustered).range - 63.2456).abs() < 1e-3);
+/// assert_eq!(LightRange::from_metres(2.0).apply(l, LightLoop::Clustered).range, 2.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum LightRange {
+    /// Each light keeps its own range (0: unbounded), except that the clustered loop gives a
+    /// light without one the range where its irradiance falls to
+    /// [`DEFAULT_IRRADIANCE_CUTOFF`] ([`PointLight::with_derived_range`]).
+    #[default]
+    Own,
+    /// Every light gets this range in metres.
+    Fixed(f32),
+}
+
+impl LightRange {
+    /// The policy of a `--light-range` style setting: 0 (or less, or not finite) keeps the
+    /// lights' own ranges, a positive number sets them all.
+    pub fn from_metres(range: f32) -> Self {
+        if range > 0.0 && range.is_finite() {
+            LightRange::Fixed(range)
+        } else {
+            LightRange::Own
+        }
+    }
+
+    /// A light as the policy draws it in a light loop.
+    pub fn apply(self, light: PointLight, light_loop: crate::LightLoop) -> PointLight {
+        match (self, light_loop) {
+            (LightRange::Fixed(range), _) => PointLight { range, ..light },
+            (LightRange::Own, crate::LightLoop::Clustered) => {
+                light.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF)
+            }
+            (LightRange::Own, crate::LightLoop::BruteForce) => light,
+        }
+    }
+}
+
+/// The GPU layout of a light: 32 bytes (`Light` in `lights.wgsl`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct GpuPointLight {

@@ -1,9 +1,10 @@
-//! Headless output: a tone-mapped PNG, a multi-layer EXR of linear data, and a JSON sidecar.
+//! Headless output: a tone-mapped PNG, and with the `output` feature a multi-layer EXR of
+//! linear data and a JSON sidecar.
 
-use crate::{PointLight, RenderError};
+use crate::RenderError;
 
-fn out_err(path: &std::path::Path, e: impl std::fmt::Display) -> RenderError {
-    RenderError::Output { path: path.display().to_string(), reason: e.to_string() }
+fn out_err(path: &std::path::Path, e: impl std::error::Error + Send + Sync + 'static) -> RenderError {
+    RenderError::Output { path: path.display().to_string(), source: Box::new(e) }
 }
 
 /// Writes RGBA8 pixels (rows top to bottom) as a PNG.
@@ -12,6 +13,7 @@ pub fn write_png(path: &std::path::Path, width: u32, height: u32, rgba: &[u8]) -
 }
 
 /// One EXR layer: a name and 1–4 named float channels, `width × height` values each.
+#[cfg(feature = "output")]
 pub struct ExrLayer {
     /// Layer name, e.g. `radiance`.
     pub name: String,
@@ -19,6 +21,7 @@ pub struct ExrLayer {
     pub channels: Vec<(String, Vec<f32>)>,
 }
 
+#[cfg(feature = "output")]
 impl ExrLayer {
     /// A layer from per-pixel vectors, with channel names such as `["R", "G", "B"]`.
     pub fn from_pixels<const N: usize>(
@@ -37,6 +40,7 @@ impl ExrLayer {
 }
 
 /// Writes float32 layers into one EXR file.
+#[cfg(feature = "output")]
 pub fn write_exr(
     path: &std::path::Path,
     width: u32,
@@ -63,12 +67,15 @@ pub fn write_exr(
         .collect();
     Image::from_layers(ImageAttributes::new(IntegerBounds::from_dimensions(size)), layers)
         .write()
+        // One thread, so the chunk order (and the file) is the same on every run.
+        .non_parallel()
         .to_file(path)
         .map_err(|e| out_err(path, e))
 }
 
 /// The JSON sidecar of a frame: camera, lights and settings.
 #[derive(serde::Serialize)]
+#[cfg(feature = "output")]
 pub struct FrameRecord<'a> {
     /// Adapter name.
     pub adapter: String,
@@ -83,12 +90,13 @@ pub struct FrameRecord<'a> {
     /// Vertical field of view, degrees.
     pub fov_y_degrees: f32,
     /// Every light.
-    pub lights: &'a [PointLight],
+    pub lights: &'a [crate::PointLight],
     /// GPU seconds per pass, where timestamps are available.
     pub gpu_times: Option<crate::PassTimes>,
 }
 
 /// Writes a [`FrameRecord`] as pretty JSON.
+#[cfg(feature = "output")]
 pub fn write_json(path: &std::path::Path, record: &FrameRecord<'_>) -> Result<(), RenderError> {
     let s = serde_json::to_string_pretty(record).map_err(|e| out_err(path, e))?;
     std::fs::write(path, s).map_err(|e| out_err(path, e))

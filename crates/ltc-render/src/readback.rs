@@ -1,5 +1,6 @@
 //! Copying textures and buffers back to the CPU.
 
+use crate::error::ReadbackError;
 use crate::RenderError;
 
 /// Maps a MAP_READ buffer and returns its bytes (blocks until the GPU is done).
@@ -9,11 +10,10 @@ pub fn map_buffer(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8
     slice.map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
     });
-    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-    rx.recv()
-        .map_err(|e| RenderError::Readback(e.to_string()))?
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-    let bytes = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?.to_vec();
+    let failed = |e: ReadbackError| RenderError::Readback(e);
+    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| failed(e.into()))?;
+    rx.recv().map_err(|_| failed(ReadbackError::NoCallback))?.map_err(|e| failed(e.into()))?;
+    let bytes = slice.get_mapped_range().map_err(|e| failed(e.into()))?.to_vec();
     buffer.unmap();
     Ok(bytes)
 }

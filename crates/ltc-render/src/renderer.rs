@@ -1,77 +1,57 @@
-//! [`Renderer`]: the three passes, the size-dependent targets and the light list of one view.
+//! [`Renderer`]: the four passes, the frame targets and the light set of one view.
 
-use crate::passes::{
-    AccumulatePass, ClusterBindings, ClusterPass, ClusterStats, Culling, FrameBindings, FrameUniform,
-    GBuffer, GBufferPass, LightBuffer, ResolvePass, ResolveSettings,
+use crate::frame::{
+    check_size, Frame, FrameInputs, FrameTargets, FrameUniform, LightSet, PixelSums, Uploads,
+    INITIAL_CLUSTER_CAPACITY,
 };
+use crate::passes::{ClusterStats, GBuffer, GBufferPass, LightAssignPass, LightingPass, ResolvePass};
 use crate::scene::{Camera, GpuScene};
+use crate::settings::{FrameSettings, LightLoop};
 use crate::timing::{GpuTimer, PassTimes};
 use crate::{LtcGpuTables, PointLight, RenderError};
 
-/// A complete frame: G-buffer, accumulation and resolve, on the caller's device and queue.
+/// A complete frame: G-buffer, light assignment (clustered loop), lighting and resolve, on the
+/// caller's device and queue.
 ///
-/// Pipelines and layouts are built once in [`Renderer::new`]; [`Renderer::resize`] rebuilds only
-/// the size-dependent targets; [`Renderer::encode_frame`] records a frame into any encoder.
+/// Pipelines and layouts are built once in [`Renderer::new`]; [`Renderer::resize`] rebuilds
+/// only the [`FrameTargets`] and [`Renderer::set_lights`] only the [`LightSet`].
+/// [`Renderer::encode_frame`] records a frame into any encoder. Each frame's uniforms are
+/// recorded into its encoder, so several frames with different settings can be recorded into
+/// one encoder (each one overwrites the targets of the one before it, so copy out what you
+/// need between them).
 ///
 /// ```no_run
-/// use ltc_render::{GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode};
+/// use ltc_render::{FrameSettings, GpuContext, GpuScene, Renderer, Scene, ShadingMode};
 /// let gpu = GpuContext::new()?;
 /// let scene = Scene::sphere_grid();
 /// let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
 /// let mut r = Renderer::new(&gpu.device, &gpu.queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb)?;
 /// r.set_lights(&gpu.device, &scene.random_lights(1, 100))?;
-/// let settings = ResolveSettings { mode: ShadingMode::Ltc, ..Default::default() };
+/// let settings = FrameSettings { mode: ShadingMode::Ltc, ..Default::default() };
 /// let mut encoder = gpu.device.create_command_encoder(&Default::default());
-/// r.encode_frame(&gpu.queue, &mut encoder, &gpu_scene, &scene.camera, &settings);
+/// r.encode_frame(&gpu.device, &mut encoder, &gpu_scene, &scene.camera, &settings);
 /// gpu.queue.submit([encoder.finish()]);
 /// let radiance = r.read_radiance(&gpu.device, &gpu.queue)?;
 /// # Ok::<(), ltc_render::RenderError>(())
 /// ```
 pub struct Renderer {
-    size: (u32, u32),
-    /// The LTC tables (group 1).
-    pub tables: LtcGpuTables,
-    /// Frame uniform and G-buffer bindings (group 0).
-    pub frame: FrameBindings,
-    /// The G-buffer pass.
-    pub gbuffer_pass: GBufferPass,
-    /// The accumulation pass.
-    pub accumulate: AccumulatePass,
-    /// The resolve pass.
-    pub resolve: ResolvePass,
-    /// Clustered light culling (assignment and clustered accumulation).
-    pub clusters: ClusterPass,
-    /// The G-buffer of the current size.
-    pub gbuffer: GBuffer,
-    cluster_bindings: ClusterBindings,
+    tables: LtcGpuTables,
+    inputs: FrameInputs,
+    gbuffer_pass: GBufferPass,
+    assign_pass: LightAssignPass,
+    lighting_pass: LightingPass,
+    resolve_pass: ResolvePass,
+    targets: FrameTargets,
+    lights: LightSet,
     last_cluster_stats: Option<ClusterStats>,
-    lights: LightBuffer,
-    light_list: Vec<PointLight>,
-    sums_bind_group: wgpu::BindGroup,
-    radiance: (wgpu::Texture, wgpu::TextureView),
-    display: (wgpu::Texture, wgpu::TextureView),
     timer: Option<GpuTimer>,
 }
 
 fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
-    let need = u64::from(crate::passes::BATCH_SIZE) * std::mem::size_of::<crate::GpuPointLight>() as u64;
+    let need = u64::from(crate::BATCH_SIZE) * crate::frame::LIGHT_BYTES;
     let have = device.limits().max_uniform_buffer_binding_size;
     if have < need {
-        return Err(RenderError::Unsupported(format!(
-            "a batch of lights is a {need}-byte uniform binding, and this device allows {have} bytes \
-             (request wgpu::Limits::default() or the adapter's limits)"
-        )));
-    }
-    Ok(())
-}
-
-fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), RenderError> {
-    let l = device.limits();
-    let max = l.max_texture_dimension_2d;
-    let sums = u64::from(size.0) * u64::from(size.1) * 32;
-    if size.0 == 0 || size.1 == 0 || size.0 > max || size.1 > max || sums > l.max_storage_buffer_binding_size
-    {
-        return Err(RenderError::FrameSize { width: size.0, height: size.1, max });
+        return Err(RenderError::UniformBindingTooSmall { need, have });
     }
     Ok(())
 }
@@ -87,77 +67,90 @@ impl Renderer {
         check_device(device)?;
         check_size(device, size)?;
         let tables = LtcGpuTables::embedded(device);
-        let mut frame = FrameBindings::new(device);
-        let gbuffer_pass = GBufferPass::new(device);
-        let accumulate = AccumulatePass::new(device, &frame, &tables);
-        let resolve = ResolvePass::new(device, &frame, &tables, display_format);
-        let gbuffer = GBuffer::new(device, size);
-        frame.bind(device, &gbuffer);
-        let lights = accumulate.create_lights(device, &[], u64::from(size.0) * u64::from(size.1))?;
-        let sums_bind_group = resolve.bind_sums(device, &lights);
-        let clusters = ClusterPass::new(device, &frame, &tables, 1 << 20);
-        let cluster_bindings = clusters.bind(device, &lights);
-        let radiance = resolve.create_radiance_target(device, size);
-        let display = crate::passes::gbuffer_target(device, "display", size, display_format);
-        let timer = GpuTimer::new(device, queue);
+        let inputs = FrameInputs::new(device);
+        let gbuffer_pass = GBufferPass::new(device)?;
+        let assign_pass = LightAssignPass::new(device)?;
+        let lighting_pass = LightingPass::new(device, &inputs, &tables)?;
+        let resolve_pass = ResolvePass::new(device, &inputs, &tables, display_format)?;
+        let targets =
+            FrameTargets::new(device, size, display_format, &inputs, &lighting_pass, &resolve_pass)?;
+        let lights = LightSet::new(device, &lighting_pass, &assign_pass, &[], INITIAL_CLUSTER_CAPACITY)?;
         Ok(Self {
-            size,
+            timer: GpuTimer::new(device, queue),
             tables,
-            frame,
+            inputs,
             gbuffer_pass,
-            accumulate,
-            resolve,
-            clusters,
-            gbuffer,
-            cluster_bindings,
-            last_cluster_stats: None,
+            assign_pass,
+            lighting_pass,
+            resolve_pass,
+            targets,
             lights,
-            light_list: vec![],
-            sums_bind_group,
-            radiance,
-            display,
-            timer,
+            last_cluster_stats: None,
         })
     }
 
     /// Frame size in pixels.
     pub fn size(&self) -> (u32, u32) {
-        self.size
+        self.targets.size()
     }
 
     /// The current lights.
     pub fn lights(&self) -> &[PointLight] {
-        &self.light_list
+        self.lights.lights()
     }
 
-    /// The light buffer (its sums hold the last frame's per-pixel sums).
-    pub fn light_buffer(&self) -> &LightBuffer {
+    /// The light set (batches, cluster list capacity).
+    pub fn light_set(&self) -> &LightSet {
         &self.lights
     }
 
-    /// Rebuilds what depends on the size (G-buffer, sums, targets); pipelines are kept.
+    /// The frame targets of the current size.
+    pub fn targets(&self) -> &FrameTargets {
+        &self.targets
+    }
+
+    /// The G-buffer of the current size (for callers that fill it with their own pass before
+    /// [`Renderer::encode_lighting`]).
+    pub fn gbuffer(&self) -> &GBuffer {
+        self.targets.gbuffer()
+    }
+
+    /// Rebuilds the size-dependent targets; pipelines and lights are kept.
     pub fn resize(&mut self, device: &wgpu::Device, size: (u32, u32)) -> Result<(), RenderError> {
         check_size(device, size)?;
-        if size == self.size {
+        if size == self.size() {
             return Ok(());
         }
-        self.size = size;
-        self.gbuffer = GBuffer::new(device, size);
-        self.frame.bind(device, &self.gbuffer);
-        self.radiance = self.resolve.create_radiance_target(device, size);
-        self.display = crate::passes::gbuffer_target(device, "display", size, self.resolve.display_format);
-        let lights = std::mem::take(&mut self.light_list);
-        self.set_lights(device, &lights)
+        self.targets = FrameTargets::new(
+            device,
+            size,
+            self.resolve_pass.display_format(),
+            &self.inputs,
+            &self.lighting_pass,
+            &self.resolve_pass,
+        )?;
+        Ok(())
     }
 
     /// Replaces the light list. Lists longer than a batch are drawn in several dispatches; a list
     /// beyond what the device can bind is refused with [`RenderError::TooManyLights`].
     pub fn set_lights(&mut self, device: &wgpu::Device, lights: &[PointLight]) -> Result<(), RenderError> {
-        self.lights =
-            self.accumulate.create_lights(device, lights, u64::from(self.size.0) * u64::from(self.size.1))?;
-        self.sums_bind_group = self.resolve.bind_sums(device, &self.lights);
-        self.cluster_bindings = self.clusters.bind(device, &self.lights);
-        self.light_list = lights.to_vec();
+        let capacity = self.lights.cluster_capacity();
+        self.lights = LightSet::new(device, &self.lighting_pass, &self.assign_pass, lights, capacity)?;
+        Ok(())
+    }
+
+    /// Updates the light list: in place (one buffer write) when the count is unchanged, else as
+    /// [`Renderer::set_lights`]. For animated lights.
+    pub fn update_lights(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        lights: &[PointLight],
+    ) -> Result<(), RenderError> {
+        if lights.is_empty() || !self.lights.write(queue, lights) {
+            return self.set_lights(device, lights);
+        }
         Ok(())
     }
 
@@ -175,164 +168,123 @@ impl Renderer {
         self.tables.replace(device, specular, diffuse);
     }
 
-    /// Updates the light list: in place (one buffer write) when the count is unchanged, else as
-    /// [`Renderer::set_lights`]. For animated lights.
-    pub fn update_lights(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        lights: &[PointLight],
-    ) -> Result<(), RenderError> {
-        if lights.len() != self.light_list.len() || lights.is_empty() {
-            return self.set_lights(device, lights);
-        }
-        let raw: Vec<crate::GpuPointLight> = lights.iter().map(crate::GpuPointLight::from).collect();
-        queue.write_buffer(self.lights.light_buffer(), 0, bytemuck::cast_slice(&raw));
-        self.light_list.clear();
-        self.light_list.extend_from_slice(lights);
-        Ok(())
+    fn frame(&self) -> Frame<'_> {
+        Frame { inputs: &self.inputs, targets: &self.targets, lights: &self.lights, tables: &self.tables }
     }
 
-    /// Records a whole frame: G-buffer, (light assignment,) accumulation in `settings.mode`,
-    /// resolve. With [`Culling::Clustered`], check [`Renderer::read_cluster_stats`] after the
+    /// Records a whole frame: G-buffer, (light assignment,) lighting in `settings.mode`,
+    /// resolve. With [`LightLoop::Clustered`], check [`Renderer::read_cluster_stats`] after the
     /// submission: an overflowed frame is incomplete ([`Renderer::render`] does this for you).
     pub fn encode_frame(
         &self,
-        queue: &wgpu::Queue,
+        device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         scene: &GpuScene,
         camera: &Camera,
-        settings: &ResolveSettings,
+        settings: &FrameSettings,
     ) {
-        let aspect = self.size.0 as f32 / self.size.1 as f32;
-        let vp = camera.view_proj(aspect);
-        self.gbuffer_pass.set_camera(queue, vp, camera.position);
-        queue.write_buffer(
-            &self.frame.uniform,
-            0,
-            bytemuck::bytes_of(&FrameUniform::new(camera, self.size.0, self.size.1)),
-        );
+        let mut uploads = Uploads::default();
+        self.gbuffer_pass.upload(&mut uploads, camera, self.size());
+        uploads.record(device, encoder);
         self.gbuffer_pass.encode(
             encoder,
-            &self.gbuffer,
+            &self.targets,
             scene,
             self.timer.as_ref().map(|t| t.render_writes(0)),
         );
-        self.encode_lighting(queue, encoder, camera, settings);
+        self.encode_lighting(device, encoder, camera, settings);
     }
 
-    /// Records the lighting only (light assignment, accumulation and resolve) over the current
-    /// G-buffer, for callers that fill [`Renderer::gbuffer`] and the frame uniform themselves.
+    /// Records the lighting only (light assignment, lighting and resolve) over the current
+    /// G-buffer, for callers that fill [`Renderer::gbuffer`] themselves.
     pub fn encode_lighting(
         &self,
-        queue: &wgpu::Queue,
+        device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         camera: &Camera,
-        settings: &ResolveSettings,
+        settings: &FrameSettings,
     ) {
-        self.resolve.set_settings(queue, settings);
-        let ts = |pass| self.timer.as_ref().map(|t| t.compute_writes(pass));
-        match settings.culling {
-            Culling::Clustered => {
-                self.clusters.set_camera(queue, camera, self.size, self.lights.len());
-                self.clusters.encode_assign(encoder, &self.cluster_bindings, ts(1));
-                self.clusters.encode_accumulate(
-                    encoder,
-                    settings.mode,
-                    &self.frame,
-                    &self.tables,
-                    &self.cluster_bindings,
-                    &self.lights,
-                    self.size,
-                    ts(2),
-                );
-            }
-            Culling::BruteForce => {
-                // An empty pass keeps the assignment's timestamps defined (0 s).
-                drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some("no light assignment"),
-                    timestamp_writes: ts(1),
-                }));
-                self.accumulate.encode(
-                    encoder,
-                    settings.mode,
-                    &self.frame,
-                    &self.tables,
-                    &self.lights,
-                    self.size,
-                    ts(2),
-                );
-            }
+        let size = self.size();
+        let mut uploads = Uploads::default();
+        uploads.write(&self.inputs.uniform, bytemuck::bytes_of(&FrameUniform::new(camera, size.0, size.1)));
+        self.resolve_pass.upload(&mut uploads, settings.mode, &settings.output);
+        if settings.light_loop == LightLoop::Clustered {
+            self.assign_pass.upload(&mut uploads, camera, size, &self.lights);
         }
-        self.resolve.encode(
-            encoder,
-            &self.frame,
-            &self.tables,
-            &self.sums_bind_group,
-            &self.radiance.1,
-            &self.display.1,
-            self.timer.as_ref().map(|t| t.render_writes(3)),
-        );
+        uploads.record(device, encoder);
+        let ts = |pass| self.timer.as_ref().map(|t| t.compute_writes(pass));
+        let frame = self.frame();
+        match settings.light_loop {
+            LightLoop::Clustered => self.assign_pass.encode(encoder, &self.lights, ts(1)),
+            // An empty pass keeps the assignment's timestamps defined (0 s).
+            LightLoop::BruteForce => drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("no light assignment"),
+                timestamp_writes: ts(1),
+            })),
+        }
+        self.lighting_pass.encode(encoder, &frame, settings.mode, settings.light_loop, ts(2));
+        self.resolve_pass.encode(encoder, &frame, self.timer.as_ref().map(|t| t.render_writes(3)));
         if let Some(t) = &self.timer {
             t.encode_resolve(encoder);
         }
     }
 
-    /// Encodes and submits a frame. With clustered culling it reads the assignment's stats back
-    /// and, if the cluster lists overflowed, grows them and renders the frame again, so no light
-    /// is ever dropped.
+    /// Encodes and submits a frame. With the clustered loop it reads the assignment's
+    /// statistics back and, if the cluster lists overflowed, grows them and renders the frame
+    /// again, so no light is ever dropped.
     pub fn render(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         scene: &GpuScene,
         camera: &Camera,
-        settings: &ResolveSettings,
+        settings: &FrameSettings,
     ) -> Result<(), RenderError> {
         for _ in 0..3 {
             let mut encoder =
                 device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-            self.encode_frame(queue, &mut encoder, scene, camera, settings);
+            self.encode_frame(device, &mut encoder, scene, camera, settings);
             queue.submit([encoder.finish()]);
-            if settings.culling == Culling::BruteForce {
+            if settings.light_loop == LightLoop::BruteForce {
                 return Ok(());
             }
             let stats = self.read_cluster_stats(device)?;
             if !stats.overflowed {
                 return Ok(());
             }
-            self.clusters.grow(device, stats.total)?;
-            self.cluster_bindings = self.clusters.bind(device, &self.lights);
+            self.lights.grow_clusters(device, &self.lighting_pass, &self.assign_pass, stats.total)?;
         }
-        Err(RenderError::Unsupported("the cluster lists kept overflowing".into()))
+        Err(RenderError::ClusterListsUnsettled { capacity: self.lights.cluster_capacity() })
     }
 
-    /// Reads the light-assignment stats of the last submitted clustered frame (blocks).
+    /// Reads the light-assignment statistics of the last submitted clustered frame (blocks).
     pub fn read_cluster_stats(&mut self, device: &wgpu::Device) -> Result<ClusterStats, RenderError> {
-        let s = self.clusters.read_stats(device)?;
+        let s = self.assign_pass.read_stats(device)?;
         self.last_cluster_stats = Some(s);
         Ok(s)
     }
 
-    /// The stats of the last clustered frame read back, if any.
+    /// The statistics of the last clustered frame read back, if any.
     pub fn cluster_stats(&self) -> Option<ClusterStats> {
         self.last_cluster_stats
     }
 
-    /// Re-runs only the resolve (e.g. for another [`crate::View`]) over the last sums.
-    pub fn resolve_again(&self, device: &wgpu::Device, queue: &wgpu::Queue, settings: &ResolveSettings) {
-        self.resolve.set_settings(queue, settings);
+    /// Sets the cluster lists' capacity to at least `refs` light references (rounded up to a
+    /// power of two), for callers that submit clustered frames themselves and see
+    /// [`ClusterStats::overflowed`]. [`Renderer::render`] grows them by itself.
+    pub fn set_cluster_capacity(&mut self, device: &wgpu::Device, refs: u32) -> Result<(), RenderError> {
+        self.lights.grow_clusters(device, &self.lighting_pass, &self.assign_pass, refs)
+    }
+
+    /// Re-runs only the resolve over the last sums, with another output (e.g. another
+    /// [`crate::View`]) and the sums' own shading mode.
+    pub fn resolve_again(&self, device: &wgpu::Device, queue: &wgpu::Queue, settings: &FrameSettings) {
         let mut encoder =
             device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("resolve") });
-        self.resolve.encode(
-            &mut encoder,
-            &self.frame,
-            &self.tables,
-            &self.sums_bind_group,
-            &self.radiance.1,
-            &self.display.1,
-            None,
-        );
+        let mut uploads = Uploads::default();
+        self.resolve_pass.upload(&mut uploads, settings.mode, &settings.output);
+        uploads.record(device, &mut encoder);
+        self.resolve_pass.encode(&mut encoder, &self.frame(), None);
         queue.submit([encoder.finish()]);
     }
 
@@ -343,17 +295,17 @@ impl Renderer {
 
     /// The HDR radiance target (linear, before exposure).
     pub fn radiance_texture(&self) -> &wgpu::Texture {
-        &self.radiance.0
+        self.targets.radiance_texture()
     }
 
     /// The tone-mapped display target.
     pub fn display_texture(&self) -> &wgpu::Texture {
-        &self.display.0
+        self.targets.display_texture()
     }
 
     /// The display target's view.
     pub fn display_view(&self) -> &wgpu::TextureView {
-        &self.display.1
+        self.targets.display_view()
     }
 
     /// Linear radiance of the last frame, RGBA per pixel, rows top to bottom.
@@ -362,13 +314,32 @@ impl Renderer {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
     ) -> Result<Vec<[f32; 4]>, RenderError> {
-        let b = crate::readback::read_texture(device, queue, &self.radiance.0, 16)?;
+        let b = crate::readback::read_texture(device, queue, self.radiance_texture(), 16)?;
         Ok(crate::readback::f32s(&b).chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect())
     }
 
     /// The display target's bytes (4 per pixel).
     pub fn read_display(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, RenderError> {
-        crate::readback::read_texture(device, queue, &self.display.0, 4)
+        crate::readback::read_texture(device, queue, self.display_texture(), 4)
+    }
+
+    /// The per-pixel sums of the last frame, rows top to bottom.
+    pub fn read_sums(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<PixelSums>, RenderError> {
+        self.targets.read_sums(device, queue)
+    }
+
+    /// Lights the clustered loop tested at each pixel in the last frame (0 everywhere after a
+    /// brute-force frame), rows top to bottom.
+    pub fn read_light_counts(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<u32>, RenderError> {
+        Ok(self.read_sums(device, queue)?.iter().map(|s| s.lights_tested).collect())
     }
 
     /// The G-buffer of the last frame, decoded.
@@ -379,10 +350,11 @@ impl Renderer {
     ) -> Result<crate::cpu::GBufferData, RenderError> {
         use crate::readback::{f16s, f32s, read_texture};
         let four = |v: Vec<f32>| v.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect::<Vec<_>>();
-        let g = &self.gbuffer;
+        let g = self.gbuffer();
+        let (width, height) = self.size();
         Ok(crate::cpu::GBufferData {
-            width: self.size.0,
-            height: self.size.1,
+            width,
+            height,
             normal_roughness: four(f16s(&read_texture(device, queue, &g.normal_roughness.0, 8)?)),
             base_metallic: four(f16s(&read_texture(device, queue, &g.base_metallic.0, 8)?)),
             emissive: four(f16s(&read_texture(device, queue, &g.emissive.0, 8)?)),

@@ -1,66 +1,248 @@
 //! The WGSL sources, embedded at build time, and how the passes compose them.
 //!
-//! WGSL has no `#include`: a pipeline's module is its files concatenated in a fixed order,
-//! libraries first (see each `*_SOURCE_FILES`).
+//! WGSL has no `#include`: a pipeline's module is its entry file preceded by every file it
+//! needs, in dependency order. [`MODULES`] is the one place where each file's needs are written;
+//! [`compose`] follows them. The constants that Rust and WGSL share (batch size, mode, loop,
+//! view, tone-map and alpha-mode codes) are not written in any WGSL file: [`constants`] generates
+//! them from the Rust definitions, ahead of every composed module.
 
-/// Every WGSL file of `shaders/`, by name.
-pub const FILES: &[(&str, &str)] = &[
-    ("brdf.wgsl", include_str!("../shaders/brdf.wgsl")),
-    ("ltc.wgsl", include_str!("../shaders/ltc.wgsl")),
-    ("frame.wgsl", include_str!("../shaders/frame.wgsl")),
-    ("lights.wgsl", include_str!("../shaders/lights.wgsl")),
-    ("shading.wgsl", include_str!("../shaders/shading.wgsl")),
-    ("batch.wgsl", include_str!("../shaders/batch.wgsl")),
-    ("clusters.wgsl", include_str!("../shaders/clusters.wgsl")),
-    ("cluster_assign.wgsl", include_str!("../shaders/cluster_assign.wgsl")),
-    ("clustered.wgsl", include_str!("../shaders/clustered.wgsl")),
-    ("tonemap.wgsl", include_str!("../shaders/tonemap.wgsl")),
-    ("accumulate.wgsl", include_str!("../shaders/accumulate.wgsl")),
-    ("resolve.wgsl", include_str!("../shaders/resolve.wgsl")),
-    ("gbuffer.wgsl", include_str!("../shaders/gbuffer.wgsl")),
+use crate::settings::{LightLoop, ShadingMode, ToneMap, View};
+
+/// Every WGSL file of `shaders/` with the files it needs (directly), by name.
+///
+/// Libraries declare functions and types; `frame.wgsl`, `ltc.wgsl` and the entry files also
+/// declare bindings. The entry files are `lighting.wgsl`, `light_assign.wgsl`, `resolve.wgsl`
+/// and `gbuffer.wgsl`.
+pub const MODULES: &[(&str, &str, &[&str])] = &[
+    ("brdf.wgsl", include_str!("../shaders/brdf.wgsl"), &[]),
+    ("frame.wgsl", include_str!("../shaders/frame.wgsl"), &[]),
+    ("ltc.wgsl", include_str!("../shaders/ltc.wgsl"), &[]),
+    ("lights.wgsl", include_str!("../shaders/lights.wgsl"), &[]),
+    ("tonemap.wgsl", include_str!("../shaders/tonemap.wgsl"), &[]),
+    ("clusters.wgsl", include_str!("../shaders/clusters.wgsl"), &["lights.wgsl"]),
+    (
+        "shading.wgsl",
+        include_str!("../shaders/shading.wgsl"),
+        &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "lights.wgsl"],
+    ),
+    ("lighting.wgsl", include_str!("../shaders/lighting.wgsl"), &["shading.wgsl", "clusters.wgsl"]),
+    ("light_assign.wgsl", include_str!("../shaders/light_assign.wgsl"), &["clusters.wgsl"]),
+    (
+        "resolve.wgsl",
+        include_str!("../shaders/resolve.wgsl"),
+        &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "tonemap.wgsl"],
+    ),
+    ("gbuffer.wgsl", include_str!("../shaders/gbuffer.wgsl"), &[]),
 ];
 
-/// Files of the accumulation pass, in order.
-pub const ACCUMULATE_SOURCE_FILES: &[&str] =
-    &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "lights.wgsl", "shading.wgsl", "batch.wgsl", "accumulate.wgsl"];
-/// Files of the light-assignment pass of clustered culling, in order.
-pub const CLUSTER_ASSIGN_SOURCE_FILES: &[&str] = &["lights.wgsl", "clusters.wgsl", "cluster_assign.wgsl"];
-/// Files of the clustered accumulation pass, in order.
-pub const CLUSTERED_SOURCE_FILES: &[&str] = &[
-    "frame.wgsl",
-    "brdf.wgsl",
-    "ltc.wgsl",
-    "lights.wgsl",
-    "shading.wgsl",
-    "clusters.wgsl",
-    "clustered.wgsl",
-];
-/// Files of the resolve pass, in order.
-pub const RESOLVE_SOURCE_FILES: &[&str] =
-    &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "tonemap.wgsl", "resolve.wgsl"];
-/// Files of the G-buffer pass.
-pub const GBUFFER_SOURCE_FILES: &[&str] = &["gbuffer.wgsl"];
+/// The entry file of the lighting pass (one entry point, `lighting`).
+pub const LIGHTING: &str = "lighting.wgsl";
+/// The entry file of the light-assignment pass (`cluster_count`, `cluster_scan`, `cluster_fill`).
+pub const LIGHT_ASSIGN: &str = "light_assign.wgsl";
+/// The entry file of the resolve pass (`vs_fullscreen`, `fs_resolve`).
+pub const RESOLVE: &str = "resolve.wgsl";
+/// The entry file of the G-buffer pass (`vs_gbuffer`, `fs_gbuffer`).
+pub const GBUFFER: &str = "gbuffer.wgsl";
 
-/// Concatenates files of [`FILES`] by name.
+/// A file name that is not in [`MODULES`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("`{0}` is not a shader file of ltc-render (see ltc_render::shaders::MODULES)")]
+pub struct UnknownShader(pub String);
+
+/// The WGSL constants shared with Rust, generated from the Rust definitions.
 ///
 /// ```
-/// let src = ltc_render::shaders::compose(ltc_render::shaders::GBUFFER_SOURCE_FILES);
-/// assert!(src.contains("fn fs_gbuffer"));
+/// let c = ltc_render::shaders::constants();
+/// assert!(c.contains("const BATCH_SIZE: u32 = 1024u;"));
+/// assert!(c.contains("const MODE_BRDF: u32 = 1u;"));
 /// ```
-pub fn compose(names: &[&str]) -> String {
-    let mut s = String::new();
-    for n in names {
-        let (_, text) = FILES.iter().find(|(f, _)| f == n).copied().unwrap_or((n, ""));
-        s.push_str(&format!("// ---- {n} ----\n"));
-        s.push_str(text);
-        s.push('\n');
+pub fn constants() -> String {
+    let mut s = String::from("// Generated by ltc_render::shaders::constants from the Rust definitions.\n");
+    let mut add = |name: &str, value: u32| s.push_str(&format!("const {name}: u32 = {value}u;\n"));
+    add("BATCH_SIZE", crate::BATCH_SIZE);
+    for list in [
+        ShadingMode::WGSL_CONSTANTS,
+        LightLoop::WGSL_CONSTANTS,
+        View::WGSL_CONSTANTS,
+        ToneMap::WGSL_CONSTANTS,
+        crate::scene::AlphaMode::WGSL_CONSTANTS,
+        crate::scene::TEXTURE_FLAGS,
+    ] {
+        for &(name, value) in list {
+            add(name, value);
+        }
     }
     s
 }
 
-pub(crate) fn module(device: &wgpu::Device, label: &str, names: &[&str]) -> wgpu::ShaderModule {
-    device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(label),
-        source: wgpu::ShaderSource::Wgsl(compose(names).into()),
-    })
+fn source(name: &str) -> Result<(&'static str, &'static [&'static str]), UnknownShader> {
+    MODULES
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|&(_, text, deps)| (text, deps))
+        .ok_or_else(|| UnknownShader(name.to_string()))
+}
+
+/// The files a module consists of, in order: every dependency before the files that need it,
+/// each once, the entry file last.
+///
+/// ```
+/// let files = ltc_render::shaders::files_of("lighting.wgsl")?;
+/// assert_eq!(files.last(), Some(&"lighting.wgsl"));
+/// assert!(files.iter().position(|f| *f == "brdf.wgsl") < files.iter().position(|f| *f == "shading.wgsl"));
+/// # Ok::<(), ltc_render::shaders::UnknownShader>(())
+/// ```
+pub fn files_of(entry: &str) -> Result<Vec<&'static str>, UnknownShader> {
+    fn visit(name: &str, out: &mut Vec<&'static str>) -> Result<(), UnknownShader> {
+        let (_, deps) = source(name)?;
+        for d in deps {
+            visit(d, out)?;
+        }
+        let own = MODULES.iter().find(|(n, _, _)| *n == name).map(|(n, _, _)| *n);
+        if let Some(n) = own {
+            if !out.contains(&n) {
+                out.push(n);
+            }
+        }
+        Ok(())
+    }
+    let mut out = vec![];
+    visit(entry, &mut out)?;
+    Ok(out)
+}
+
+/// The module of an entry file: [`constants`], then [`files_of`] concatenated.
+///
+/// ```
+/// let src = ltc_render::shaders::compose("gbuffer.wgsl")?;
+/// assert!(src.contains("fn fs_gbuffer"));
+/// assert!(ltc_render::shaders::compose("nope.wgsl").is_err());
+/// # Ok::<(), ltc_render::shaders::UnknownShader>(())
+/// ```
+pub fn compose(entry: &str) -> Result<String, UnknownShader> {
+    let mut s = constants();
+    for name in files_of(entry)? {
+        s.push_str(&format!("// ---- {name} ----\n"));
+        s.push_str(source(name)?.0);
+        s.push('\n');
+    }
+    Ok(s)
+}
+
+pub(crate) fn module(device: &wgpu::Device, entry: &str) -> Result<wgpu::ShaderModule, UnknownShader> {
+    Ok(device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(entry),
+        source: wgpu::ShaderSource::Wgsl(compose(entry)?.into()),
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A composed module and naga's layout of its types.
+    fn layout_of(entry: &str) -> (naga::Module, naga::proc::Layouter) {
+        let src = compose(entry).expect("composes");
+        let module = naga::front::wgsl::parse_str(&src)
+            .unwrap_or_else(|e| panic!("{entry}: {}", e.emit_to_string(&src)));
+        let mut layouter = naga::proc::Layouter::default();
+        layouter.update(module.to_ctx()).expect("layout");
+        (module, layouter)
+    }
+
+    /// Size, alignment-padded, and member offsets of a WGSL struct by name.
+    fn wgsl_struct(entry: &str, name: &str) -> (u32, Vec<(String, u32)>) {
+        let (module, layouter) = layout_of(entry);
+        let (h, ty) = module
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some(name))
+            .unwrap_or_else(|| panic!("{entry}: no struct {name}"));
+        let naga::TypeInner::Struct { members, .. } = &ty.inner else { panic!("{name} is not a struct") };
+        let offsets = members.iter().map(|m| (m.name.clone().unwrap_or_default(), m.offset)).collect();
+        (layouter[h].size, offsets)
+    }
+
+    /// Asserts that a Rust `repr(C)` struct and a WGSL struct have the same size and the same
+    /// members at the same offsets, in order.
+    macro_rules! mirrors {
+        ($rust:ty, $entry:expr, $wgsl:literal, [$($field:ident),+ $(,)?]) => {{
+            let (size, members) = wgsl_struct($entry, $wgsl);
+            assert_eq!(std::mem::size_of::<$rust>() as u32, size, "size of {} vs {}", stringify!($rust), $wgsl);
+            let rust: Vec<(String, u32)> =
+                vec![$((stringify!($field).to_string(), std::mem::offset_of!($rust, $field) as u32)),+];
+            assert_eq!(rust, members, "members of {} vs {}", stringify!($rust), $wgsl);
+        }};
+    }
+
+    #[test]
+    fn rust_structs_have_the_layout_of_the_wgsl_structs_they_mirror() {
+        use crate::frame::{BatchUniform, FrameUniform};
+        use crate::passes::{CameraUniform, ClusterStatsRaw, GridUniform, ResolveUniform};
+        mirrors!(FrameUniform, LIGHTING, "Frame", [camera_pos, forward, right, up, size]);
+        mirrors!(crate::GpuPointLight, LIGHTING, "Light", [position_range, intensity]);
+        mirrors!(BatchUniform, LIGHTING, "Batch", [first, count, _pad0, _pad1]);
+        mirrors!(GridUniform, LIGHTING, "ClusterGrid", [dims, view, proj, limits]);
+        mirrors!(GridUniform, LIGHT_ASSIGN, "ClusterGrid", [dims, view, proj, limits]);
+        mirrors!(ClusterStatsRaw, LIGHT_ASSIGN, "ClusterStats", [total, max_count, overflow, capacity]);
+        mirrors!(crate::tables::LtcTableInfo, LIGHTING, "LtcTableInfo", [dims, params]);
+        mirrors!(ResolveUniform, RESOLVE, "Resolve", [flags, params]);
+        mirrors!(CameraUniform, GBUFFER, "Camera", [view_proj, position]);
+        mirrors!(
+            crate::scene::MaterialUniform,
+            GBUFFER,
+            "MaterialUniform",
+            [base_color, emissive_roughness, params, flags]
+        );
+    }
+
+    #[test]
+    fn a_layout_mismatch_is_caught() {
+        // The check itself can fail: a struct with one member too few.
+        #[repr(C)]
+        struct Short {
+            camera_pos: [f32; 4],
+        }
+        let r = std::panic::catch_unwind(|| mirrors!(Short, LIGHTING, "Frame", [camera_pos]));
+        assert!(r.is_err());
+    }
+
+    #[test]
+    fn compose_refuses_an_unknown_file_and_orders_dependencies() {
+        assert_eq!(compose("missing.wgsl"), Err(UnknownShader("missing.wgsl".into())));
+        for (name, _, deps) in MODULES {
+            let files = files_of(name).expect("known");
+            let at = |f: &str| files.iter().position(|x| *x == f).expect("listed");
+            for d in *deps {
+                assert!(at(d) < at(name), "{d} must come before {name}");
+            }
+            let mut unique = files.clone();
+            unique.sort();
+            unique.dedup();
+            assert_eq!(unique.len(), files.len(), "{name}: a file composed twice");
+        }
+    }
+
+    /// Every constant a WGSL file declares, and every one [`constants`] generates, is used by
+    /// some shader.
+    #[test]
+    fn no_wgsl_constant_is_unused() {
+        let all: String = MODULES.iter().map(|(_, text, _)| *text).collect::<Vec<_>>().join("\n");
+        let words: Vec<&str> = all.split(|c: char| !(c.is_alphanumeric() || c == '_')).collect();
+        let generated = constants();
+        let declared = MODULES
+            .iter()
+            .flat_map(|(_, text, _)| text.lines())
+            .chain(generated.lines())
+            .filter_map(|l| l.trim_start().strip_prefix("const "))
+            .filter_map(|l| l.split(':').next())
+            .map(str::trim)
+            .collect::<Vec<_>>();
+        assert!(declared.len() > 20, "{declared:?}");
+        for name in declared {
+            let uses = words.iter().filter(|w| **w == name).count();
+            let own_declaration = usize::from(!generated.contains(&format!("const {name}:")));
+            assert!(uses > own_declaration, "WGSL constant {name} is never used");
+        }
+    }
 }

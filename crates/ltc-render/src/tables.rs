@@ -4,12 +4,12 @@
 use ltc_fit::{Interpolation, LtcTable};
 use wgpu::util::DeviceExt;
 
-/// The uniform of `ltc.wgsl`.
+/// The uniform of `ltc.wgsl` (`LtcTableInfo`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-struct LtcTableInfo {
-    dims: [u32; 4],
-    params: [f32; 4],
+pub(crate) struct LtcTableInfo {
+    pub(crate) dims: [u32; 4],
+    pub(crate) params: [f32; 4],
 }
 
 /// Both LTC tables uploaded once, with the bind group layout (group 1) the lighting passes use.

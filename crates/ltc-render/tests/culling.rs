@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 use ltc_render::{
-    Culling, GpuContext, GpuScene, PointLight, Renderer, ResolveSettings, Scene, ShadingMode, View,
+    FrameSettings, GpuContext, GpuScene, LightLoop, PointLight, Renderer, Scene, ShadingMode, View,
     DEFAULT_IRRADIANCE_CUTOFF,
 };
 
@@ -11,8 +11,8 @@ fn gpu() -> GpuContext {
     GpuContext::new().unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn settings(mode: ShadingMode, culling: Culling) -> ResolveSettings {
-    ResolveSettings { mode, culling, ..Default::default() }
+fn settings(mode: ShadingMode, light_loop: LightLoop) -> FrameSettings {
+    FrameSettings { mode, light_loop, ..Default::default() }
 }
 
 /// Lights that straddle cluster borders, the near plane, the far plane and the camera, lights
@@ -72,11 +72,11 @@ fn clustered_equals_brute_force_with_the_same_window() {
         let mut r = Renderer::new(&gpu.device, &gpu.queue, (160, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
             .expect("renderer");
         r.set_lights(&gpu.device, &lights).expect("lights");
-        for mode in ShadingMode::ALL {
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, Culling::BruteForce))
+        for &mode in ShadingMode::ALL {
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::BruteForce))
                 .expect("brute");
             let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, Culling::Clustered))
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::Clustered))
                 .expect("clustered");
             let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
             let stats = r.cluster_stats().expect("stats");
@@ -97,16 +97,15 @@ fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
     let mut r = Renderer::new(&gpu.device, &gpu.queue, (96, 64), wgpu::TextureFormat::Rgba8UnormSrgb)
         .expect("renderer");
     r.set_lights(&gpu.device, &scene.random_local_lights(3, 2000, 0.6, 0.3)).expect("lights");
-    r.clusters.grow(&gpu.device, 64).expect("shrink for the test");
-    r.set_lights(&gpu.device, &scene.random_local_lights(3, 2000, 0.6, 0.3)).expect("rebind");
-    assert_eq!(r.clusters.capacity(), 64);
-    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, Culling::Clustered))
+    r.set_cluster_capacity(&gpu.device, 64).expect("shrink for the test");
+    assert_eq!(r.light_set().cluster_capacity(), 64);
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, LightLoop::Clustered))
         .expect("render");
     let stats = r.cluster_stats().expect("stats");
     assert!(!stats.overflowed, "{stats:?}");
-    assert!(r.clusters.capacity() >= stats.total && stats.total > 64, "{stats:?}");
+    assert!(r.light_set().cluster_capacity() >= stats.total && stats.total > 64, "{stats:?}");
     let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, Culling::BruteForce))
+    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, LightLoop::BruteForce))
         .expect("render");
     let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
     let (e, _) = max_rel_diff(&culled, &brute);
@@ -122,7 +121,7 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
     let mut r = Renderer::new(&gpu.device, &gpu.queue, (64, 48), wgpu::TextureFormat::Rgba8UnormSrgb)
         .expect("renderer");
     r.set_lights(&gpu.device, &scene.random_local_lights(4, 65_536, 0.2, 0.05)).expect("65,536 lights");
-    let s = settings(ShadingMode::Ltc, Culling::Clustered);
+    let s = settings(ShadingMode::Ltc, LightLoop::Clustered);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
     let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
     assert!(px.iter().all(|p| p.iter().all(|x| x.is_finite())) && px.iter().any(|p| p[0] > 0.0));
@@ -131,7 +130,10 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
     r.resolve_again(
         &gpu.device,
         &gpu.queue,
-        &ResolveSettings { view: View::LightCount, heat_scale: 8.0, ..s },
+        &FrameSettings {
+            output: ltc_render::Output { view: View::LightCount, heat_scale: 8.0, ..s.output },
+            ..s
+        },
     );
     let heat = r.read_radiance(&gpu.device, &gpu.queue).expect("heat");
     assert!(heat.iter().any(|p| p[0] > 0.5), "the light-count view is black");

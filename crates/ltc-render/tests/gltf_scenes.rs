@@ -10,7 +10,7 @@ mod common;
 
 use common::gltf_writer::{png, quad, test_dir, GltfWriter};
 use glam::Vec3;
-use ltc_render::{gltf, GpuContext, GpuScene, Renderer, ResolveSettings, Scene, ShadingMode};
+use ltc_render::{gltf, FrameSettings, GpuContext, GpuScene, Output, Renderer, Scene, ShadingMode};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
@@ -33,7 +33,8 @@ fn render(gpu: &GpuContext, scene: &Scene, random: usize, exposure: f32, mode: S
     let mut lights = scene.lights.clone();
     lights.extend(scene.random_lights(1, random));
     r.set_lights(&gpu.device, &lights).expect("lights");
-    let settings = ResolveSettings { mode, exposure, ..Default::default() };
+    let settings =
+        FrameSettings { mode, output: Output { exposure, ..Default::default() }, ..Default::default() };
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
     let px = r.read_display(&gpu.device, &gpu.queue).expect("display");
     gpu.check().expect("no validation error");
@@ -248,7 +249,7 @@ fn the_feature_scene_loads_every_feature_and_matches_the_reference() {
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &s);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, SIZE, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
-    r.render(&gpu.device, &gpu.queue, &gs, &s.camera, &ResolveSettings::default()).expect("render");
+    r.render(&gpu.device, &gpu.queue, &gs, &s.camera, &FrameSettings::default()).expect("render");
     let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
     let pixel = |p: Vec3| {
         let c = s.camera.view_proj(1.0).project_point3(p);

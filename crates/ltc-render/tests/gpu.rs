@@ -4,8 +4,8 @@
 use glam::{Mat4, Vec3};
 use ltc_render::cpu::shade_image;
 use ltc_render::{
-    GpuContext, GpuScene, Instance, Material, Mesh, PointLight, RenderError, Renderer, ResolveSettings,
-    Scene, ShadingMode, View,
+    FrameSettings, GpuContext, GpuScene, Instance, Material, Mesh, PointLight, RenderError, Renderer, Scene,
+    ShadingMode, View,
 };
 
 fn gpu() -> GpuContext {
@@ -19,8 +19,8 @@ fn renderer(gpu: &GpuContext, size: (u32, u32)) -> Renderer {
     Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer")
 }
 
-fn settings(mode: ShadingMode) -> ResolveSettings {
-    ResolveSettings { mode, ..Default::default() }
+fn settings(mode: ShadingMode) -> FrameSettings {
+    FrameSettings { mode, ..Default::default() }
 }
 
 /// Writes `-actual` (GPU) and `-difference` images of a failed comparison under target/.
@@ -57,7 +57,8 @@ fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[PointLight], mode: Shad
     let views: &[View] =
         if mode == ShadingMode::Floor { &[View::Full] } else { &[View::Full, View::Specular] };
     for &view in views {
-        let s = ResolveSettings { view, ..settings(mode) };
+        let mut s = settings(mode);
+        s.output.view = view;
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
         let got = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
         let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
@@ -169,14 +170,17 @@ fn no_nan_or_infinity_in_any_output() {
     let mut r = renderer(&gpu, (128, 96));
     r.set_lights(&gpu.device, &lights).expect("lights");
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    for mode in ShadingMode::ALL {
+    for &mode in ShadingMode::ALL {
         for view in [View::Full, View::Specular, View::Diffuse] {
             r.render(
                 &gpu.device,
                 &gpu.queue,
                 &gs,
                 &scene.camera,
-                &ResolveSettings { view, ..settings(mode) },
+                &FrameSettings {
+                    output: ltc_render::Output { view, ..Default::default() },
+                    ..settings(mode)
+                },
             )
             .expect("render");
             let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
@@ -200,7 +204,7 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     }
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = renderer(&gpu, (64, 64));
-    for mode in ShadingMode::ALL {
+    for &mode in ShadingMode::ALL {
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode)).expect("render");
         let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
         assert!(
@@ -214,7 +218,7 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     let many: Vec<PointLight> = (0..64).flat_map(|_| base.iter().copied()).collect();
     assert_eq!(many.len(), 65_536);
     r.set_lights(&gpu.device, &many).expect("65,536 lights");
-    assert_eq!(r.light_buffer().batch_count(), 64);
+    assert_eq!(r.light_set().batch_count(), 64);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("render");
     let big = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
     let boosted: Vec<PointLight> =
@@ -230,7 +234,7 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
 #[test]
 fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
     let gpu = gpu();
-    let max = ltc_render::passes::LightBuffer::max_lights(&gpu.device);
+    let max = ltc_render::LightSet::max_lights(&gpu.device);
     // Build a renderer on a device whose buffers are limited to 1 MiB (32,768 lights).
     let limits = wgpu::Limits { max_buffer_size: 1 << 20, ..wgpu::Limits::default() };
     let (device, queue) = pollster::block_on(gpu.adapter.request_device(&wgpu::DeviceDescriptor {
@@ -271,5 +275,107 @@ fn resize_keeps_rendering_and_rejects_zero_size() {
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Brdf)).expect("render");
     assert_eq!(r.read_radiance(&gpu.device, &gpu.queue).expect("radiance").len(), 48 * 40);
     assert!(matches!(r.resize(&gpu.device, (0, 10)), Err(RenderError::FrameSize { .. })));
+    gpu.check().expect("no validation error");
+}
+
+/// Copies a renderer's radiance target into a new buffer inside `encoder` (rows padded to 256
+/// bytes), to read back after the submission.
+fn copy_radiance(gpu: &GpuContext, r: &Renderer, encoder: &mut wgpu::CommandEncoder) -> (wgpu::Buffer, u32) {
+    let (w, h) = r.size();
+    let padded = (w * 16).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("radiance copy"),
+        size: u64::from(padded * h),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    encoder.copy_texture_to_buffer(
+        r.radiance_texture().as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(h),
+            },
+        },
+        wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+    );
+    (buffer, padded)
+}
+
+fn read_copy(gpu: &GpuContext, r: &Renderer, (buffer, padded): (wgpu::Buffer, u32)) -> Vec<[f32; 4]> {
+    let (w, h) = r.size();
+    let bytes = ltc_render::readback::map_buffer(&gpu.device, &buffer).expect("map");
+    (0..h as usize)
+        .flat_map(|y| {
+            let row = &bytes[y * padded as usize..][..w as usize * 16];
+            ltc_render::readback::f32s(row)
+                .chunks_exact(4)
+                .map(|c| [c[0], c[1], c[2], c[3]])
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+/// Two frames with different settings and cameras recorded into one encoder are each the frame
+/// that rendering it alone gives: the per-frame uniforms travel in the encoder.
+#[test]
+fn two_frames_recorded_into_one_encoder_are_both_correct() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = renderer(&gpu, (64, 48));
+    r.set_lights(&gpu.device, &scene.random_local_lights(4, 300, 1.0, 0.5)).expect("lights");
+    let mut moved = scene.camera;
+    moved.position += Vec3::new(1.5, 0.5, 0.0);
+    let first = settings(ShadingMode::Ltc);
+    let mut second =
+        FrameSettings { mode: ShadingMode::Brdf, light_loop: ltc_render::LightLoop::Clustered, ..first };
+    second.output.exposure = 2.0;
+    let alone: Vec<Vec<[f32; 4]>> = [(&scene.camera, &first), (&moved, &second)]
+        .iter()
+        .map(|(camera, s)| {
+            r.render(&gpu.device, &gpu.queue, &gs, camera, s).expect("render");
+            r.read_radiance(&gpu.device, &gpu.queue).expect("radiance")
+        })
+        .collect();
+    assert_ne!(alone[0], alone[1], "the two frames must differ for the test to mean anything");
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    r.encode_frame(&gpu.device, &mut encoder, &gs, &scene.camera, &first);
+    let a = copy_radiance(&gpu, &r, &mut encoder);
+    r.encode_frame(&gpu.device, &mut encoder, &gs, &moved, &second);
+    let b = copy_radiance(&gpu, &r, &mut encoder);
+    gpu.queue.submit([encoder.finish()]);
+    assert!(!r.read_cluster_stats(&gpu.device).expect("stats").overflowed);
+    // The clustered loop adds a cluster's lights in the order the assignment's atomics left them,
+    // so the sums agree to rounding, not bit for bit.
+    let max_rel = |x: &[[f32; 4]], y: &[[f32; 4]]| {
+        x.iter()
+            .zip(y)
+            .flat_map(|(p, q)| (0..3).map(move |k| (p[k] - q[k]).abs() / q[k].abs().max(1e-3)))
+            .fold(0.0f32, f32::max)
+    };
+    let e = max_rel(&read_copy(&gpu, &r, a), &alone[0]);
+    assert!(e == 0.0, "the first frame took the second one's settings (relative difference {e})");
+    let e = max_rel(&read_copy(&gpu, &r, b), &alone[1]);
+    assert!(e <= 1e-5, "the second frame differs from rendering it alone (relative difference {e})");
+    gpu.check().expect("no validation error");
+}
+
+/// A resize keeps the light set, and a new light count keeps the frame targets.
+#[test]
+fn resize_and_set_lights_rebuild_only_what_they_own() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let mut r = renderer(&gpu, (32, 32));
+    r.set_lights(&gpu.device, &scene.random_lights(1, 10)).expect("lights");
+    let sums_before = r.targets().sums_buffer().clone();
+    r.set_lights(&gpu.device, &scene.random_lights(1, 2000)).expect("lights");
+    assert!(*r.targets().sums_buffer() == sums_before, "a new light list reallocated the sums");
+    let lights_before = r.light_set().buffer().clone();
+    r.resize(&gpu.device, (40, 24)).expect("resize");
+    assert!(*r.light_set().buffer() == lights_before, "a resize uploaded the lights again");
+    assert!(*r.targets().sums_buffer() != sums_before, "a resize must reallocate the sums");
     gpu.check().expect("no validation error");
 }

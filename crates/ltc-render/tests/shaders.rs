@@ -1,52 +1,66 @@
-//! Every WGSL file parses and validates through naga, with no GPU: each library file on its
-//! own, and each pass's composed module.
+//! Every WGSL file parses and validates through naga, with no GPU: each file with the files it
+//! needs, each pass's composed module with its entry points, and each specialisation of the
+//! lighting pass's overridable constants.
 
-use ltc_render::shaders::{
-    compose, ACCUMULATE_SOURCE_FILES, CLUSTERED_SOURCE_FILES, CLUSTER_ASSIGN_SOURCE_FILES, FILES,
-    GBUFFER_SOURCE_FILES, RESOLVE_SOURCE_FILES,
-};
+use ltc_render::shaders::{compose, constants, files_of, GBUFFER, LIGHTING, LIGHT_ASSIGN, MODULES, RESOLVE};
+use ltc_render::{LightLoop, ShadingMode};
 
-/// Each pass, its files and the entry points its pipelines use.
-const PASSES: [(&str, &[&str], &[&str]); 5] = [
-    ("accumulate", ACCUMULATE_SOURCE_FILES, &["accumulate_ltc", "accumulate_brdf", "accumulate_floor"]),
-    ("clustered", CLUSTERED_SOURCE_FILES, &["clustered_ltc", "clustered_brdf", "clustered_floor"]),
-    ("cluster_assign", CLUSTER_ASSIGN_SOURCE_FILES, &["cluster_count", "cluster_scan", "cluster_fill"]),
-    ("resolve", RESOLVE_SOURCE_FILES, &["vs_fullscreen", "fs_resolve"]),
-    ("gbuffer", GBUFFER_SOURCE_FILES, &["vs_gbuffer", "fs_gbuffer"]),
+/// Each pass's entry file and the entry points its pipelines use.
+const PASSES: [(&str, &[&str]); 4] = [
+    (LIGHTING, &["lighting"]),
+    (LIGHT_ASSIGN, &["cluster_count", "cluster_scan", "cluster_fill"]),
+    (RESOLVE, &["vs_fullscreen", "fs_resolve"]),
+    (GBUFFER, &["vs_gbuffer", "fs_gbuffer"]),
 ];
 
-/// Files that stand alone (no functions or types from another file).
-const LIBRARIES: [&str; 6] =
-    ["brdf.wgsl", "tonemap.wgsl", "frame.wgsl", "ltc.wgsl", "lights.wgsl", "gbuffer.wgsl"];
-
-fn validate(name: &str, src: &str) -> naga::Module {
+fn validate(name: &str, src: &str) -> (naga::Module, naga::valid::ModuleInfo) {
     let module =
         naga::front::wgsl::parse_str(src).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
-    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default())
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
-    module
+    let info = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::default(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
+    (module, info)
 }
 
 #[test]
-fn library_files_validate_alone() {
-    for (name, src) in FILES.iter().filter(|(n, _)| LIBRARIES.contains(n)) {
-        validate(name, src);
+fn every_file_validates_with_what_it_needs() {
+    for (name, _, _) in MODULES {
+        validate(name, &compose(name).expect("composes"));
     }
 }
 
 #[test]
-fn every_pass_module_validates() {
-    for (name, files, entries) in PASSES {
-        let module = validate(name, &compose(files));
-        for e in entries {
-            assert!(module.entry_points.iter().any(|p| p.name == *e), "{name}: no entry point `{e}`");
+fn every_pass_module_has_its_entry_points() {
+    for (entry, points) in PASSES {
+        let (module, _) = validate(entry, &compose(entry).expect("composes"));
+        for e in points {
+            assert!(module.entry_points.iter().any(|p| p.name == *e), "{entry}: no entry point `{e}`");
         }
     }
 }
 
 #[test]
-fn every_shader_file_is_used_by_a_pass() {
+fn every_lighting_specialisation_validates() {
+    let (module, info) = validate(LIGHTING, &compose(LIGHTING).expect("composes"));
+    for &light_loop in LightLoop::ALL {
+        for &mode in ShadingMode::ALL {
+            let constants: naga::back::PipelineConstants = [
+                ("SHADING_MODE".to_string(), f64::from(mode.code())),
+                ("LIGHT_LOOP".to_string(), f64::from(light_loop.code())),
+            ]
+            .into_iter()
+            .collect();
+            naga::back::pipeline_constants::process_overrides(&module, &info, None, &constants)
+                .unwrap_or_else(|e| panic!("{mode} / {light_loop}: {e:?}"));
+        }
+    }
+}
+
+#[test]
+fn every_shader_file_is_in_the_module_table_and_used_by_a_pass() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
     let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
         .expect("shaders folder")
@@ -54,10 +68,25 @@ fn every_shader_file_is_used_by_a_pass() {
         .filter(|n| n.ends_with(".wgsl"))
         .collect();
     on_disk.sort();
-    let mut listed: Vec<String> = FILES.iter().map(|(n, _)| n.to_string()).collect();
+    let mut listed: Vec<String> = MODULES.iter().map(|(n, _, _)| n.to_string()).collect();
     listed.sort();
-    assert_eq!(on_disk, listed, "shaders/ and shaders::FILES differ");
-    for (name, _) in FILES {
-        assert!(PASSES.iter().any(|(_, f, _)| f.contains(name)), "{name} is in no pass");
+    assert_eq!(on_disk, listed, "shaders/ and shaders::MODULES differ");
+    for (name, _, _) in MODULES {
+        assert!(
+            PASSES.iter().any(|(entry, _)| files_of(entry).expect("known").contains(name)),
+            "{name} is in no pass"
+        );
+    }
+}
+
+#[test]
+fn no_shader_file_defines_a_shared_constant_or_its_include_order() {
+    let generated = constants();
+    for (name, text, _) in MODULES {
+        for line in generated.lines().filter_map(|l| l.strip_prefix("const ")) {
+            let decl = format!("const {}", line.split(':').next().unwrap_or_default());
+            assert!(!text.contains(&decl), "{name} declares `{decl}`, which Rust generates");
+        }
+        assert!(!text.contains("Composed after"), "{name} writes its include order in its header");
     }
 }

@@ -4,7 +4,7 @@
 use crate::view::{DisplayMode, ViewCore, ViewSettings, MAX_LIGHTS};
 use eframe::egui;
 use eframe::egui_wgpu;
-use ltc_render::{wgpu, Culling, ToneMap};
+use ltc_render::{wgpu, LightLoop, ToneMap};
 use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -147,8 +147,11 @@ impl ViewerApp {
             s.display = DisplayMode::LightCount;
         }
         if pressed(egui::Key::C) {
-            s.culling =
-                if s.culling == Culling::Clustered { Culling::BruteForce } else { Culling::Clustered };
+            s.light_loop = if s.light_loop == LightLoop::Clustered {
+                LightLoop::BruteForce
+            } else {
+                LightLoop::Clustered
+            };
         }
         if pressed(egui::Key::Space) {
             s.animate = !s.animate;
@@ -209,9 +212,9 @@ impl ViewerApp {
                 None => ui.label("relL1: —"),
             };
         }
-        let mut culled = s.culling == Culling::Clustered;
+        let mut culled = s.light_loop == LightLoop::Clustered;
         ui.checkbox(&mut culled, "clustered light culling");
-        s.culling = if culled { Culling::Clustered } else { Culling::BruteForce };
+        s.light_loop = if culled { LightLoop::Clustered } else { LightLoop::BruteForce };
         ui.separator();
         ui.add(egui::Slider::new(&mut s.light_count, 0..=MAX_LIGHTS).logarithmic(true).text("lights"));
         ui.horizontal(|ui| {
@@ -236,9 +239,9 @@ impl ViewerApp {
         }
         ui.separator();
         ui.add(egui::Slider::new(&mut s.exposure, 0.01..=16.0).logarithmic(true).text("exposure"));
-        egui::ComboBox::from_label("tone map").selected_text(format!("{:?}", s.tone_map)).show_ui(ui, |ui| {
-            for t in [ToneMap::Aces, ToneMap::Reinhard, ToneMap::Clamp] {
-                ui.selectable_value(&mut s.tone_map, t, format!("{t:?}"));
+        egui::ComboBox::from_label("tone map").selected_text(s.tone_map.name()).show_ui(ui, |ui| {
+            for &t in ToneMap::ALL {
+                ui.selectable_value(&mut s.tone_map, t, t.name());
             }
         });
         ui.add(egui::Slider::new(&mut s.render_scale, 0.1..=1.0).text("render scale"));

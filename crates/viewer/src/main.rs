@@ -1,28 +1,13 @@
 //! `viewer`: an egui window that toggles LTC and BRDF shading live.
 
 use anyhow::{bail, Result};
-use clap::{Parser, ValueEnum};
+use clap::Parser;
 use eframe::egui;
 use eframe::egui_wgpu;
-use ltc_render::{wgpu, Culling, ToneMap};
+use ltc_render::{wgpu, LightLoop, ToneMap};
 use std::path::PathBuf;
 use std::sync::Arc;
 use viewer::{DisplayMode, ScreenshotRequest, ViewSettings, ViewerApp, MAX_LIGHTS};
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Mode {
-    Ltc,
-    Brdf,
-    Difference,
-    LightCount,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Tone {
-    Aces,
-    Reinhard,
-    Clamp,
-}
 
 /// Many point lights, shaded with LTC or the exact BRDF; every panel setting is also a flag.
 #[derive(Parser)]
@@ -31,8 +16,8 @@ struct Args {
     /// A glTF 2.0 scene (.gltf or .glb) to open instead of the built-in sphere grid.
     scene: Option<PathBuf>,
     /// Shading mode / view.
-    #[arg(long, value_enum, default_value_t = Mode::Ltc)]
-    mode: Mode,
+    #[arg(long, value_enum, default_value_t = DisplayMode::Ltc)]
+    mode: DisplayMode,
     /// Number of point lights (0–65536).
     #[arg(long, default_value_t = 100)]
     lights: usize,
@@ -55,8 +40,8 @@ struct Args {
     #[arg(long, default_value_t = 1.0)]
     exposure: f32,
     /// Tone map.
-    #[arg(long, value_enum, default_value_t = Tone::Aces)]
-    tonemap: Tone,
+    #[arg(long, value_enum, default_value_t = ToneMap::Aces)]
+    tonemap: ToneMap,
     /// Render resolution relative to the view (lavapipe is slow; 1.0 is for GPUs).
     #[arg(long, default_value_t = 0.25)]
     scale: f32,
@@ -95,25 +80,16 @@ fn settings(a: &Args) -> Result<ViewSettings> {
         (r, m) => Some((r.unwrap_or(0.5).clamp(0.0, 1.0), m.unwrap_or(0.0).clamp(0.0, 1.0))),
     };
     Ok(ViewSettings {
-        display: match a.mode {
-            Mode::Ltc => DisplayMode::Ltc,
-            Mode::Brdf => DisplayMode::Brdf,
-            Mode::Difference => DisplayMode::Difference,
-            Mode::LightCount => DisplayMode::LightCount,
-        },
+        display: a.mode,
         light_count: a.lights,
         seed: a.seed,
         animate: !a.no_animate,
         intensity: a.intensity,
         material_override: over,
         exposure: a.exposure,
-        tone_map: match a.tonemap {
-            Tone::Aces => ToneMap::Aces,
-            Tone::Reinhard => ToneMap::Reinhard,
-            Tone::Clamp => ToneMap::Clamp,
-        },
+        tone_map: a.tonemap,
         render_scale: a.scale,
-        culling: if a.culling { Culling::Clustered } else { Culling::BruteForce },
+        light_loop: if a.culling { LightLoop::Clustered } else { LightLoop::BruteForce },
         light_range: a.light_range.max(0.0),
         ..ViewSettings::default()
     })

@@ -5,12 +5,12 @@
 use crate::OrbitCamera;
 use glam::Vec3;
 use ltc_render::{
-    wgpu, Culling, GpuScene, PassTimes, PointLight, RenderError, Renderer, ResolveSettings, Scene,
-    ShadingMode, ToneMap, View,
+    wgpu, FrameSettings, GpuScene, LightLoop, LightRange, Output, PassTimes, PointLight, RenderError,
+    Renderer, Scene, ShadingMode, ToneMap, View,
 };
 
-/// What the view shows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// What the view shows (`--mode` on the command line).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum DisplayMode {
     /// Linearly transformed cosines.
     Ltc,
@@ -44,8 +44,8 @@ pub struct ViewSettings {
     /// Render resolution over the view's size in pixels.
     pub render_scale: f32,
     /// Brute-force or clustered light loop.
-    pub culling: Culling,
-    /// Give every light this range in metres (0: unbounded, or derived under culling).
+    pub light_loop: LightLoop,
+    /// Give every light this range in metres (0: their own, see [`LightRange`]).
     pub light_range: f32,
     /// Full scale of the difference heat map, relative to the mean BRDF pixel.
     pub difference_scale: f32,
@@ -63,7 +63,7 @@ impl Default for ViewSettings {
             exposure: 1.0,
             tone_map: ToneMap::Aces,
             render_scale: 0.25,
-            culling: Culling::BruteForce,
+            light_loop: LightLoop::BruteForce,
             light_range: 0.0,
             difference_scale: 4.0,
         }
@@ -171,17 +171,18 @@ impl ViewCore {
         self.error = None;
     }
 
-    fn resolve_settings(&self, mode: ShadingMode) -> ResolveSettings {
+    fn frame_settings(&self, mode: ShadingMode) -> FrameSettings {
         let s = &self.settings;
-        let (view, culling) = match s.display {
-            DisplayMode::LightCount => (View::LightCount, Culling::Clustered),
-            _ => (View::Full, s.culling),
+        let (view, light_loop) = match s.display {
+            DisplayMode::LightCount => (View::LightCount, LightLoop::Clustered),
+            _ => (View::Full, s.light_loop),
         };
-        ResolveSettings { mode, view, tone_map: s.tone_map, exposure: s.exposure, culling, heat_scale: 32.0 }
+        let output = Output { view, tone_map: s.tone_map, exposure: s.exposure, heat_scale: 32.0 };
+        FrameSettings { mode, light_loop, output }
     }
 
-    fn culled(&self) -> bool {
-        self.resolve_settings(ShadingMode::Ltc).culling == Culling::Clustered
+    fn light_loop(&self) -> LightLoop {
+        self.frame_settings(ShadingMode::Ltc).light_loop
     }
 
     /// Brings lights, materials and size up to date, then renders one frame (two for the
@@ -231,7 +232,7 @@ impl ViewCore {
         camera: &ltc_render::Camera,
         mode: ShadingMode,
     ) -> Result<(), RenderError> {
-        let s = self.resolve_settings(mode);
+        let s = self.frame_settings(mode);
         self.renderer.render(device, queue, &self.gpu_scene, camera, &s)
     }
 
@@ -283,7 +284,7 @@ impl ViewCore {
             });
             self.lights_key = key;
         }
-        let culled = self.culled();
+        let (light_loop, range) = (self.light_loop(), LightRange::from_metres(s.light_range));
         let (t, k) = (self.time, s.intensity.max(0.0));
         // Circles of 0.35 m in the built-in scene, scaled with the light box.
         let diagonal = |(lo, hi): (Vec3, Vec3)| (hi - lo).length();
@@ -298,12 +299,10 @@ impl ViewCore {
                 let phase = i as f32 * 2.399_963;
                 let w = 0.4 + 0.6 * ((i * 7919) % 97) as f32 / 97.0;
                 let offset = Vec3::new((t * w + phase).cos(), 0.0, (t * w + phase).sin()) * radius;
-                let l = PointLight { position: l.position + offset, intensity: l.intensity * k, ..*l };
-                if culled {
-                    l.with_derived_range(ltc_render::DEFAULT_IRRADIANCE_CUTOFF)
-                } else {
-                    l
-                }
+                range.apply(
+                    PointLight { position: l.position + offset, intensity: l.intensity * k, ..*l },
+                    light_loop,
+                )
             })
             .collect();
         self.renderer.update_lights(device, queue, &lights)

@@ -49,8 +49,8 @@ fn the_light_count_presets_change_the_light_buffer() {
     h.run_steps(2);
     let core = h.state().core.as_ref().expect("core");
     assert_eq!(core.renderer.lights().len(), 5000);
-    assert_eq!(core.renderer.light_buffer().len(), 5000);
-    assert_eq!(core.renderer.light_buffer().batch_count(), 5);
+    assert_eq!(core.renderer.light_set().len(), 5000);
+    assert_eq!(core.renderer.light_set().batch_count(), 5);
 }
 
 #[test]

@@ -1,52 +1,21 @@
 //! `ltc-render`: render one frame headless and write PNG, EXR and JSON.
 
 use anyhow::{bail, Context, Result};
-use clap::{Parser, ValueEnum};
+use clap::Parser;
 use ltc_render::output::{write_exr, write_json, write_png, ExrLayer, FrameRecord};
 use ltc_render::{
-    Culling, GpuContext, GpuScene, PointLight, Renderer, ResolveSettings, Scene, ShadingMode, ToneMap, View,
-    DEFAULT_IRRADIANCE_CUTOFF,
+    FrameSettings, GpuContext, GpuScene, LightLoop, LightRange, Output, Renderer, Scene, ShadingMode,
+    ToneMap, View,
 };
 use std::path::PathBuf;
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Mode {
-    Ltc,
-    Brdf,
-    Floor,
-}
-
-#[derive(Clone, Copy, PartialEq, ValueEnum)]
-enum CullingArg {
-    /// Every light at every pixel.
-    Brute,
-    /// Clustered (32 × 18 × 48 froxels).
-    Clustered,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum ViewArg {
-    Full,
-    Specular,
-    Diffuse,
-    /// Lights per cluster as a heat map (clustered culling).
-    LightCount,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Tone {
-    Clamp,
-    Reinhard,
-    Aces,
-}
 
 /// Render one frame of the built-in sphere-grid scene or of a glTF 2.0 file.
 #[derive(Parser)]
 #[command(name = "ltc-render", version)]
 struct Args {
     /// Shading mode.
-    #[arg(long, value_enum, default_value_t = Mode::Ltc)]
-    mode: Mode,
+    #[arg(long, value_enum, default_value_t = ShadingMode::Ltc)]
+    mode: ShadingMode,
     /// Width in pixels.
     #[arg(long, default_value_t = 256)]
     width: u32,
@@ -67,19 +36,19 @@ struct Args {
     #[arg(long, default_value_t = 1.0)]
     exposure: f32,
     /// Tone map of the PNG.
-    #[arg(long, value_enum, default_value_t = Tone::Aces)]
-    tonemap: Tone,
-    /// Brute-force or clustered light loop.
-    #[arg(long, value_enum, default_value_t = CullingArg::Brute)]
-    culling: CullingArg,
+    #[arg(long, value_enum, default_value_t = ToneMap::Aces)]
+    tonemap: ToneMap,
+    /// Every light at every pixel (`brute-force`), or only the lights of the pixel's cluster.
+    #[arg(long = "light-loop", alias = "culling", value_enum, default_value_t = LightLoop::BruteForce)]
+    light_loop: LightLoop,
     /// Give every light this range in metres (with the KHR_lights_punctual window); 0 keeps them
-    /// unbounded, except under clustered culling, where a range is derived from the intensity
+    /// unbounded, except in the clustered loop, where a range is derived from the intensity
     /// and an irradiance cut-off of 1e-3.
     #[arg(long, default_value_t = 0.0)]
     light_range: f32,
     /// What the PNG shows.
-    #[arg(long, value_enum, default_value_t = ViewArg::Full)]
-    view: ViewArg,
+    #[arg(long, value_enum, default_value_t = View::Full)]
+    view: View,
     /// Output prefix: writes PREFIX.png, PREFIX.exr and PREFIX.json.
     #[arg(long, default_value = "frame")]
     out: PathBuf,
@@ -117,40 +86,18 @@ fn run(a: Args) -> Result<()> {
     if !(a.light_range >= 0.0 && a.light_range.is_finite()) {
         bail!("--light-range must be a finite number ≥ 0");
     }
-    let culling = match a.culling {
-        CullingArg::Brute => Culling::BruteForce,
-        CullingArg::Clustered => Culling::Clustered,
-    };
+    let range = LightRange::from_metres(a.light_range);
     let lights: Vec<_> = scene
         .lights
         .iter()
         .copied()
         .chain(scene.random_lights(a.seed, a.lights))
-        .map(|l| match (a.light_range > 0.0, culling) {
-            (true, _) => PointLight { range: a.light_range, ..l },
-            (false, Culling::Clustered) => l.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF),
-            (false, Culling::BruteForce) => l,
-        })
+        .map(|l| range.apply(l, a.light_loop))
         .collect();
     r.set_lights(&gpu.device, &lights)?;
-    let mode = match a.mode {
-        Mode::Ltc => ShadingMode::Ltc,
-        Mode::Brdf => ShadingMode::Brdf,
-        Mode::Floor => ShadingMode::Floor,
-    };
-    let tone_map = match a.tonemap {
-        Tone::Clamp => ToneMap::Clamp,
-        Tone::Reinhard => ToneMap::Reinhard,
-        Tone::Aces => ToneMap::Aces,
-    };
-    let view = match a.view {
-        ViewArg::Full => View::Full,
-        ViewArg::Specular => View::Specular,
-        ViewArg::Diffuse => View::Diffuse,
-        ViewArg::LightCount => View::LightCount,
-    };
-    let mut settings =
-        ResolveSettings { mode, view, tone_map, exposure: a.exposure, culling, ..Default::default() };
+    let mode = a.mode;
+    let output = Output { view: a.view, tone_map: a.tonemap, exposure: a.exposure, ..Default::default() };
+    let mut settings = FrameSettings { mode, light_loop: a.light_loop, output };
     if a.compare {
         let c = ltc_render::compare::compare_modes(&gpu, &mut r, &gpu_scene, &scene.camera, &settings)?;
         println!(
@@ -174,16 +121,12 @@ fn run(a: Args) -> Result<()> {
     let times = r.pass_times(&gpu.device).transpose()?;
     let display = r.read_display(&gpu.device, &gpu.queue)?;
     let mut extra_layers = vec![];
-    if culling == Culling::Clustered {
-        let sums = ltc_render::readback::f32s(&ltc_render::readback::read_buffer(
-            &gpu.device,
-            &gpu.queue,
-            &r.light_buffer().sums,
-        )?);
+    if a.light_loop == LightLoop::Clustered {
+        let counts = r.read_light_counts(&gpu.device, &gpu.queue)?;
         extra_layers.push(ExrLayer::from_pixels(
             "lights_per_cluster",
             ["Y"],
-            sums.chunks_exact(8).map(|c| [c[7]]),
+            counts.iter().map(|&c| [c as f32]),
         ));
         if let Some(s) = r.cluster_stats() {
             eprintln!(
@@ -192,13 +135,13 @@ fn run(a: Args) -> Result<()> {
             );
         }
     }
-    settings.view = View::Full;
+    settings.output.view = View::Full;
     r.resolve_again(&gpu.device, &gpu.queue, &settings);
     let radiance = r.read_radiance(&gpu.device, &gpu.queue)?;
     let g = r.read_gbuffer(&gpu.device, &gpu.queue)?;
     let mut lobes = vec![];
     for view in [View::Specular, View::Diffuse] {
-        settings.view = view;
+        settings.output.view = view;
         r.resolve_again(&gpu.device, &gpu.queue, &settings);
         lobes.push(r.read_radiance(&gpu.device, &gpu.queue)?);
     }

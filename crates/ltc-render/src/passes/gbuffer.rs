@@ -1,5 +1,6 @@
+use crate::frame::{FrameTargets, Uploads};
 use crate::scene::{material_layout, GpuScene, InstanceRaw, MaterialVariant, Vertex};
-use glam::{Mat4, Vec3};
+use crate::{Camera, RenderError};
 
 /// G-buffer formats, in attachment order.
 pub const NORMAL_ROUGHNESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
@@ -66,11 +67,12 @@ impl GBuffer {
     }
 }
 
+/// The G-buffer's camera (`Camera` in `gbuffer.wgsl`).
 #[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct CameraUniform {
-    view_proj: [[f32; 4]; 4],
-    position: [f32; 4],
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub(crate) struct CameraUniform {
+    pub(crate) view_proj: [[f32; 4]; 4],
+    pub(crate) position: [f32; 4],
 }
 
 /// The G-buffer pass: eight render pipelines (back faces culled or not × front-face winding, for
@@ -84,8 +86,8 @@ pub struct GBufferPass {
 
 impl GBufferPass {
     /// Builds the pipeline.
-    pub fn new(device: &wgpu::Device) -> Self {
-        let module = crate::shaders::module(device, "gbuffer.wgsl", crate::shaders::GBUFFER_SOURCE_FILES);
+    pub fn new(device: &wgpu::Device) -> Result<Self, RenderError> {
+        let module = crate::shaders::module(device, crate::shaders::GBUFFER)?;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("gbuffer camera"),
             entries: &[super::uniform_entry(0, wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT)],
@@ -167,26 +169,28 @@ impl GBufferPass {
             })
         };
         let pipelines = std::array::from_fn(|i| pipeline(MaterialVariant::from_index(i)));
-        Self { pipelines, camera, bind_group }
+        Ok(Self { pipelines, camera, bind_group })
     }
 
-    /// Writes the camera for the next [`GBufferPass::encode`].
-    pub fn set_camera(&self, queue: &wgpu::Queue, view_proj: Mat4, position: Vec3) {
+    /// Queues this frame's camera for a frame size.
+    pub(crate) fn upload<'a>(&'a self, uploads: &mut Uploads<'a>, camera: &Camera, size: (u32, u32)) {
+        let p = camera.position;
         let u = CameraUniform {
-            view_proj: view_proj.to_cols_array_2d(),
-            position: [position.x, position.y, position.z, 1.0],
+            view_proj: camera.view_proj(size.0 as f32 / size.1 as f32).to_cols_array_2d(),
+            position: [p.x, p.y, p.z, 1.0],
         };
-        queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&u));
+        uploads.write(&self.camera, bytemuck::bytes_of(&u));
     }
 
     /// Clears the G-buffer and draws the scene into it.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
-        g: &GBuffer,
+        targets: &FrameTargets,
         scene: &GpuScene,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
+        let g = &targets.gbuffer;
         let clear = |view| {
             Some(wgpu::RenderPassColorAttachment {
                 view,

@@ -1,25 +1,31 @@
-//! The three passes of a frame. Each owns its pipelines and bind group layouts, is created once
-//! and encoded per frame into any command encoder.
+//! The four passes of a frame, in order. Each owns its pipelines and bind group layouts, is
+//! created once and encoded per frame into any command encoder.
 //!
-//! 1. [`GBufferPass`]: instanced meshes → normal + roughness, base colour + metallic, emissive,
-//!    distance along the ray.
-//! 2. [`AccumulatePass`]: per pixel, the per-light sums of Eq. 27 (LTC), Eq. 28 (BRDF) or the
-//!    floor, in batches of lights added into one storage buffer.
-//!    [`ClusterPass`] is its clustered form: a light-assignment pass and a loop over the pixel's
-//!    cluster only.
-//! 3. [`ResolvePass`]: sums → radiance (HDR target) and a tone-mapped display target.
+//! 1. [`GBufferPass`] (fragment): instanced meshes → normal + roughness, base colour +
+//!    metallic, emissive + occlusion, distance along the camera ray.
+//! 2. [`LightAssignPass`] (compute, clustered loop only): per-cluster light lists (count,
+//!    prefix sum, fill) over a 32 × 18 × 48 froxel grid.
+//! 3. [`LightingPass`] (compute): per pixel, the loop over the lights, written once and
+//!    specialised per [`crate::ShadingMode`] (Eq. 27, Eq. 28 or the floor) and
+//!    [`crate::LightLoop`] (every light in batches, or the pixel's cluster) by
+//!    pipeline-overridable constants; it adds the per-pixel sums.
+//! 4. [`ResolvePass`] (fragment, full screen): sums → radiance (HDR target) and a tone-mapped
+//!    display target.
 
-mod accumulate;
-mod clusters;
-mod frame;
 mod gbuffer;
+mod light_assign;
+mod lighting;
 mod resolve;
 
-pub use accumulate::{AccumulatePass, LightBuffer, ShadingMode, BATCH_SIZE};
-pub use clusters::{ClusterBindings, ClusterPass, ClusterStats, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
-pub use frame::{FrameBindings, FrameUniform};
-pub use gbuffer::{target as gbuffer_target, GBuffer, GBufferPass};
-pub use resolve::{Culling, ResolvePass, ResolveSettings, ToneMap, View};
+pub use gbuffer::{target, GBuffer, GBufferPass};
+pub use light_assign::{ClusterStats, LightAssignPass, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
+pub use lighting::{LightingPass, BATCH_SIZE};
+pub use resolve::{ResolvePass, RADIANCE_FORMAT};
+// The structs that mirror WGSL structs, for the layout test in `shaders.rs`.
+#[cfg(test)]
+pub(crate) use {
+    gbuffer::CameraUniform, light_assign::ClusterStatsRaw, light_assign::GridUniform, resolve::ResolveUniform,
+};
 
 pub(crate) fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
@@ -64,48 +70,20 @@ pub(crate) fn texture_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgp
     }
 }
 
-/// A compute pipeline of an entry point.
+/// A compute pipeline of an entry point, with pipeline-overridable constants.
 pub(crate) fn compute_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     module: &wgpu::ShaderModule,
     entry: &str,
+    constants: &[(&str, f64)],
 ) -> wgpu::ComputePipeline {
     device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some(entry),
         layout: Some(layout),
         module,
         entry_point: Some(entry),
-        compilation_options: Default::default(),
+        compilation_options: wgpu::PipelineCompilationOptions { constants, ..Default::default() },
         cache: None,
     })
-}
-
-/// One compute pipeline per shading mode, entry points `<prefix>_ltc`, `_brdf` and `_floor`.
-pub(crate) struct ModePipelines {
-    ltc: wgpu::ComputePipeline,
-    brdf: wgpu::ComputePipeline,
-    floor: wgpu::ComputePipeline,
-}
-
-impl ModePipelines {
-    pub(crate) fn new(
-        device: &wgpu::Device,
-        layout: &wgpu::PipelineLayout,
-        module: &wgpu::ShaderModule,
-        prefix: &str,
-    ) -> Self {
-        let make = |mode: ShadingMode| {
-            compute_pipeline(device, layout, module, &format!("{prefix}_{}", mode.name()))
-        };
-        Self { ltc: make(ShadingMode::Ltc), brdf: make(ShadingMode::Brdf), floor: make(ShadingMode::Floor) }
-    }
-
-    pub(crate) fn get(&self, mode: ShadingMode) -> &wgpu::ComputePipeline {
-        match mode {
-            ShadingMode::Ltc => &self.ltc,
-            ShadingMode::Brdf => &self.brdf,
-            ShadingMode::Floor => &self.floor,
-        }
-    }
 }

@@ -18,37 +18,33 @@ pub(crate) struct InstanceRaw {
 /// A material as `gbuffer.wgsl` reads it (`MaterialUniform`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-struct MaterialUniform {
-    base_color: [f32; 4],
-    emissive_roughness: [f32; 4],
+pub(crate) struct MaterialUniform {
+    pub(crate) base_color: [f32; 4],
+    pub(crate) emissive_roughness: [f32; 4],
     // metallic, normal scale, occlusion strength, alpha cutoff
-    params: [f32; 4],
-    // alpha mode (0 opaque, 1 mask, 2 blend), has normal map, textures present (bits: base
-    // colour, metallic-roughness, normal, occlusion, emissive), 0
-    flags: [u32; 4],
+    pub(crate) params: [f32; 4],
+    // alpha mode (`AlphaMode::code`), has normal map, textures present (`TEXTURE_FLAGS` bits), 0
+    pub(crate) flags: [u32; 4],
 }
 
 impl MaterialUniform {
     fn texture_bits(m: &Material) -> u32 {
-        [
+        let present = [
             m.base_color_texture,
             m.metallic_roughness_texture,
             m.normal_texture,
             m.occlusion_texture,
             m.emissive_texture,
-        ]
-        .iter()
-        .enumerate()
-        .map(|(bit, t)| u32::from(t.is_some()) << bit)
-        .sum()
+        ];
+        present.iter().zip(super::TEXTURE_FLAGS).filter(|(t, _)| t.is_some()).map(|(_, &(_, bit))| bit).sum()
     }
 
     fn new(m: &Material) -> Self {
-        let (mode, cutoff) = match m.alpha_mode {
-            AlphaMode::Opaque => (0, 0.0),
-            AlphaMode::Mask { cutoff } => (1, cutoff),
-            AlphaMode::Blend => (2, 0.0),
+        let cutoff = match m.alpha_mode {
+            AlphaMode::Mask { cutoff } => cutoff,
+            AlphaMode::Opaque | AlphaMode::Blend => 0.0,
         };
+        let mode = m.alpha_mode.code();
         let e = m.emissive;
         Self {
             base_color: m.base_color_factor().to_array(),

@@ -11,6 +11,8 @@ mod texture;
 
 pub use bounds::Bounds;
 pub use gpu::GpuScene;
+#[cfg(test)]
+pub(crate) use gpu::MaterialUniform;
 pub(crate) use gpu::{material_layout, InstanceRaw, MaterialVariant};
 pub use texture::{ColorSpace, Filter, Sampler, Texture, Wrap};
 
@@ -146,6 +148,30 @@ pub struct Material {
     /// culled.
     pub double_sided: bool,
 }
+
+impl AlphaMode {
+    /// The code `gbuffer.wgsl` compares against: 0 opaque, `ALPHA_MASK`, `ALPHA_BLEND`.
+    pub fn code(self) -> u32 {
+        match self {
+            AlphaMode::Opaque => 0,
+            AlphaMode::Mask { .. } => 1,
+            AlphaMode::Blend => 2,
+        }
+    }
+
+    pub(crate) const WGSL_CONSTANTS: &'static [(&'static str, u32)] =
+        &[("ALPHA_MASK", 1), ("ALPHA_BLEND", 2)];
+}
+
+/// The bits of a material's "textures present" flags, by WGSL constant, in the order base
+/// colour, metallic-roughness, normal, occlusion, emissive.
+pub(crate) const TEXTURE_FLAGS: &[(&str, u32)] = &[
+    ("TEXTURE_BASE_COLOR", 1),
+    ("TEXTURE_METALLIC_ROUGHNESS", 2),
+    ("TEXTURE_NORMAL", 4),
+    ("TEXTURE_OCCLUSION", 8),
+    ("TEXTURE_EMISSIVE", 16),
+];
 
 impl Default for Material {
     /// glTF's defaults: white, metallic 1, roughness 1, no textures, opaque, single-sided.

@@ -5,7 +5,6 @@
 //   3. cluster_fill (one invocation per light): each light writes its index into its clusters.
 // If the total exceeds the index list's capacity, nothing past it is written and stats.overflow
 // is set; the renderer reads the stats back, grows the list and renders the frame again.
-// Composed after lights.wgsl and clusters.wgsl.
 
 struct ClusterStats {
     total: atomic<u32>,

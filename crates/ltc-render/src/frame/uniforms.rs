@@ -1,0 +1,140 @@
+//! The per-frame uniform of the lighting passes (group 0 with the G-buffer), and [`Uploads`]:
+//! how every per-frame uniform reaches the GPU *inside the command encoder*, so that frames
+//! recorded one after another into one encoder each see their own camera and settings.
+
+use crate::passes::{texture_entry, uniform_entry, GBuffer};
+use crate::Camera;
+use glam::Vec3;
+use wgpu::util::DeviceExt;
+
+/// The per-frame uniform of `frame.wgsl` (`Frame`, group 0, binding 0).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct FrameUniform {
+    /// Camera position (xyz).
+    pub camera_pos: [f32; 4],
+    /// Unit view direction.
+    pub forward: [f32; 4],
+    /// Right vector scaled by tan(fov/2)·aspect: the ray at NDC x = 1 is forward + right.
+    pub right: [f32; 4],
+    /// Up vector scaled by tan(fov/2).
+    pub up: [f32; 4],
+    /// Width, height, 0, 0.
+    pub size: [u32; 4],
+}
+
+impl FrameUniform {
+    /// The uniform for a camera and frame size.
+    ///
+    /// ```
+    /// let u = ltc_render::frame::FrameUniform::new(&ltc_render::Scene::sphere_grid().camera, 64, 32);
+    /// assert_eq!(u.size, [64, 32, 0, 0]);
+    /// ```
+    pub fn new(camera: &Camera, width: u32, height: u32) -> Self {
+        let b = camera.ray_basis(width as f32 / height as f32);
+        let v4 = |v: Vec3| [v.x, v.y, v.z, 0.0];
+        Self {
+            camera_pos: [camera.position.x, camera.position.y, camera.position.z, 1.0],
+            forward: v4(b[0]),
+            right: v4(b[1]),
+            up: v4(b[2]),
+            size: [width, height, 0, 0],
+        }
+    }
+}
+
+/// Group 0 of the lighting and resolve passes: the layout (the frame uniform and the four
+/// G-buffer textures, for compute and fragment) and the uniform buffer. Made once; a
+/// [`crate::FrameTargets`] binds its G-buffer to it.
+pub struct FrameInputs {
+    pub(crate) layout: wgpu::BindGroupLayout,
+    pub(crate) uniform: wgpu::Buffer,
+}
+
+impl FrameInputs {
+    /// Creates the layout and the uniform buffer.
+    pub fn new(device: &wgpu::Device) -> Self {
+        let vis = wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT;
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame + g-buffer"),
+            entries: &[
+                uniform_entry(0, vis),
+                texture_entry(1, vis),
+                texture_entry(2, vis),
+                texture_entry(3, vis),
+                texture_entry(4, vis),
+            ],
+        });
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("frame uniform"),
+            size: std::mem::size_of::<FrameUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Self { layout, uniform }
+    }
+
+    /// The layout of group 0.
+    pub fn layout(&self) -> &wgpu::BindGroupLayout {
+        &self.layout
+    }
+
+    /// Group 0 for a G-buffer.
+    pub(crate) fn bind(&self, device: &wgpu::Device, g: &GBuffer) -> wgpu::BindGroup {
+        let view =
+            |binding, v| wgpu::BindGroupEntry { binding, resource: wgpu::BindingResource::TextureView(v) };
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame + g-buffer"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
+                view(1, &g.normal_roughness.1),
+                view(2, &g.base_metallic.1),
+                view(3, &g.emissive.1),
+                view(4, &g.distance.1),
+            ],
+        })
+    }
+}
+
+/// The uniform contents of one frame, gathered by the passes and recorded into the frame's
+/// command encoder as copies from one staging buffer, ahead of the passes that read them.
+///
+/// `queue.write_buffer` would apply every write before the whole submission, so two frames
+/// recorded into one encoder would both see the last one's settings; copies in the encoder
+/// keep each frame's own.
+#[derive(Default)]
+pub(crate) struct Uploads<'a> {
+    data: Vec<u8>,
+    copies: Vec<(u64, &'a wgpu::Buffer, u64)>,
+}
+
+impl<'a> Uploads<'a> {
+    /// Queues `bytes` for the start of `target`.
+    pub(crate) fn write(&mut self, target: &'a wgpu::Buffer, bytes: &[u8]) {
+        let offset = self.data.len() as u64;
+        self.data.extend_from_slice(bytes);
+        // Copy offsets and sizes are multiples of 4.
+        self.data.resize(self.data.len().next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT as usize), 0);
+        self.copies.push((
+            offset,
+            target,
+            (bytes.len() as u64).next_multiple_of(wgpu::COPY_BUFFER_ALIGNMENT),
+        ));
+    }
+
+    /// Records the copies into `encoder`.
+    pub(crate) fn record(self, device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder) {
+        if self.copies.is_empty() {
+            return;
+        }
+        let staging = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("frame uniforms"),
+            contents: &self.data,
+            usage: wgpu::BufferUsages::COPY_SRC,
+        });
+        for (offset, target, size) in self.copies {
+            encoder.copy_buffer_to_buffer(&staging, offset, target, 0, size);
+        }
+    }
+}

@@ -1,0 +1,169 @@
+use super::{compute_pipeline, storage_entry, uniform_entry, LightAssignPass};
+use crate::frame::{Frame, FrameInputs, LIGHT_BYTES};
+use crate::settings::{LightLoop, ShadingMode};
+use crate::{LtcGpuTables, RenderError};
+
+/// Lights one brute-force dispatch adds (`BATCH_SIZE` in the shaders): one 32 KiB uniform
+/// binding. Bounded batches also keep every dispatch short.
+pub const BATCH_SIZE: u32 = 1024;
+
+/// The lighting pass: one compute entry point (`lighting` in `lighting.wgsl`) with the light
+/// loop written once, built as one pipeline per [`ShadingMode`] × [`LightLoop`] through the
+/// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`.
+///
+/// Bind groups: 0 frame + G-buffer ([`FrameInputs`]), 1 LTC tables, 2 the sums
+/// ([`crate::FrameTargets`]), 3 the light list ([`crate::LightSet`]).
+pub struct LightingPass {
+    sums_layout: wgpu::BindGroupLayout,
+    lights_layout: wgpu::BindGroupLayout,
+    /// Indexed by `LightLoop::code() * 3 + ShadingMode::code()`.
+    pipelines: Vec<wgpu::ComputePipeline>,
+}
+
+impl LightingPass {
+    /// Builds the six pipelines.
+    pub fn new(
+        device: &wgpu::Device,
+        inputs: &FrameInputs,
+        tables: &LtcGpuTables,
+    ) -> Result<Self, RenderError> {
+        let module = crate::shaders::module(device, crate::shaders::LIGHTING)?;
+        let c = wgpu::ShaderStages::COMPUTE;
+        let sums_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lighting sums"),
+            entries: &[storage_entry(0, c, false)],
+        });
+        let dynamic_uniform = |binding, size: u64| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: c,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: true,
+                min_binding_size: wgpu::BufferSize::new(size),
+            },
+            count: None,
+        };
+        let lights_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lighting lights"),
+            entries: &[
+                dynamic_uniform(0, u64::from(BATCH_SIZE) * LIGHT_BYTES),
+                dynamic_uniform(1, 16),
+                uniform_entry(2, c),
+                storage_entry(3, c, true),
+                storage_entry(4, c, true),
+                storage_entry(5, c, true),
+                storage_entry(6, c, true),
+            ],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("lighting"),
+            bind_group_layouts: &[
+                Some(&inputs.layout),
+                Some(&tables.layout),
+                Some(&sums_layout),
+                Some(&lights_layout),
+            ],
+            immediate_size: 0,
+        });
+        let mut pipelines = vec![];
+        for &light_loop in LightLoop::ALL {
+            for &mode in ShadingMode::ALL {
+                let constants =
+                    [("SHADING_MODE", f64::from(mode.code())), ("LIGHT_LOOP", f64::from(light_loop.code()))];
+                pipelines.push(compute_pipeline(device, &layout, &module, "lighting", &constants));
+            }
+        }
+        Ok(Self { sums_layout, lights_layout, pipelines })
+    }
+
+    fn pipeline(&self, mode: ShadingMode, light_loop: LightLoop) -> &wgpu::ComputePipeline {
+        &self.pipelines[(light_loop.code() * ShadingMode::ALL.len() as u32 + mode.code()) as usize]
+    }
+
+    /// Group 2 over a frame's sums.
+    pub(crate) fn bind_sums(&self, device: &wgpu::Device, sums: &wgpu::Buffer) -> wgpu::BindGroup {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lighting sums"),
+            layout: &self.sums_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: sums.as_entire_binding() }],
+        })
+    }
+
+    /// Group 3 over a light list: its buffer (a batch window, and whole), its batches, and the
+    /// cluster grid and lists.
+    pub(crate) fn bind_lights(
+        &self,
+        device: &wgpu::Device,
+        lights: &wgpu::Buffer,
+        batches: &wgpu::Buffer,
+        assign: &LightAssignPass,
+        cluster_indices: &wgpu::Buffer,
+    ) -> wgpu::BindGroup {
+        let window = |buffer, size| {
+            wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer,
+                offset: 0,
+                size: wgpu::BufferSize::new(size),
+            })
+        };
+        fn whole(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+            wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
+        }
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lighting lights"),
+            layout: &self.lights_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: window(lights, u64::from(BATCH_SIZE) * LIGHT_BYTES),
+                },
+                wgpu::BindGroupEntry { binding: 1, resource: window(batches, 16) },
+                whole(2, &assign.grid),
+                whole(3, lights),
+                whole(4, &assign.counts),
+                whole(5, &assign.offsets),
+                whole(6, cluster_indices),
+            ],
+        })
+    }
+
+    /// Clears the sums and adds the lights: one dispatch per batch for the brute-force loop, one
+    /// for the clustered loop (whose cluster lists [`LightAssignPass::encode`] must have built
+    /// earlier in the same frame).
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &Frame<'_>,
+        mode: ShadingMode,
+        light_loop: LightLoop,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
+        let targets = frame.targets;
+        let lights = frame.lights;
+        encoder.clear_buffer(&targets.sums, 0, None);
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("lighting"),
+            timestamp_writes: timestamps,
+        });
+        pass.set_pipeline(self.pipeline(mode, light_loop));
+        pass.set_bind_group(0, &targets.frame_group, &[]);
+        pass.set_bind_group(1, &frame.tables.bind_group, &[]);
+        pass.set_bind_group(2, &targets.sums_group, &[]);
+        let (w, h) = targets.size();
+        let groups = (w.div_ceil(8), h.div_ceil(8));
+        match light_loop {
+            LightLoop::BruteForce => {
+                for b in 0..lights.batch_count() {
+                    let light_offset = (u64::from(b) * u64::from(BATCH_SIZE) * LIGHT_BYTES) as u32;
+                    let batch_offset = (u64::from(b) * lights.batch_stride) as u32;
+                    pass.set_bind_group(3, &lights.lighting_group, &[light_offset, batch_offset]);
+                    pass.dispatch_workgroups(groups.0, groups.1, 1);
+                }
+            }
+            LightLoop::Clustered => {
+                pass.set_bind_group(3, &lights.lighting_group, &[0, 0]);
+                pass.dispatch_workgroups(groups.0, groups.1, 1);
+            }
+        }
+    }
+}
