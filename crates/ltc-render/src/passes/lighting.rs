@@ -16,11 +16,21 @@ pub const BATCH_SIZE: u32 = 1024;
 pub struct LightingPass {
     sums_layout: wgpu::BindGroupLayout,
     lights_layout: wgpu::BindGroupLayout,
-    /// Indexed by `LightLoop::code() * 3 + ShadingMode::code()`.
+    /// One per [`LightingPass::KERNELS`] entry, in its order.
     pipelines: Vec<wgpu::ComputePipeline>,
 }
 
 impl LightingPass {
+    /// The six specialisations, in the order [`LightingPass::new`] builds them.
+    pub const KERNELS: [(ShadingMode, LightLoop); 6] = [
+        (ShadingMode::Ltc, LightLoop::BruteForce),
+        (ShadingMode::Brdf, LightLoop::BruteForce),
+        (ShadingMode::Floor, LightLoop::BruteForce),
+        (ShadingMode::Ltc, LightLoop::Clustered),
+        (ShadingMode::Brdf, LightLoop::Clustered),
+        (ShadingMode::Floor, LightLoop::Clustered),
+    ];
+
     /// Builds the six pipelines.
     pub fn new(
         device: &wgpu::Device,
@@ -65,19 +75,20 @@ impl LightingPass {
             ],
             immediate_size: 0,
         });
-        let mut pipelines = vec![];
-        for &light_loop in LightLoop::ALL {
-            for &mode in ShadingMode::ALL {
+        let pipelines = Self::KERNELS
+            .iter()
+            .map(|(mode, light_loop)| {
                 let constants =
                     [("SHADING_MODE", f64::from(mode.code())), ("LIGHT_LOOP", f64::from(light_loop.code()))];
-                pipelines.push(compute_pipeline(device, &layout, &module, "lighting", &constants));
-            }
-        }
+                compute_pipeline(device, &layout, &module, "lighting", &constants)
+            })
+            .collect();
         Ok(Self { sums_layout, lights_layout, pipelines })
     }
 
     fn pipeline(&self, mode: ShadingMode, light_loop: LightLoop) -> &wgpu::ComputePipeline {
-        &self.pipelines[(light_loop.code() * ShadingMode::ALL.len() as u32 + mode.code()) as usize]
+        let i = Self::KERNELS.iter().position(|k| *k == (mode, light_loop)).unwrap_or(0);
+        &self.pipelines[i]
     }
 
     /// Group 2 over a frame's sums.

@@ -1,0 +1,310 @@
+//! A reader of the shader dumps Mesa's RADV prints with `RADV_DEBUG=shaders,shaderstats`: for
+//! each shader, its NIR, ACO's IR, the final AMD disassembly (`disasm:`) and the statistics
+//! block (`*** SHADER STATS ***`). Only the disassembly and the statistics are read.
+//!
+//! The light loop of a kernel is found from its back edge (a branch to a block at or before the
+//! branching one); the loop's instructions are classified and counted, and divided by the number
+//! of lights one iteration fetches, so an unrolled loop gives per-light figures too.
+
+use std::collections::BTreeMap;
+
+/// One shader of a dump.
+#[derive(Clone, Debug, Default)]
+pub struct Shader {
+    /// ACO's stage line, e.g. `SW (CS), HW (COMPUTE_SHADER)`.
+    pub stage: String,
+    /// The disassembly, block by block, in program order.
+    pub blocks: Vec<Block>,
+    /// The statistics block: `VGPRs`, `SGPRs`, `Subgroups per SIMD`, `Instructions`, …
+    pub stats: BTreeMap<String, u64>,
+}
+
+/// A basic block of the disassembly.
+#[derive(Clone, Debug, Default)]
+pub struct Block {
+    /// The block's number (`BB7:` is 7).
+    pub id: u32,
+    /// Its instructions, without the encoding comment.
+    pub instructions: Vec<String>,
+}
+
+/// Every shader of a dump, in the order the driver compiled them.
+pub fn parse_dump(text: &str) -> Vec<Shader> {
+    let mut shaders = vec![];
+    for section in text.split("ACO shader stage: ").skip(1) {
+        let stage = section.lines().next().unwrap_or_default().trim().to_string();
+        let mut shader = Shader { stage, ..Default::default() };
+        let Some((_, after)) = section.split_once("disasm:\n") else {
+            shaders.push(shader);
+            continue;
+        };
+        let (disasm, rest) = after.split_once("*** SHADER STATS ***").unwrap_or((after, ""));
+        for line in disasm.lines() {
+            let line = line.trim();
+            if let Some(id) = line.strip_prefix("BB").and_then(|l| l.strip_suffix(':')) {
+                if let Ok(id) = id.parse() {
+                    shader.blocks.push(Block { id, instructions: vec![] });
+                }
+                continue;
+            }
+            let code = line.split(';').next().unwrap_or_default().trim();
+            if code.is_empty() || !code.starts_with(|c: char| c.is_ascii_lowercase()) {
+                continue;
+            }
+            if shader.blocks.is_empty() {
+                shader.blocks.push(Block { id: 0, instructions: vec![] });
+            }
+            if let Some(b) = shader.blocks.last_mut() {
+                b.instructions.push(code.to_string());
+            }
+        }
+        for line in rest.lines().take_while(|l| !l.starts_with("****")) {
+            if let Some((k, v)) = line.split_once(':') {
+                if let Ok(v) = v.trim().parse() {
+                    shader.stats.insert(k.trim().to_string(), v);
+                }
+            }
+        }
+        shaders.push(shader);
+    }
+    shaders
+}
+
+/// What an instruction is, for counting.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Class {
+    /// A vector ALU instruction that is not transcendental.
+    Valu,
+    /// A transcendental VALU instruction (rcp, rsq, sqrt, exp, log, sin, cos): quarter rate.
+    Transcendental,
+    /// A scalar ALU instruction, branches included.
+    Salu,
+    /// A scalar memory load (`s_load_*`, `s_buffer_load_*`).
+    Smem,
+    /// A vector memory access (`buffer_*`, `global_*`, `image_*`, …).
+    Vmem,
+    /// A wait counter (`s_waitcnt*`, `s_wait_*`).
+    Wait,
+    /// Anything else: scheduling hints, `s_nop`, LDS, exports, the end of the program.
+    Other,
+}
+
+/// The class of an instruction by its opcode.
+pub fn classify(instruction: &str) -> Class {
+    let op = instruction.split_whitespace().next().unwrap_or_default();
+    const TRANSCENDENTAL: [&str; 8] =
+        ["v_rcp_", "v_rsq_", "v_sqrt_", "v_exp_", "v_log_", "v_sin_", "v_cos_", "v_rcp_iflag_"];
+    if op.starts_with("v_") {
+        if TRANSCENDENTAL.iter().any(|t| op.starts_with(t)) {
+            return Class::Transcendental;
+        }
+        return Class::Valu;
+    }
+    if op.starts_with("s_waitcnt") || op.starts_with("s_wait_") {
+        return Class::Wait;
+    }
+    if op.starts_with("s_load_") || op.starts_with("s_buffer_load_") {
+        return Class::Smem;
+    }
+    const NOT_SALU: [&str; 9] = [
+        "s_delay_alu",
+        "s_nop",
+        "s_sendmsg",
+        "s_endpgm",
+        "s_clause",
+        "s_set_inst_prefetch_distance",
+        "s_code_end",
+        "s_setprio",
+        "s_dcache",
+    ];
+    if op.starts_with("s_") {
+        if NOT_SALU.iter().any(|n| op.starts_with(n)) {
+            return Class::Other;
+        }
+        return Class::Salu;
+    }
+    const VMEM: [&str; 6] = ["buffer_", "global_", "image_", "tbuffer_", "flat_", "scratch_"];
+    if VMEM.iter().any(|m| op.starts_with(m)) {
+        return Class::Vmem;
+    }
+    Class::Other
+}
+
+/// Instruction counts of a stretch of code.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Counts {
+    /// Full-rate VALU instructions.
+    pub valu: f64,
+    /// Transcendental VALU instructions.
+    pub transcendental: f64,
+    /// SALU instructions (branches included).
+    pub salu: f64,
+    /// Scalar memory loads.
+    pub smem: f64,
+    /// Vector memory accesses.
+    pub vmem: f64,
+    /// Wait instructions of any counter.
+    pub waits: f64,
+    /// Waits on the scalar-memory counter (`lgkmcnt` / `kmcnt`).
+    pub smem_waits: f64,
+}
+
+impl Counts {
+    /// Counts a list of instructions.
+    pub fn of<'a>(instructions: impl IntoIterator<Item = &'a String>) -> Self {
+        let mut c = Counts::default();
+        for i in instructions {
+            match classify(i) {
+                Class::Valu => c.valu += 1.0,
+                Class::Transcendental => c.transcendental += 1.0,
+                Class::Salu => c.salu += 1.0,
+                Class::Smem => c.smem += 1.0,
+                Class::Vmem => c.vmem += 1.0,
+                Class::Wait => {
+                    c.waits += 1.0;
+                    if i.contains("lgkmcnt") || i.starts_with("s_wait_kmcnt") {
+                        c.smem_waits += 1.0;
+                    }
+                }
+                Class::Other => {}
+            }
+        }
+        c
+    }
+
+    /// VALU cycles per wave under the report's model: a full-rate VALU instruction issues in
+    /// one cycle, a transcendental one in four (quarter rate); dual issue, co-issue of
+    /// transcendentals and memory latency are not modelled.
+    pub fn valu_cycles(&self) -> f64 {
+        self.valu + 4.0 * self.transcendental
+    }
+
+    /// Every count divided by `n`.
+    pub fn per(&self, n: f64) -> Self {
+        Counts {
+            valu: self.valu / n,
+            transcendental: self.transcendental / n,
+            salu: self.salu / n,
+            smem: self.smem / n,
+            vmem: self.vmem / n,
+            waits: self.waits / n,
+            smem_waits: self.smem_waits / n,
+        }
+    }
+}
+
+/// A loop of a shader: blocks `first..=last` (indices into [`Shader::blocks`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Loop {
+    /// The loop header: the target of the back edge.
+    pub first: usize,
+    /// The block holding the back edge.
+    pub last: usize,
+}
+
+/// The branch target of an instruction, if it is a branch.
+fn branch_target(instruction: &str) -> Option<u32> {
+    let mut parts = instruction.split_whitespace();
+    let op = parts.next()?;
+    if !(op == "s_branch" || op.starts_with("s_cbranch")) {
+        return None;
+    }
+    parts.next()?.strip_prefix("BB")?.parse().ok()
+}
+
+/// Every loop of a shader, by its back edges, outermost first.
+pub fn loops(shader: &Shader) -> Vec<Loop> {
+    let index: BTreeMap<u32, usize> = shader.blocks.iter().enumerate().map(|(i, b)| (b.id, i)).collect();
+    let mut out = vec![];
+    for (i, b) in shader.blocks.iter().enumerate() {
+        for target in b.instructions.iter().filter_map(|x| branch_target(x)) {
+            if let Some(&t) = index.get(&target) {
+                if t <= i {
+                    out.push(Loop { first: t, last: i });
+                }
+            }
+        }
+    }
+    out.sort_by_key(|l| (l.first, std::cmp::Reverse(l.last)));
+    out.dedup_by_key(|l| l.first);
+    out
+}
+
+impl Shader {
+    /// The instructions of blocks `first..=last`.
+    pub fn instructions(&self, first: usize, last: usize) -> impl Iterator<Item = &String> {
+        self.blocks[first..=last].iter().flat_map(|b| b.instructions.iter())
+    }
+
+    /// The light loop: the loop with the most VALU work (a lighting kernel has one).
+    pub fn light_loop(&self) -> Option<Loop> {
+        loops(self).into_iter().max_by(|a, b| {
+            let w = |l: &Loop| Counts::of(self.instructions(l.first, l.last)).valu_cycles();
+            w(a).total_cmp(&w(b))
+        })
+    }
+
+    /// Everything outside a loop: the per-pixel set-up and the final store.
+    pub fn outside(&self, l: Loop) -> Counts {
+        let inside = Counts::of(self.instructions(l.first, l.last));
+        let all = Counts::of(self.instructions(0, self.blocks.len().saturating_sub(1)));
+        Counts {
+            valu: all.valu - inside.valu,
+            transcendental: all.transcendental - inside.transcendental,
+            salu: all.salu - inside.salu,
+            smem: all.smem - inside.smem,
+            vmem: all.vmem - inside.vmem,
+            waits: all.waits - inside.waits,
+            smem_waits: all.smem_waits - inside.smem_waits,
+        }
+    }
+}
+
+/// How many lights one iteration of a loop fetches: a light record is 32 bytes, read either as
+/// one 256-bit scalar load (a light the whole wave shares) or as two 128-bit vector loads (a
+/// light per lane). Loops that fetch nothing count as one light per iteration.
+pub fn lights_per_iteration<'a>(instructions: impl IntoIterator<Item = &'a String>) -> u32 {
+    let (mut scalar, mut vector) = (0, 0);
+    for i in instructions {
+        let op = i.split_whitespace().next().unwrap_or_default();
+        let scalar_256 = op.starts_with("s_buffer_load_b256")
+            || op.starts_with("s_buffer_load_dwordx8")
+            || op.starts_with("s_load_b256")
+            || op.starts_with("s_load_dwordx8");
+        let vector_128 = op.starts_with("buffer_load_b128")
+            || op.starts_with("buffer_load_dwordx4")
+            || op.starts_with("global_load_b128")
+            || op.starts_with("global_load_dwordx4");
+        scalar += u32::from(scalar_256);
+        vector += u32::from(vector_128);
+    }
+    (scalar + vector / 2).max(1)
+}
+
+/// The per-light figures of a lighting kernel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KernelCost {
+    /// Per light, on the path of a light that reaches the shading point.
+    pub per_light: Counts,
+    /// Lights fetched per loop iteration (1 unless the loop is unrolled or grouped).
+    pub lights_per_iteration: u32,
+    /// Per pixel, outside the loop.
+    pub setup: Counts,
+    /// VGPRs the kernel allocates.
+    pub vgprs: u64,
+    /// Waves per SIMD the driver reports.
+    pub waves_per_simd: u64,
+}
+
+/// The cost of a lighting kernel, or `None` when it has no loop.
+pub fn kernel_cost(shader: &Shader) -> Option<KernelCost> {
+    let l = shader.light_loop()?;
+    let lights = lights_per_iteration(shader.instructions(l.first, l.last));
+    Some(KernelCost {
+        per_light: Counts::of(shader.instructions(l.first, l.last)).per(f64::from(lights)),
+        lights_per_iteration: lights,
+        setup: shader.outside(l),
+        vgprs: shader.stats.get("VGPRs").copied().unwrap_or(0),
+        waves_per_simd: shader.stats.get("Subgroups per SIMD").copied().unwrap_or(0),
+    })
+}

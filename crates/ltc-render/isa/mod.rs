@@ -1,0 +1,276 @@
+//! The per-light ISA report of the lighting kernels for AMD GPUs, measured without a GPU:
+//! Mesa's RADV compiles the renderer's pipelines under its no-op DRM shim ([`driver`]), and the
+//! AMD disassembly it prints is counted ([`aco`]). A static count from the driver's own
+//! compiler, not a timing.
+//!
+//! Used by `examples/isa_report.rs` (the report) and `tests/isa_budget.rs` (the CI gate).
+
+#![allow(dead_code)]
+
+pub mod aco;
+pub mod driver;
+
+use ltc_render::{LightLoop, ShadingMode};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The GPUs of the report: RDNA3, RDNA2 and GCN 5, by the shim's `AMDGPU_GPU_ID` names.
+pub const GPUS: [(&str, &str); 3] = [("navi31", "RDNA3"), ("navi21", "RDNA2"), ("vega10", "GCN 5")];
+
+/// The GPU the budget gate compiles for.
+pub const GATE_GPU: &str = "navi31";
+
+/// The gate's tolerance: a kernel's per-light VALU-cycle estimate may exceed its budget by this.
+pub const TOLERANCE: f64 = 0.02;
+
+const BEGIN: &str = "=== ltc-render lighting kernels: begin ===";
+const END: &str = "=== ltc-render lighting kernels: end ===";
+
+/// The argument that makes a report or gate binary the compiling child.
+pub const CHILD_ARG: &str = "--isa-child";
+
+/// The committed budget of the gate.
+pub fn budget_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("isa").join("budget_navi31.csv")
+}
+
+/// Where the report and the driver go: `target/isa/`.
+pub fn out_dir() -> PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| {
+        let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        workspace.canonicalize().unwrap_or(workspace).join("target")
+    });
+    target.join("isa")
+}
+
+/// In the child process (RADV under the shim): builds the lighting pass, whose six kernels the
+/// driver prints between two markers, in [`ltc_render::LightingPass::KERNELS`] order.
+pub fn child_main() -> Result<(), String> {
+    let gpu = ltc_render::GpuContext::new().map_err(|e| format!("{e}"))?;
+    let name = gpu.adapter_name();
+    if !name.contains("RADV") {
+        return Err(format!("the child got the adapter `{name}`, not RADV"));
+    }
+    let inputs = ltc_render::frame::FrameInputs::new(&gpu.device);
+    let tables = ltc_render::LtcGpuTables::embedded(&gpu.device);
+    eprintln!("{BEGIN}");
+    let pass = ltc_render::LightingPass::new(&gpu.device, &inputs, &tables).map_err(|e| e.to_string())?;
+    eprintln!("{END}");
+    drop(pass);
+    Ok(())
+}
+
+/// Runs `exe CHILD_ARG` under the driver for one GPU and returns the dump of the lighting
+/// kernels.
+pub fn compile(driver: &driver::Driver, gpu: &str, exe: &Path) -> Result<String, String> {
+    let out = std::process::Command::new(exe)
+        .arg(CHILD_ARG)
+        .envs(driver.env(gpu))
+        .env_remove("WGPU_ADAPTER_NAME")
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    let (Some(b), Some(e)) = (err.find(BEGIN), err.find(END)) else {
+        let last: Vec<&str> = err.lines().rev().take(5).collect();
+        return Err(format!("the {gpu} compile printed no kernels ({:?}): {last:?}", out.status));
+    };
+    Ok(err[b + BEGIN.len()..e].to_string())
+}
+
+/// One lighting kernel's figures on one GPU.
+#[derive(Clone, Debug)]
+pub struct KernelRow {
+    /// GPU name.
+    pub gpu: String,
+    /// Shading mode.
+    pub mode: ShadingMode,
+    /// Light loop.
+    pub light_loop: LightLoop,
+    /// The counts.
+    pub cost: aco::KernelCost,
+}
+
+impl KernelRow {
+    /// `ltc/brute-force`, …
+    pub fn kernel(&self) -> String {
+        format!("{}/{}", self.mode.name(), self.light_loop.name())
+    }
+}
+
+/// The six kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`].
+pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
+    let shaders: Vec<aco::Shader> =
+        aco::parse_dump(dump).into_iter().filter(|s| s.stage.contains("(CS)")).collect();
+    let kernels = ltc_render::LightingPass::KERNELS;
+    if shaders.len() != kernels.len() {
+        return Err(format!("{gpu}: {} compute shaders, expected {}", shaders.len(), kernels.len()));
+    }
+    shaders
+        .iter()
+        .zip(kernels)
+        .map(|(s, (mode, light_loop))| {
+            let cost =
+                aco::kernel_cost(s).ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has no loop"))?;
+            Ok(KernelRow { gpu: gpu.to_string(), mode, light_loop, cost })
+        })
+        .collect()
+}
+
+fn find<'a>(
+    rows: &'a [KernelRow],
+    gpu: &str,
+    mode: ShadingMode,
+    light_loop: LightLoop,
+) -> Option<&'a KernelRow> {
+    rows.iter().find(|r| r.gpu == gpu && r.mode == mode && r.light_loop == light_loop)
+}
+
+/// The report as Markdown.
+pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "# Lighting kernels on AMD GPUs: per-light ISA\n\n\
+         A static count of the instructions Mesa's RADV ({mesa}, ACO) generates for the lighting \
+         pass, compiled under the no-op amdgpu DRM shim: not a timing. Per light: the loop body \
+         of a light that reaches the shading point, divided by the lights one iteration fetches. \
+         VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
+         sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
+         memory latency are not modelled. Set-up: the per-pixel code outside the loop.\n"
+    );
+    for (gpu, family) in GPUS {
+        let g: Vec<&KernelRow> = rows.iter().filter(|r| r.gpu == gpu).collect();
+        if g.is_empty() {
+            continue;
+        }
+        let _ = writeln!(md, "## {gpu} ({family})\n");
+        md.push_str(
+            "| kernel | lights / iteration | VALU | transcendental | VALU-cycles | SALU | SMEM | VMEM | waits (scalar) | VGPRs | waves / SIMD | set-up VALU-cycles |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        );
+        for r in &g {
+            let c = &r.cost.per_light;
+            let _ = writeln!(
+                md,
+                "| {} | {} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.2} | {:.2} | {:.2} ({:.2}) | {} | {} | {:.0} |",
+                r.kernel(),
+                r.cost.lights_per_iteration,
+                c.valu,
+                c.transcendental,
+                c.valu_cycles(),
+                c.salu,
+                c.smem,
+                c.vmem,
+                c.waits,
+                c.smem_waits,
+                r.cost.vgprs,
+                r.cost.waves_per_simd,
+                r.cost.setup.valu_cycles()
+            );
+        }
+        md.push('\n');
+        for light_loop in LightLoop::ALL {
+            let cyc = |m| find(rows, gpu, m, *light_loop).map(|r| r.cost.per_light.valu_cycles());
+            if let (Some(b), Some(l), Some(f)) =
+                (cyc(ShadingMode::Brdf), cyc(ShadingMode::Ltc), cyc(ShadingMode::Floor))
+            {
+                let _ = writeln!(
+                    md,
+                    "- {light_loop}: BRDF / LTC **{:.2}×**, LTC / floor {:.2}×, LTC / BRDF {:.2} (VALU-cycles per light)",
+                    b / l,
+                    l / f,
+                    l / b
+                );
+            }
+        }
+        md.push('\n');
+    }
+    md
+}
+
+/// The report as CSV, one row per GPU and kernel.
+pub fn csv(rows: &[KernelRow]) -> String {
+    let mut s = String::from(
+        "gpu,kernel,lights_per_iteration,valu,transcendental,valu_cycles,salu,smem,vmem,waits,smem_waits,vgprs,waves_per_simd,setup_valu_cycles\n",
+    );
+    for r in rows {
+        let c = &r.cost.per_light;
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.gpu,
+            r.kernel(),
+            r.cost.lights_per_iteration,
+            c.valu,
+            c.transcendental,
+            c.valu_cycles(),
+            c.salu,
+            c.smem,
+            c.vmem,
+            c.waits,
+            c.smem_waits,
+            r.cost.vgprs,
+            r.cost.waves_per_simd,
+            r.cost.setup.valu_cycles()
+        );
+    }
+    s
+}
+
+/// The budget file: `kernel,valu_cycles_per_light` for the gate GPU.
+pub fn budget_csv(rows: &[KernelRow]) -> String {
+    let mut s = format!(
+        "# Per-light VALU-cycle budget of each lighting kernel on {GATE_GPU} (Mesa {}), checked by\n\
+         # tests/isa_budget.rs within +{:.0} %. Lower it in the commit that makes a kernel cheaper:\n\
+         # cargo run --release -p ltc-render --example isa_report -- --write-budget\n\
+         kernel,valu_cycles_per_light\n",
+        driver::PACKAGES[0].1,
+        TOLERANCE * 100.0
+    );
+    for r in rows.iter().filter(|r| r.gpu == GATE_GPU) {
+        let _ = writeln!(s, "{},{}", r.kernel(), r.cost.per_light.valu_cycles());
+    }
+    s
+}
+
+/// Compares the gate GPU's rows with the committed budget: one line per kernel, and whether
+/// every kernel is within it.
+pub fn check_budget(rows: &[KernelRow], budget: &str) -> (Vec<String>, bool) {
+    let mut lines = vec![];
+    let mut ok = true;
+    let entries: Vec<(String, f64)> = budget
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("kernel,"))
+        .filter_map(|l| l.split_once(','))
+        .filter_map(|(k, v)| Some((k.trim().to_string(), v.trim().parse().ok()?)))
+        .collect();
+    for r in rows.iter().filter(|r| r.gpu == GATE_GPU) {
+        let got = r.cost.per_light.valu_cycles();
+        match entries.iter().find(|(k, _)| *k == r.kernel()) {
+            None => {
+                ok = false;
+                lines.push(format!("{}: {got:.1} VALU-cycles per light, no budget", r.kernel()));
+            }
+            Some((_, want)) => {
+                let within = got <= want * (1.0 + TOLERANCE);
+                ok &= within;
+                let note = if !within {
+                    "OVER BUDGET"
+                } else if got < want * (1.0 - TOLERANCE) {
+                    "cheaper: lower the budget"
+                } else {
+                    "ok"
+                };
+                lines.push(format!(
+                    "{}: {got:.1} VALU-cycles per light, budget {want:.1}: {note}",
+                    r.kernel()
+                ));
+            }
+        }
+    }
+    if entries.len() != ltc_render::LightingPass::KERNELS.len() {
+        ok = false;
+        lines.push(format!("the budget lists {} kernels", entries.len()));
+    }
+    (lines, ok)
+}

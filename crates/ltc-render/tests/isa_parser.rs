@@ -1,0 +1,87 @@
+//! The ISA report's reader of RADV's shader dumps, on a committed sample of real output (Mesa
+//! 25.0.7's ACO for navi31: the LTC kernel of the brute-force and of the clustered loop, with
+//! their NIR and ACO IR), and on small hand-written loops.
+
+#[path = "../isa/aco.rs"]
+mod aco;
+
+use aco::{classify, kernel_cost, loops, parse_dump, Class};
+
+const SAMPLE: &str = include_str!("../isa/sample/navi31_ltc_brute_force_and_clustered.txt");
+
+#[test]
+fn the_sample_holds_two_compute_shaders_with_their_statistics() {
+    let shaders = parse_dump(SAMPLE);
+    assert_eq!(shaders.len(), 2);
+    for s in &shaders {
+        assert_eq!(s.stage, "SW (CS), HW (COMPUTE_SHADER)");
+        assert!(s.blocks.len() > 5, "{} blocks", s.blocks.len());
+        assert_eq!(s.stats.get("VGPRs"), Some(&48));
+        assert!(s.stats.contains_key("Instructions"));
+        // The IR before `disasm:` is not read as instructions.
+        assert!(s.blocks.iter().flat_map(|b| &b.instructions).all(|i| !i.starts_with("p_")));
+    }
+}
+
+#[test]
+fn the_light_loop_is_found_from_its_back_edge_and_counted() {
+    let shaders = parse_dump(SAMPLE);
+    let brute = &shaders[0];
+    let l = brute.light_loop().expect("a loop");
+    let (header, latch) = (&brute.blocks[l.first], &brute.blocks[l.last]);
+    let back = latch.instructions.last().expect("a branch");
+    assert_eq!(back, &format!("s_branch BB{}", header.id), "the latch ends with the back edge");
+    let cost = kernel_cost(brute).expect("cost");
+    assert_eq!(cost.lights_per_iteration, 1);
+    let c = cost.per_light;
+    assert_eq!((c.valu, c.transcendental, c.salu, c.smem, c.vmem), (54.0, 4.0, 20.0, 2.0, 0.0));
+    assert_eq!(c.valu_cycles(), 70.0);
+    // The clustered loop reads the light index and the light per lane.
+    let clustered = kernel_cost(&shaders[1]).expect("cost");
+    assert_eq!(clustered.per_light.vmem, 3.0);
+    assert_eq!(clustered.lights_per_iteration, 1);
+}
+
+#[test]
+fn opcodes_are_classified() {
+    for (op, class) in [
+        ("v_fmac_f32_e32 v14, v11, v23", Class::Valu),
+        ("v_rcp_f32_e32 v34, v34", Class::Transcendental),
+        ("v_sqrt_f32_e32 v32, v32", Class::Transcendental),
+        ("v_rsq_f32_e32 v1, v2", Class::Transcendental),
+        ("s_add_u32 s11, s11, 1", Class::Salu),
+        ("s_cbranch_execz BB32", Class::Salu),
+        ("s_buffer_load_b256 s[16:23], s[12:15], s8", Class::Smem),
+        ("s_load_dwordx4 s[12:15], s[6:7], 0x0", Class::Smem),
+        ("buffer_load_b128 v[8:11], v2, s[4:7], 0 offen", Class::Vmem),
+        ("s_waitcnt lgkmcnt(0)", Class::Wait),
+        ("s_delay_alu instid0(VALU_DEP_1)", Class::Other),
+    ] {
+        assert_eq!(classify(op), class, "{op}");
+    }
+}
+
+/// A loop that fetches two lights per iteration (unrolled by two) counts half its body per light.
+#[test]
+fn an_unrolled_loop_is_divided_by_the_lights_it_fetches() {
+    let body = |lights: usize| {
+        let mut s = String::from(
+            "ACO shader stage: SW (CS), HW (COMPUTE_SHADER)\ndisasm:\nBB0:\n\ts_mov_b32 s0, 0\nBB1:\n",
+        );
+        for k in 0..lights {
+            s.push_str(&format!("\ts_buffer_load_b256 s[16:23], s[12:15], 0x{:x}\n", 32 * k));
+            s.push_str("\ts_waitcnt lgkmcnt(0)\n\tv_sub_f32_e32 v1, s16, v2\n\tv_rcp_f32_e32 v3, v1\n");
+        }
+        s.push_str("\ts_add_u32 s0, s0, 1\n\ts_cmp_ge_u32 s0, s1\n\ts_cbranch_scc0 BB1\nBB2:\n\ts_endpgm\n");
+        s.push_str("\n*** SHADER STATS ***\nVGPRs: 8\n********************\n");
+        s
+    };
+    let one = kernel_cost(&parse_dump(&body(1))[0]).expect("cost");
+    let two = kernel_cost(&parse_dump(&body(2))[0]).expect("cost");
+    assert_eq!((one.lights_per_iteration, two.lights_per_iteration), (1, 2));
+    assert_eq!(two.per_light.valu, one.per_light.valu);
+    assert_eq!(two.per_light.transcendental, one.per_light.transcendental);
+    assert_eq!(two.per_light.salu, 1.5, "three loop SALU over two lights");
+    assert_eq!(one.per_light.salu, 3.0);
+    assert_eq!(loops(&parse_dump(&body(2))[0]).len(), 1);
+}
