@@ -46,7 +46,7 @@ fn pixel_lights(p: vec2<u32>, s: Surface) -> LightRange {
         let first = cluster_offsets[c];
         return LightRange(first, min(first + cluster_counts[c], grid.limits.x));
     }
-    return LightRange(0u, batch.count);
+    return LightRange(0u, min(batch.count, BATCH_SIZE));
 }
 
 fn light_at(i: u32) -> Light {
@@ -55,6 +55,23 @@ fn light_at(i: u32) -> Light {
     }
     return batch_lights[i];
 }
+
+// Whether a light reaches the point: in front of its horizon (the LTC lobe leaks below it) and
+// within its range window.
+fn reaches(s: LightSample, light: Light) -> bool {
+    return s.n_dot_l > 0.0 && !out_of_range(s.d2, light.intensity.w);
+}
+
+// The term of a light that reaches the point, with its range window.
+fn add_reached(px: ShadingPoint, s: LightSample, light: Light, acc: ptr<function, Sums>) {
+    var w = s;
+    w.window = range_window(s.d2, light.intensity.w);
+    shade_light(px, w, light.intensity.xyz, acc);
+}
+
+// Lights fetched together: the group's loads issue at once, its lights' geometry and tests are
+// computed before any branch, and the loop's own scalar work is shared by the group.
+const LIGHT_GROUP: u32 = 4u;
 
 @compute @workgroup_size(8, 8, 1)
 fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
@@ -66,17 +83,28 @@ fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
     let lights = pixel_lights(p, s);
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
-    for (var i = lights.first; i < lights.end; i++) {
-        let light = light_at(i);
-        let l = light.position_range.xyz - px.position;
-        let d2 = dot(l, l);
-        let n_dot_l = dot(px.n, l);
-        // The horizon (the LTC lobe leaks below it) and the range window's end.
-        if n_dot_l <= 0.0 || out_of_range(d2, light.position_range.w) {
-            continue;
+    var i = lights.first;
+    for (; i + LIGHT_GROUP <= lights.end; i += LIGHT_GROUP) {
+        var group: array<Light, LIGHT_GROUP>;
+        var samples: array<LightSample, LIGHT_GROUP>;
+        var reached: array<bool, LIGHT_GROUP>;
+        for (var k = 0u; k < LIGHT_GROUP; k++) {
+            group[k] = light_at(i + k);
+            samples[k] = light_sample(px, group[k].position_range.xyz);
+            reached[k] = reaches(samples[k], group[k]);
         }
-        let s = LightSample(l, d2, n_dot_l, range_window(d2, light.position_range.w));
-        shade_light(px, s, light.intensity.xyz, &acc);
+        for (var k = 0u; k < LIGHT_GROUP; k++) {
+            if reached[k] {
+                add_reached(px, samples[k], group[k], &acc);
+            }
+        }
+    }
+    for (; i < lights.end; i++) {
+        let light = light_at(i);
+        let sample = light_sample(px, light.position_range.xyz);
+        if reaches(sample, light) {
+            add_reached(px, sample, light, &acc);
+        }
     }
     // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums.
     let o = pixel_index(p);

@@ -1,19 +1,21 @@
 // Point lights (KHR_lights_punctual: colour, intensity in candela, optional range) as the
-// shaders see them, and the range window. No bindings.
+// shaders see them, and the range window (docs/method.md, §4). No bindings.
 
 struct Light {
-    // xyz position, w range (0: unbounded)
+    // xyz position, w range (0: unbounded), for the light assignment
     position_range: vec4<f32>,
-    // xyz linear colour times intensity in candela, w unused
+    // xyz linear colour times intensity in candela, w 1 / range^2 (0: unbounded)
     intensity: vec4<f32>,
 }
 
-// A light as one shading point sees it, once it reaches the point: L = p_light - p
-// (unnormalized), d2 = L.L, n.L (unnormalized, > 0) and the range window.
+// A light as one shading point sees it. `l` is L = p_light - p, in world space or in the
+// point's local frame (t1, t2, n), whichever the shading mode uses; d2 = L.L; n_dot_l is n.L
+// (unnormalized, or for unit L where inv_d is set, 1/|L|), and the range window.
 struct LightSample {
     l: vec3<f32>,
     d2: f32,
     n_dot_l: f32,
+    inv_d: f32,
     window: f32,
 }
 
@@ -23,18 +25,15 @@ struct Sums {
 }
 
 // Whether a point at squared distance d2 is beyond a light's range (its window is 0 there), so
-// the per-light terms can be skipped.
-fn out_of_range(d2: f32, range: f32) -> bool {
-    return range > 0.0 && d2 >= range * range;
+// the per-light terms can be skipped; inv_range2 = 1 / range^2, 0 without a range.
+fn out_of_range(d2: f32, inv_range2: f32) -> bool {
+    return d2 * inv_range2 >= 1.0;
 }
 
-// KHR_lights_punctual's recommended window: clamp(1 - (d/range)^4, 0, 1)^2; 1 without a range.
-fn range_window(d2: f32, range: f32) -> f32 {
-    if range <= 0.0 {
-        return 1.0;
-    }
-    let r2 = d2 / (range * range);
-    let f = clamp(1.0 - r2 * r2, 0.0, 1.0);
+// KHR_lights_punctual's recommended window: clamp(1 - (d/range)^4, 0, 1)^2; 1 without a range
+// (inv_range2 = 0), with no branch.
+fn range_window(d2: f32, inv_range2: f32) -> f32 {
+    let x = d2 * inv_range2;
+    let f = clamp(1.0 - x * x, 0.0, 1.0);
     return f * f;
 }
-

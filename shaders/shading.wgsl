@@ -1,58 +1,70 @@
-// The three shading modes: per-pixel set-up and the term one light adds (docs/method.md, §4
-// and §5). The lighting loop (lighting.wgsl) calls `shading_point` once per pixel and
-// `shade_light` once per light that reaches the point; the mode is the pipeline-overridable
-// SHADING_MODE, so each pipeline compiles one mode's code only. No bindings of its own.
+// The three shading modes: per-pixel set-up, the geometry of one light, and the term one light
+// adds (docs/method.md, §4 and §5). The lighting loop (lighting.wgsl) calls `shading_point`
+// once per pixel, `light_sample` once per light, and `shade_light` for each light that reaches
+// the point; the mode is the pipeline-overridable SHADING_MODE, so each pipeline compiles one
+// mode's code only. No bindings of its own.
 //
 // LTC (Eq. 27): sums of E_i max(0, w.z)/(w.w)^2 for w = M^-1 R l_i, specular and diffuse.
 // With L = p_light - p unnormalized and d = |L|, E_i = I/d^2 and w = M^-1 R L:
 //   E_i max(0, w_u.z)/(w_u.w_u)^2 (w_u = w/d) = I d max(0, w.z)/(w.w)^2.
+// R L is formed from the light's position directly: (t1.p_light - t1.p, t2.p_light - t2.p,
+// n.p_light - n.p), and d^2 = |R L|^2 since R is orthonormal.
 // The determinants, 1/pi, magnitudes and albedo are applied once per pixel by the resolve.
 // BRDF (Eq. 28): sums of f_spec E_i (n.l_i) and (f_d / c) E_i (n.l_i).
 // Floor: the sum of E_i max(n.l_i, 0) alone, the cheapest possible light loop.
 
 override SHADING_MODE: u32 = MODE_LTC;
 
-// The LTC set-up of a pixel: rows 0 and 2 of M^-1 R as world-space vectors, for both lobes;
-// row 1 is t2 for both.
+// The LTC set-up of a pixel: the local frame, the position's coordinates in it, and the free
+// entries of both M^-1: rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]].
 struct LtcPixel {
+    t1: vec3<f32>,
     t2: vec3<f32>,
-    s0: vec3<f32>,
-    s2: vec3<f32>,
-    d0: vec3<f32>,
-    d2: vec3<f32>,
+    n: vec3<f32>,
+    // (t1.p, t2.p, n.p)
+    p_local: vec3<f32>,
+    spec: vec4<f32>,
+    diff: vec4<f32>,
 }
 
 fn ltc_pixel(s: Surface) -> LtcPixel {
     let n = s.normal;
     let nv = shading_n_dot_v(s);
     let t1 = tangent_t1(n, s.view);
+    let t2 = cross(n, t1);
+    let p = s.position;
     let ls = ltc_specular(s.roughness, nv);
     let ld = ltc_diffuse(s.roughness, nv);
-    return LtcPixel(
-        cross(n, t1),
-        ls.m.x * t1 + ls.m.y * n, ls.m.z * t1 + ls.m.w * n,
-        ld.m.x * t1 + ld.m.y * n, ld.m.z * t1 + ld.m.w * n,
-    );
+    return LtcPixel(t1, t2, n, vec3<f32>(dot(t1, p), dot(t2, p), dot(n, p)), ls.m, ld.m);
+}
+
+// A light in the pixel's local frame.
+fn ltc_light_sample(px: LtcPixel, light_position: vec3<f32>) -> LightSample {
+    let l = vec3<f32>(dot(px.t1, light_position), dot(px.t2, light_position), dot(px.n, light_position)) - px.p_local;
+    // Written out so that l.y^2 is shared with ltc_light's.
+    let d2 = l.x * l.x + l.y * l.y + l.z * l.z;
+    return LightSample(l, d2, l.z, 0.0, 0.0);
 }
 
 // One light's LTC terms (Eq. 27), for its colour x intensity in candela.
 fn ltc_light(px: LtcPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
     let l = s.l;
-    let y = dot(px.t2, l);
-    let y2 = y * y;
-    let k = intensity * (sqrt(s.d2) * s.window);
-    let sx = dot(px.s0, l);
-    let sz = max(dot(px.s2, l), 0.0);
+    let y2 = l.y * l.y;
+    let k = sqrt(s.d2) * s.window;
+    let sx = px.spec.x * l.x + px.spec.y * l.z;
+    let sz = max(px.spec.z * l.x + px.spec.w * l.z, 0.0);
     let ws = sx * sx + y2 + sz * sz;
-    (*acc).spec += k * (sz / (ws * ws));
-    let dx = dot(px.d0, l);
-    let dz = max(dot(px.d2, l), 0.0);
+    (*acc).spec += intensity * (k * sz / (ws * ws));
+    let dx = px.diff.x * l.x + px.diff.y * l.z;
+    let dz = max(px.diff.z * l.x + px.diff.w * l.z, 0.0);
     let wd = dx * dx + y2 + dz * dz;
-    (*acc).diff += k * (dz / (wd * wd));
+    (*acc).diff += intensity * (k * dz / (wd * wd));
 }
 
 // The BRDF set-up of a pixel.
 struct BrdfPixel {
+    position: vec3<f32>,
+    n: vec3<f32>,
     v: vec3<f32>,
     nv: f32,
     roughness: f32,
@@ -62,23 +74,37 @@ struct BrdfPixel {
 
 fn brdf_pixel(s: Surface) -> BrdfPixel {
     return BrdfPixel(
-        s.view, shading_n_dot_v(s), s.roughness, alpha_from_roughness(s.roughness),
+        s.position, s.normal, s.view, shading_n_dot_v(s), s.roughness, alpha_from_roughness(s.roughness),
         mix(vec3<f32>(0.04), s.base_color, s.metallic),
     );
 }
 
+// A light as the exact BRDF sees it: the unit direction l and n.l.
+fn brdf_light_sample(px: BrdfPixel, light_position: vec3<f32>) -> LightSample {
+    let l_raw = light_position - px.position;
+    let d2 = dot(l_raw, l_raw);
+    let inv_d = inverseSqrt(d2);
+    let l = l_raw * inv_d;
+    return LightSample(l, d2, dot(px.n, l), inv_d, 0.0);
+}
+
 // One light's exact BRDF terms (Eq. 28), specular and diffuse / c.
-fn brdf_light(px: BrdfPixel, n: vec3<f32>, s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
-    let inv_d = inverseSqrt(s.d2);
-    let l = s.l * inv_d;
-    let nl = s.n_dot_l * inv_d;
+fn brdf_light(px: BrdfPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
+    let l = s.l;
+    let nl = s.n_dot_l;
     let h = normalize(px.v + l);
-    let nh = clamp(dot(n, h), 0.0, 1.0);
+    let nh = clamp(dot(px.n, h), 0.0, 1.0);
     let lh = clamp(dot(l, h), 0.0, 1.0);
-    let irradiance = intensity * (inv_d * inv_d * nl * s.window);
-    let dv = d_ggx(nh, cross(n, h), px.alpha) * v_smith_ggx_correlated(px.nv, nl, px.alpha);
+    let irradiance = intensity * (s.inv_d * s.inv_d * nl * s.window);
+    let dv = d_ggx(nh, cross(px.n, h), px.alpha) * v_smith_ggx_correlated(px.nv, nl, px.alpha);
     (*acc).spec += irradiance * dv * fresnel_schlick(px.f0, lh);
     (*acc).diff += irradiance * diffuse_burley(px.nv, nl, lh, px.roughness);
+}
+
+// A light as the floor sees it: L and n.L, unnormalized.
+fn floor_light_sample(position: vec3<f32>, n: vec3<f32>, light_position: vec3<f32>) -> LightSample {
+    let l = light_position - position;
+    return LightSample(l, dot(l, l), dot(n, l), 0.0, 0.0);
 }
 
 // One light's floor term, E n.l, into the diffuse sum.
@@ -87,8 +113,8 @@ fn floor_light(s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
     (*acc).diff += intensity * (s.n_dot_l * inv_d * inv_d * inv_d * s.window);
 }
 
-// A pixel as every mode shades it: the position and normal the loop needs, and the set-up of
-// SHADING_MODE (the other mode's fields stay unused and are compiled out).
+// A pixel as every mode shades it: the set-up of SHADING_MODE (the other modes' fields stay
+// unused and are compiled out).
 struct ShadingPoint {
     position: vec3<f32>,
     n: vec3<f32>,
@@ -108,12 +134,21 @@ fn shading_point(s: Surface) -> ShadingPoint {
     return px;
 }
 
+// The geometry of a light at `light_position` as the mode needs it (the window is set later).
+fn light_sample(px: ShadingPoint, light_position: vec3<f32>) -> LightSample {
+    switch SHADING_MODE {
+        case MODE_LTC: { return ltc_light_sample(px.ltc, light_position); }
+        case MODE_BRDF: { return brdf_light_sample(px.brdf, light_position); }
+        case MODE_FLOOR, default: { return floor_light_sample(px.position, px.n, light_position); }
+    }
+}
+
 // The term of one light that reaches the point (n.L > 0, within its range), for its colour x
 // intensity in candela.
 fn shade_light(px: ShadingPoint, s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
     switch SHADING_MODE {
         case MODE_LTC: { ltc_light(px.ltc, s, intensity, acc); }
-        case MODE_BRDF: { brdf_light(px.brdf, px.n, s, intensity, acc); }
+        case MODE_BRDF: { brdf_light(px.brdf, s, intensity, acc); }
         case MODE_FLOOR, default: { floor_light(s, intensity, acc); }
     }
 }

@@ -83,7 +83,7 @@ pub enum Class {
     Smem,
     /// A vector memory access (`buffer_*`, `global_*`, `image_*`, …).
     Vmem,
-    /// A wait counter (`s_waitcnt*`, `s_wait_*`).
+    /// A wait on a memory counter (`s_waitcnt`, `s_waitcnt_vscnt`, `s_wait_*`).
     Wait,
     /// Anything else: scheduling hints, `s_nop`, LDS, exports, the end of the program.
     Other,
@@ -100,14 +100,16 @@ pub fn classify(instruction: &str) -> Class {
         }
         return Class::Valu;
     }
-    if op.starts_with("s_waitcnt") || op.starts_with("s_wait_") {
+    // `s_waitcnt_depctr` waits on an ALU hazard, not on memory.
+    if (op.starts_with("s_waitcnt") || op.starts_with("s_wait_")) && op != "s_waitcnt_depctr" {
         return Class::Wait;
     }
     if op.starts_with("s_load_") || op.starts_with("s_buffer_load_") {
         return Class::Smem;
     }
-    const NOT_SALU: [&str; 9] = [
+    const NOT_SALU: [&str; 10] = [
         "s_delay_alu",
+        "s_waitcnt_depctr",
         "s_nop",
         "s_sendmsg",
         "s_endpgm",
@@ -260,25 +262,29 @@ impl Shader {
     }
 }
 
-/// How many lights one iteration of a loop fetches: a light record is 32 bytes, read either as
-/// one 256-bit scalar load (a light the whole wave shares) or as two 128-bit vector loads (a
-/// light per lane). Loops that fetch nothing count as one light per iteration.
+/// How many lights one iteration of a loop fetches. A light the whole wave shares (the
+/// brute-force loop) is one 256-bit scalar buffer load (a 512-bit one holds two); lights that
+/// differ per lane (the clustered loop) are each reached through one 32-bit index load from the
+/// cluster list. Loops that fetch neither count as one light per iteration.
 pub fn lights_per_iteration<'a>(instructions: impl IntoIterator<Item = &'a String>) -> u32 {
-    let (mut scalar, mut vector) = (0, 0);
+    let (mut scalar, mut indices) = (0, 0);
     for i in instructions {
         let op = i.split_whitespace().next().unwrap_or_default();
-        let scalar_256 = op.starts_with("s_buffer_load_b256")
-            || op.starts_with("s_buffer_load_dwordx8")
-            || op.starts_with("s_load_b256")
-            || op.starts_with("s_load_dwordx8");
-        let vector_128 = op.starts_with("buffer_load_b128")
-            || op.starts_with("buffer_load_dwordx4")
-            || op.starts_with("global_load_b128")
-            || op.starts_with("global_load_dwordx4");
-        scalar += u32::from(scalar_256);
-        vector += u32::from(vector_128);
+        scalar += match op {
+            "s_buffer_load_b256" | "s_buffer_load_dwordx8" => 1,
+            "s_buffer_load_b512" | "s_buffer_load_dwordx16" => 2,
+            _ => 0,
+        };
+        indices += u32::from(matches!(
+            op,
+            "buffer_load_b32" | "buffer_load_dword" | "global_load_b32" | "global_load_dword"
+        ));
     }
-    (scalar + vector / 2).max(1)
+    if scalar > 0 {
+        scalar
+    } else {
+        indices.max(1)
+    }
 }
 
 /// The per-light figures of a lighting kernel.

@@ -119,18 +119,20 @@ impl LightRange {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct GpuPointLight {
-    /// xyz position, w range.
+    /// xyz position, w range (0: unbounded).
     pub position_range: [f32; 4],
-    /// xyz colour × intensity, w 0.
+    /// xyz colour × intensity, w 1 / range² (0: unbounded), so the range window needs no
+    /// division and no branch.
     pub intensity: [f32; 4],
 }
 
 impl From<&PointLight> for GpuPointLight {
     fn from(l: &PointLight) -> Self {
         let i = l.color * l.intensity;
+        let inv_range2 = if l.range > 0.0 { 1.0 / (l.range * l.range) } else { 0.0 };
         Self {
             position_range: [l.position.x, l.position.y, l.position.z, l.range],
-            intensity: [i.x, i.y, i.z, 0.0],
+            intensity: [i.x, i.y, i.z, inv_range2],
         }
     }
 }

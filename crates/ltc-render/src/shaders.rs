@@ -129,11 +129,23 @@ pub fn compose(entry: &str) -> Result<String, UnknownShader> {
     Ok(s)
 }
 
+/// The checks wgpu adds to the crate's own shaders: bounds checks on every access, but no
+/// iteration counter in every loop (`force_loop_bounding`). Each loop of these shaders ends by
+/// construction: the light loops run to a count bounded by the batch size or the cluster list's
+/// capacity, the light assignment over a light's box of clusters, the prefix sum over the grid,
+/// and the lighting's inner loops over a constant group size. The counter costs the light loop
+/// about a third of its scalar instructions (see `isa/`).
+pub const RUNTIME_CHECKS: wgpu::ShaderRuntimeChecks =
+    wgpu::ShaderRuntimeChecks { force_loop_bounding: false, ..wgpu::ShaderRuntimeChecks::checked() };
+
 pub(crate) fn module(device: &wgpu::Device, entry: &str) -> Result<wgpu::ShaderModule, UnknownShader> {
-    Ok(device.create_shader_module(wgpu::ShaderModuleDescriptor {
+    let desc = wgpu::ShaderModuleDescriptor {
         label: Some(entry),
         source: wgpu::ShaderSource::Wgsl(compose(entry)?.into()),
-    }))
+    };
+    // SAFETY: the modules are the crate's own WGSL (never user input), every loop in them is
+    // bounded (see RUNTIME_CHECKS), and bounds checks stay on.
+    Ok(unsafe { device.create_shader_module_trusted(desc, RUNTIME_CHECKS) })
 }
 
 #[cfg(test)]
