@@ -136,7 +136,12 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          of a light that reaches the shading point, divided by the lights one iteration fetches. \
          VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
          sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
-         memory latency are not modelled. Set-up: the per-pixel code outside the loop.\n"
+         memory latency are not modelled. Set-up: the per-pixel code outside the loop. Waves / \
+         SIMD: the driver's occupancy figure for the kernel's registers.\n\n\
+         What it predicts: where the lighting pass is bound by its arithmetic (many lights, so that \
+         the per-light work outweighs the set-up), its time ratio BRDF / LTC tends to the \
+         VALU-cycle ratio below; memory latency, occupancy and the G-buffer and resolve passes, \
+         which both modes share, pull a frame's ratio towards 1.\n"
     );
     for (gpu, family) in GPUS {
         let g: Vec<&KernelRow> = rows.iter().filter(|r| r.gpu == gpu).collect();
@@ -176,7 +181,7 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
             {
                 let _ = writeln!(
                     md,
-                    "- {light_loop}: BRDF / LTC **{:.2}×**, LTC / floor {:.2}×, LTC / BRDF {:.2} (VALU-cycles per light)",
+                    "- {light_loop}: BRDF / LTC **{:.2}×**, LTC / floor {:.2}×, LTC / BRDF {:.3} (VALU-cycles per light)",
                     b / l,
                     l / f,
                     l / b
