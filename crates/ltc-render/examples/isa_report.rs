@@ -16,16 +16,10 @@ mod isa;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.iter().any(|a| a == isa::CHILD_ARG) {
-        return match isa::child_main() {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                eprintln!("error: {e}");
-                ExitCode::FAILURE
-            }
-        };
+    if let Some(code) = isa::run_child_if_asked() {
+        return code;
     }
+    let args: Vec<String> = std::env::args().skip(1).collect();
     match report(&args) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::FAILURE,

@@ -90,11 +90,61 @@ pub struct KernelRow {
     pub cost: aco::KernelCost,
 }
 
+/// The figures of a [`KernelRow`], as [`KernelRow::values`] lists them.
+pub const COLUMNS: [&str; 12] = [
+    "lights_per_iteration",
+    "valu",
+    "transcendental",
+    "valu_cycles",
+    "salu",
+    "smem",
+    "vmem",
+    "waits",
+    "smem_waits",
+    "vgprs",
+    "waves_per_simd",
+    "setup_valu_cycles",
+];
+
 impl KernelRow {
     /// `ltc/brute-force`, …
     pub fn kernel(&self) -> String {
         format!("{}/{}", self.mode.name(), self.light_loop.name())
     }
+
+    /// The figures, in [`COLUMNS`] order (per light, except the last three).
+    pub fn values(&self) -> [f64; 12] {
+        let (c, k) = (&self.cost.per_light, &self.cost);
+        [
+            f64::from(k.lights_per_iteration),
+            c.valu,
+            c.transcendental,
+            c.valu_cycles(),
+            c.salu,
+            c.smem,
+            c.vmem,
+            c.waits,
+            c.smem_waits,
+            k.vgprs as f64,
+            k.waves_per_simd as f64,
+            k.setup.valu_cycles(),
+        ]
+    }
+}
+
+/// In a report or gate binary: when started as the compiling child ([`CHILD_ARG`]), compiles
+/// and returns its exit code; otherwise `None`.
+pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
+    if !std::env::args().any(|a| a == CHILD_ARG) {
+        return None;
+    }
+    Some(match child_main() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    })
 }
 
 /// The six kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`].
@@ -150,28 +200,22 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
         }
         let _ = writeln!(md, "## {gpu} ({family})\n");
         md.push_str(
-            "| kernel | lights / iteration | VALU | transcendental | VALU-cycles | SALU | SMEM | VMEM | waits (scalar) | VGPRs | waves / SIMD | set-up VALU-cycles |\n\
-             |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+            "| kernel | lights / iteration | VALU | transcendental | VALU-cycles | SALU | SMEM | VMEM | waits | scalar-memory waits | VGPRs | waves / SIMD | set-up VALU-cycles |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         );
         for r in &g {
-            let c = &r.cost.per_light;
-            let _ = writeln!(
-                md,
-                "| {} | {} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.2} | {:.2} | {:.2} ({:.2}) | {} | {} | {:.0} |",
-                r.kernel(),
-                r.cost.lights_per_iteration,
-                c.valu,
-                c.transcendental,
-                c.valu_cycles(),
-                c.salu,
-                c.smem,
-                c.vmem,
-                c.waits,
-                c.smem_waits,
-                r.cost.vgprs,
-                r.cost.waves_per_simd,
-                r.cost.setup.valu_cycles()
-            );
+            let cells: Vec<String> = r
+                .values()
+                .iter()
+                .zip(COLUMNS)
+                .map(|(v, name)| match name {
+                    "valu_cycles" => format!("**{v:.1}**"),
+                    "lights_per_iteration" | "vgprs" | "waves_per_simd" => format!("{v}"),
+                    "setup_valu_cycles" => format!("{v:.0}"),
+                    _ => format!("{v:.2}"),
+                })
+                .collect();
+            let _ = writeln!(md, "| {} | {} |", r.kernel(), cells.join(" | "));
         }
         md.push('\n');
         for light_loop in LightLoop::ALL {
@@ -195,29 +239,10 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
 
 /// The report as CSV, one row per GPU and kernel.
 pub fn csv(rows: &[KernelRow]) -> String {
-    let mut s = String::from(
-        "gpu,kernel,lights_per_iteration,valu,transcendental,valu_cycles,salu,smem,vmem,waits,smem_waits,vgprs,waves_per_simd,setup_valu_cycles\n",
-    );
+    let mut s = format!("gpu,kernel,{}\n", COLUMNS.join(","));
     for r in rows {
-        let c = &r.cost.per_light;
-        let _ = writeln!(
-            s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            r.gpu,
-            r.kernel(),
-            r.cost.lights_per_iteration,
-            c.valu,
-            c.transcendental,
-            c.valu_cycles(),
-            c.salu,
-            c.smem,
-            c.vmem,
-            c.waits,
-            c.smem_waits,
-            r.cost.vgprs,
-            r.cost.waves_per_simd,
-            r.cost.setup.valu_cycles()
-        );
+        let values: Vec<String> = r.values().iter().map(f64::to_string).collect();
+        let _ = writeln!(s, "{},{},{}", r.gpu, r.kernel(), values.join(","));
     }
     s
 }

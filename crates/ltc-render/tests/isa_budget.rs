@@ -11,14 +11,8 @@ mod isa;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    if std::env::args().any(|a| a == isa::CHILD_ARG) {
-        return match isa::child_main() {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                eprintln!("error: {e}");
-                ExitCode::FAILURE
-            }
-        };
+    if let Some(code) = isa::run_child_if_asked() {
+        return code;
     }
     let have_apt = ["apt-get", "dpkg"].iter().all(|t| {
         std::process::Command::new(t).arg("--version").output().map(|o| o.status.success()).unwrap_or(false)
