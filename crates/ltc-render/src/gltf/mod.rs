@@ -26,13 +26,34 @@ use std::collections::HashMap;
 use std::path::Path;
 
 /// A glTF file that could not be loaded: which file, and what is wrong with it.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 #[error("{file}: {problem}")]
 pub struct GltfError {
     /// The file (or the name given to [`load_slice`]).
     pub file: String,
     /// What is wrong, in one sentence.
     pub problem: String,
+    /// The error underneath (reading the file, parsing its JSON or binary chunk), if any.
+    #[source]
+    pub source: Option<std::sync::Arc<dyn std::error::Error + Send + Sync>>,
+}
+
+impl PartialEq for GltfError {
+    /// The same file and problem (the sources are not compared).
+    fn eq(&self, other: &Self) -> bool {
+        self.file == other.file && self.problem == other.problem
+    }
+}
+
+impl GltfError {
+    fn new(file: &str, problem: String) -> Self {
+        Self { file: file.to_string(), problem, source: None }
+    }
+
+    fn caused_by(mut self, e: impl std::error::Error + Send + Sync + 'static) -> Self {
+        self.source = Some(std::sync::Arc::new(e));
+        self
+    }
 }
 
 /// A loaded scene and what of the file it could not draw.
@@ -73,7 +94,7 @@ pub fn load(path: impl AsRef<Path>) -> Result<LoadedScene, GltfError> {
     let path = path.as_ref();
     let file = path.display().to_string();
     let bytes = std::fs::read(path)
-        .map_err(|e| GltfError { file: file.clone(), problem: format!("cannot read the file ({e})") })?;
+        .map_err(|e| GltfError::new(&file, format!("cannot read the file ({e})")).caused_by(e))?;
     let base = path.parent().map(|p| if p.as_os_str().is_empty() { Path::new(".") } else { p });
     load_bytes(&bytes, base, &file)
 }
@@ -100,7 +121,7 @@ fn describe_extension(name: &str) -> &'static str {
 }
 
 fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedScene, GltfError> {
-    let err = |problem: String| GltfError { file: file.to_string(), problem };
+    let err = |problem: String| GltfError::new(file, problem);
     let looks_binary = bytes.starts_with(b"glTF");
     let looks_json = bytes.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{');
     if !looks_binary && !looks_json {
@@ -112,6 +133,7 @@ fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedSce
         } else {
             format!("not a glTF 2.0 file: the JSON does not parse ({e})")
         })
+        .caused_by(e)
     })?;
     if let Some(ext) = document.extensions_required().find(|e| !SUPPORTED_REQUIRED_EXTENSIONS.contains(e)) {
         return Err(err(format!(
@@ -121,7 +143,8 @@ fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedSce
     }
     let json = document.into_json();
     precheck(&json).map_err(err)?;
-    let document = gltf::Document::from_json(json).map_err(|e| err(format!("invalid glTF ({e})")))?;
+    let document =
+        gltf::Document::from_json(json).map_err(|e| err(format!("invalid glTF ({e})")).caused_by(e))?;
     let mut blob = blob;
     let mut buffers = vec![];
     for b in document.buffers() {
@@ -136,7 +159,7 @@ fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedSce
             check_external(base, u).map_err(|e| err(format!("buffer {}: {e}", b.index())))?;
         }
         let data = gltf::buffer::Data::from_source_and_blob(b.source(), base, &mut blob)
-            .map_err(|e| err(format!("{what} cannot be loaded ({e})")))?;
+            .map_err(|e| err(format!("{what} cannot be loaded ({e})")).caused_by(e))?;
         if data.len() < b.length() {
             return Err(err(format!("{what} holds {} bytes; the file says {}", data.len(), b.length())));
         }
