@@ -75,7 +75,16 @@ pub enum TableError {
         /// Flat node index.
         index: usize,
     },
-    /// The EXR file could not be decoded or lacks a layer or channel.
+    /// The EXR codec could not read or write the file.
+    #[cfg(feature = "exr")]
+    #[error("{path}: not a readable or writable EXR file ({source})")]
+    ExrCodec {
+        /// The file.
+        path: String,
+        /// The codec's error.
+        source: exr::error::Error,
+    },
+    /// The EXR file lacks a layer, a channel or an attribute of an LTC table.
     #[error("{path}: {what}")]
     Exr {
         /// The file.
@@ -266,11 +275,7 @@ pub fn write_exr(path: &Path, tables: &[&LtcTable]) -> Result<(), TableError> {
         .collect();
     let image = Image::from_layers(ImageAttributes::new(IntegerBounds::from_dimensions((w, h))), layers);
     // One thread: a parallel writer orders the chunks as they finish, so two runs would differ.
-    image
-        .write()
-        .non_parallel()
-        .to_file(path)
-        .map_err(|e| TableError::Exr { path: name, what: e.to_string() })
+    image.write().non_parallel().to_file(path).map_err(|source| TableError::ExrCodec { path: name, source })
 }
 
 #[cfg(feature = "exr")]
@@ -308,7 +313,7 @@ pub fn read_exr(path: &Path) -> Result<Vec<LtcTable>, TableError> {
         .all_layers()
         .all_attributes()
         .from_file(path)
-        .map_err(|e| bad(format!("not a readable EXR file: {e}")))?;
+        .map_err(|source| TableError::ExrCodec { path: name.clone(), source })?;
     let mut out = vec![];
     for layer in &image.layer_data {
         let lname = layer.attributes.layer_name.as_ref().map(|t| t.to_string()).unwrap_or_default();
