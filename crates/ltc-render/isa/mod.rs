@@ -187,7 +187,9 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
          sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
          memory latency are not modelled. Set-up: the per-pixel code outside the loop. Waves / \
-         SIMD: the driver's occupancy figure for the kernel's registers.\n\n\
+         SIMD: the driver's occupancy figure for the kernel's registers. A light with a range \
+         takes the same path as one without (the range window has no branch), so it has no row \
+         of its own.\n\n\
          What it predicts: where the lighting pass is bound by its arithmetic (many lights, so that \
          the per-light work outweighs the set-up), its time ratio BRDF / LTC tends to the \
          VALU-cycle ratio below; memory latency, occupancy and the G-buffer and resolve passes, \
