@@ -14,9 +14,24 @@ pub struct PassTimes {
 }
 
 impl PassTimes {
-    /// The sum of the three passes.
+    /// The sum of the four passes.
     pub fn total(&self) -> f64 {
         self.gbuffer + self.assign + self.accumulate + self.resolve
+    }
+
+    /// Each pass's name and seconds, in frame order.
+    ///
+    /// ```
+    /// let t = ltc_render::PassTimes { accumulate: 0.5, ..Default::default() };
+    /// assert_eq!(t.by_pass()[2], ("lighting", 0.5));
+    /// ```
+    pub fn by_pass(&self) -> [(&'static str, f64); 4] {
+        [
+            ("G-buffer", self.gbuffer),
+            ("light assignment", self.assign),
+            ("lighting", self.accumulate),
+            ("resolve", self.resolve),
+        ]
     }
 }
 

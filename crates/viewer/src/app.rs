@@ -1,5 +1,5 @@
 //! The egui application: a side panel of settings, the rendered view with orbit/pan/zoom, a
-//! help window, keyboard shortcuts, GPU times and a frame-time plot.
+//! help window, keyboard shortcuts, GPU times and a plot of frame and pass times.
 
 use crate::view::{DisplayMode, ViewCore, ViewSettings, MAX_LIGHTS};
 use eframe::egui;
@@ -32,7 +32,13 @@ pub struct ScreenshotRequest {
     pub frames: usize,
     /// Close the window once it is written (`--screenshot`), or keep running (the P key).
     pub exit_after: bool,
+    /// The whole window, side panel and plot included (`--window-screenshot`), instead of the
+    /// rendered view alone.
+    pub whole_window: bool,
 }
+
+/// Where egui's screenshot callback leaves the window's pixels.
+type WindowPixels = std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>;
 
 /// The viewer application.
 pub struct ViewerApp {
@@ -46,6 +52,10 @@ pub struct ViewerApp {
     registered_size: (u32, u32),
     difference_texture: Option<egui::TextureHandle>,
     frame_times: VecDeque<f32>,
+    /// GPU time per pass of the last frames (seconds), where timestamps are available.
+    gpu_times: VecDeque<ltc_render::PassTimes>,
+    /// A whole-window screenshot requested from egui, written when its pixels arrive.
+    window_shot: Option<(ScreenshotRequest, WindowPixels)>,
     last_frame: Option<Instant>,
     show_help: bool,
     screenshot: Option<ScreenshotRequest>,
@@ -80,7 +90,9 @@ impl ViewerApp {
             native_texture: None,
             registered_size: (0, 0),
             difference_texture: None,
-            frame_times: VecDeque::with_capacity(240),
+            frame_times: VecDeque::with_capacity(PLOT_FRAMES),
+            gpu_times: VecDeque::with_capacity(PLOT_FRAMES),
+            window_shot: None,
             last_frame: None,
             show_help: false,
             screenshot,
@@ -169,8 +181,12 @@ impl ViewerApp {
     }
 
     fn pending_screenshot(&mut self, path: PathBuf) {
-        self.screenshot =
-            Some(ScreenshotRequest { path, frames: self.frames_rendered + 1, exit_after: false });
+        self.screenshot = Some(ScreenshotRequest {
+            path,
+            frames: self.frames_rendered + 1,
+            exit_after: false,
+            whole_window: false,
+        });
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui, dt: f32) {
@@ -256,7 +272,7 @@ impl ViewerApp {
         match core.last_pass_times {
             Some(t) => {
                 ui.label(format!(
-                    "GPU: g-buffer {:.2} ms · assign {:.2} ms · accumulate {:.2} ms · resolve {:.2} ms",
+                    "GPU: G-buffer {:.2} ms · light assignment {:.2} ms · lighting {:.2} ms · resolve {:.2} ms",
                     t.gbuffer * 1e3,
                     t.assign * 1e3,
                     t.accumulate * 1e3,
@@ -272,7 +288,7 @@ impl ViewerApp {
         {
             ui.label(format!("clusters: {} light refs, at most {} in one", st.total, st.max_per_cluster));
         }
-        frame_time_plot(ui, &self.frame_times);
+        time_plot(ui, &self.frame_times, &self.gpu_times);
         ui.horizontal(|ui| {
             if ui.button("reset camera (R)").clicked() {
                 core.camera.reset();
@@ -365,8 +381,37 @@ impl ViewerApp {
     }
 
     fn take_screenshot_if_due(&mut self, ctx: &egui::Context, rs: &egui_wgpu::RenderState) {
+        if let Some((req, pixels)) = self.window_shot.take() {
+            let image = pixels.lock().ok().and_then(|mut p| p.take());
+            match image {
+                Some(image) => {
+                    let [w, h] = image.size;
+                    let bytes: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+                    let result = ltc_render::output::write_png(&req.path, w as u32, h as u32, &bytes)
+                        .map_err(|e| e.to_string());
+                    self.finish_screenshot(ctx, &req, result);
+                }
+                None => {
+                    self.window_shot = Some((req, pixels));
+                    ctx.request_repaint();
+                }
+            }
+            return;
+        }
         let Some(req) = self.screenshot.clone() else { return };
         if self.frames_rendered < req.frames {
+            return;
+        }
+        self.screenshot = None;
+        if req.whole_window {
+            let pixels = WindowPixels::default();
+            let sink = pixels.clone();
+            ctx.request_screenshot(move |image| {
+                if let Ok(mut p) = sink.lock() {
+                    *p = Some(image);
+                }
+            });
+            self.window_shot = Some((req, pixels));
             return;
         }
         let Some(core) = self.core.as_ref() else { return };
@@ -375,12 +420,20 @@ impl ViewerApp {
             .read_frame(&rs.device, &rs.queue)
             .map_err(|e| e.to_string())
             .and_then(|px| ltc_render::output::write_png(&req.path, w, h, &px).map_err(|e| e.to_string()));
+        self.finish_screenshot(ctx, &req, result);
+    }
+
+    fn finish_screenshot(
+        &mut self,
+        ctx: &egui::Context,
+        req: &ScreenshotRequest,
+        result: Result<(), String>,
+    ) {
         self.status = Some(match result {
             Ok(()) => format!("wrote {}", req.path.display()),
             Err(e) => format!("screenshot failed: {e}"),
         });
         eprintln!("{}", self.status.as_deref().unwrap_or_default());
-        self.screenshot = None;
         if req.exit_after {
             if let Some((t0, f0)) = self.warm_since {
                 let n = self.frames_rendered - f0;
@@ -395,30 +448,39 @@ impl ViewerApp {
     }
 }
 
-/// The last frame times (seconds) as a line, newest on the right, 0–100 ms.
-fn frame_time_plot(ui: &mut egui::Ui, times: &VecDeque<f32>) {
-    let (rect, _) = ui.allocate_exact_size(egui::vec2(ui.available_width(), 60.0), egui::Sense::hover());
-    let p = ui.painter_at(rect);
-    p.rect_filled(rect, 2.0, egui::Color32::from_gray(24));
-    let max_ms = 100.0;
-    let n = times.len().max(2);
-    let pts: Vec<egui::Pos2> = times
-        .iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let x = rect.left() + rect.width() * i as f32 / (n - 1) as f32;
-            let y = rect.bottom() - rect.height() * (t * 1e3 / max_ms).clamp(0.0, 1.0);
-            egui::pos2(x, y)
-        })
-        .collect();
-    p.add(egui::Shape::line(pts, egui::Stroke::new(1.5, egui::Color32::from_rgb(120, 200, 255))));
-    p.text(
-        rect.left_top(),
-        egui::Align2::LEFT_TOP,
-        "frame time (0–100 ms)",
-        egui::FontId::proportional(11.0),
-        egui::Color32::GRAY,
-    );
+/// Frames the time plot shows.
+const PLOT_FRAMES: usize = 240;
+
+/// Frame time and GPU time per pass over the last frames, in milliseconds: axes with units, a
+/// rolling window (the newest frame at 0), automatic scale, values on hover.
+fn time_plot(ui: &mut egui::Ui, frames: &VecDeque<f32>, gpu: &VecDeque<ltc_render::PassTimes>) {
+    use egui_plot::{Legend, Line, Plot, PlotPoints};
+    let series = |values: Vec<f64>| -> PlotPoints<'static> {
+        let n = values.len() as f64;
+        values.into_iter().enumerate().map(|(i, v)| [i as f64 - n + 1.0, v]).collect()
+    };
+    // Head room above the curves for the legend.
+    let top = frames.iter().map(|t| f64::from(*t) * 1e3).fold(1.0, f64::max) * 1.9;
+    Plot::new("frame times")
+        .height(170.0)
+        .include_y(top)
+        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+        .x_axis_label("frame (0: newest)")
+        .y_axis_label("ms")
+        .include_y(0.0)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .show(ui, |plot| {
+            plot.line(Line::new("frame", series(frames.iter().map(|t| f64::from(*t) * 1e3).collect())));
+            if !gpu.is_empty() {
+                for k in 0..4 {
+                    let name = gpu[0].by_pass()[k].0;
+                    plot.line(Line::new(name, series(gpu.iter().map(|t| t.by_pass()[k].1 * 1e3).collect())));
+                }
+            }
+        });
 }
 
 impl eframe::App for ViewerApp {
@@ -427,10 +489,16 @@ impl eframe::App for ViewerApp {
         let now = Instant::now();
         let dt = self.last_frame.map(|t| (now - t).as_secs_f32()).unwrap_or(1.0 / 60.0).min(0.5);
         self.last_frame = Some(now);
-        if self.frame_times.len() == 240 {
+        if self.frame_times.len() == PLOT_FRAMES {
             self.frame_times.pop_front();
         }
         self.frame_times.push_back(dt);
+        if let Some(t) = self.core.as_ref().and_then(|c| c.last_pass_times) {
+            if self.gpu_times.len() == PLOT_FRAMES {
+                self.gpu_times.pop_front();
+            }
+            self.gpu_times.push_back(t);
+        }
         if let Some(fatal) = &self.fatal {
             egui::CentralPanel::default().show(ui, |ui| {
                 ui.colored_label(egui::Color32::from_rgb(255, 110, 90), fatal);

@@ -58,6 +58,9 @@ struct Args {
     /// Render this many frames, write the view to FILE (PNG) and exit.
     #[arg(long)]
     screenshot: Option<PathBuf>,
+    /// Like --screenshot, but the whole window: side panel and plot included.
+    #[arg(long, conflicts_with = "screenshot")]
+    window_screenshot: Option<PathBuf>,
     /// Frames before the screenshot.
     #[arg(long, default_value_t = 10)]
     frames: usize,
@@ -128,10 +131,16 @@ fn main() -> Result<()> {
         },
         ..Default::default()
     };
-    let screenshot = args.screenshot.clone().map(|path| ScreenshotRequest {
+    let screenshot = match (args.screenshot.clone(), args.window_screenshot.clone()) {
+        (Some(path), _) => Some((path, false)),
+        (None, Some(path)) => Some((path, true)),
+        (None, None) => None,
+    }
+    .map(|(path, whole_window)| ScreenshotRequest {
         path,
         frames: args.frames.max(1),
         exit_after: true,
+        whole_window,
     });
     let scene = args.scene.clone();
     eframe::run_native(

@@ -28,6 +28,41 @@ fn viewer_renders_a_non_blank_screenshot_under_xvfb() {
     );
 }
 
+/// `--window-screenshot` captures the whole window: its size, the side panel (one flat panel
+/// colour with text on it) on the left, and the rendered frame on the right.
+#[test]
+fn the_window_screenshot_shows_the_side_panel_beside_the_frame() {
+    let out = std::env::temp_dir().join(format!("viewer-whole-window-{}.png", std::process::id()));
+    let status = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1024x768x24"])
+        .arg(env!("CARGO_BIN_EXE_viewer"))
+        .args(["--window", "800x500", "--frames", "5", "--no-animate", "--window-screenshot"])
+        .arg(&out)
+        .output()
+        .expect("run xvfb-run");
+    assert!(status.status.success(), "viewer failed: {}", String::from_utf8_lossy(&status.stderr));
+    let img = image::open(&out).expect("a PNG screenshot").to_rgb8();
+    assert_eq!(img.dimensions(), (800, 500), "not the whole window");
+    let region = |x0: u32, x1: u32| {
+        let mut counts = std::collections::HashMap::<[u8; 3], usize>::new();
+        for y in 0..img.height() {
+            for x in x0..x1 {
+                *counts.entry(img.get_pixel(x, y).0).or_default() += 1;
+            }
+        }
+        let total = ((x1 - x0) * img.height()) as usize;
+        let flat = counts.values().copied().max().unwrap_or(0) as f64 / total as f64;
+        let bright = counts.iter().filter(|(c, _)| c.iter().all(|v| *v > 150)).map(|(_, n)| n).sum::<usize>();
+        (flat, bright, counts.len())
+    };
+    // The panel: mostly one colour, with light text on it.
+    let (flat, bright, _) = region(0, 200);
+    assert!(flat > 0.4 && bright > 200, "no side panel on the left (flat {flat:.2}, {bright} text pixels)");
+    // The frame: the scene's many colours.
+    let (_, _, colours) = region(450, 800);
+    assert!(colours > 500, "no rendered frame on the right ({colours} colours)");
+}
+
 fn image_rgba(path: &std::path::Path) -> Vec<u8> {
     image::open(path).expect("a PNG screenshot").to_rgba8().into_raw()
 }

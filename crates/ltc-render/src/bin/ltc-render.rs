@@ -199,14 +199,9 @@ fn run(a: Args) -> Result<()> {
     )
     .context("writing the JSON sidecar")?;
     if let Some(t) = times {
-        eprintln!(
-            "{}: g-buffer {:.3} ms, light assignment {:.3} ms, accumulate {:.3} ms, resolve {:.3} ms",
-            gpu.adapter_name(),
-            t.gbuffer * 1e3,
-            t.assign * 1e3,
-            t.accumulate * 1e3,
-            t.resolve * 1e3
-        );
+        let passes: Vec<String> =
+            t.by_pass().iter().map(|(name, secs)| format!("{name} {:.3} ms", secs * 1e3)).collect();
+        eprintln!("{}: {}", gpu.adapter_name(), passes.join(", "));
     }
     eprintln!("wrote {}, {}, {}", png.display(), exr.display(), json.display());
     Ok(())
