@@ -85,6 +85,17 @@ pub enum RenderError {
         /// The capacity reached.
         capacity: u32,
     },
+    /// The device cannot create the renderer's resources or pipelines (a downlevel backend such
+    /// as OpenGL ES lacks 32-bit float render targets, storage buffers in fragment shaders, …).
+    #[error(
+        "this device cannot run the renderer: {reason}; it needs a Vulkan, Metal or DX12 class \
+         driver (on Linux without one, install Mesa's lavapipe: `apt-get install \
+         mesa-vulkan-drivers libvulkan1`, and set WGPU_BACKEND=vulkan)"
+    )]
+    Unsupported {
+        /// The first thing the device refused, as wgpu words it.
+        reason: String,
+    },
     /// A shader file name that the crate does not have.
     #[error(transparent)]
     Shader(#[from] crate::shaders::UnknownShader),

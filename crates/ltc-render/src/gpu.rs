@@ -25,7 +25,9 @@ pub struct GpuContext {
 
 impl GpuContext {
     /// Creates a headless device. The adapter follows `WGPU_BACKEND`, `WGPU_ADAPTER_NAME` and
-    /// `WGPU_POWER_PREF`; timestamp queries are enabled where the adapter has them.
+    /// `WGPU_POWER_PREF`; without them, an adapter that can run the renderer
+    /// ([`GpuContext::can_run_renderer`]) is preferred, a GPU before a software one. Timestamp
+    /// queries are enabled where the adapter has them.
     pub fn new() -> Result<Self, RenderError> {
         pollster::block_on(Self::new_async())
     }
@@ -33,10 +35,57 @@ impl GpuContext {
     /// The async form of [`GpuContext::new`].
     pub async fn new_async() -> Result<Self, RenderError> {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let chosen = ["WGPU_BACKEND", "WGPU_ADAPTER_NAME"].iter().any(|v| std::env::var_os(v).is_some());
+        if !chosen {
+            let rank = |a: &wgpu::Adapter| match a.get_info().device_type {
+                wgpu::DeviceType::DiscreteGpu => 0,
+                wgpu::DeviceType::IntegratedGpu => 1,
+                wgpu::DeviceType::VirtualGpu => 2,
+                wgpu::DeviceType::Other => 3,
+                wgpu::DeviceType::Cpu => 4,
+            };
+            let mut capable: Vec<wgpu::Adapter> = instance
+                .enumerate_adapters(wgpu::Backends::all())
+                .await
+                .into_iter()
+                .filter(Self::can_run_renderer)
+                .collect();
+            capable.sort_by_key(rank);
+            if let Some(adapter) = capable.into_iter().next() {
+                return Self::from_adapter(adapter).await;
+            }
+        }
         let adapter = wgpu::util::initialize_adapter_from_env_or_default(&instance, None)
             .await
             .map_err(RenderError::NoAdapter)?;
         Self::from_adapter(adapter).await
+    }
+
+    /// Whether an adapter has what the renderer needs: compute shaders, storage buffers in
+    /// fragment shaders, 32-bit float render targets and a 32 KiB uniform binding. Downlevel
+    /// backends (OpenGL ES, WebGL) usually do not.
+    ///
+    /// ```no_run
+    /// let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+    /// for a in pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all())) {
+    ///     println!("{}: {}", a.get_info().name, ltc_render::GpuContext::can_run_renderer(&a));
+    /// }
+    /// ```
+    pub fn can_run_renderer(adapter: &wgpu::Adapter) -> bool {
+        let down = adapter.get_downlevel_capabilities();
+        let renderable = |f| {
+            adapter
+                .get_texture_format_features(f)
+                .allowed_usages
+                .contains(wgpu::TextureUsages::RENDER_ATTACHMENT)
+        };
+        let limits = adapter.limits();
+        down.flags.contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
+            && limits.max_storage_buffers_per_shader_stage >= 6
+            && limits.max_uniform_buffer_binding_size
+                >= u64::from(crate::BATCH_SIZE) * std::mem::size_of::<crate::GpuPointLight>() as u64
+            && renderable(wgpu::TextureFormat::R32Float)
+            && renderable(wgpu::TextureFormat::Rgba32Float)
     }
 
     /// Creates the device on a given adapter (for windowed use, an adapter compatible with the

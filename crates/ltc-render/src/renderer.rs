@@ -47,6 +47,22 @@ pub struct Renderer {
     timer: Option<GpuTimer>,
 }
 
+/// The deepest cause of a wgpu error, in one line ("Format R32Float is not renderable").
+fn innermost_cause(e: &wgpu::Error) -> String {
+    let mut cause: &dyn std::error::Error = e;
+    while let Some(next) = cause.source() {
+        cause = next;
+    }
+    cause
+        .to_string()
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .last()
+        .unwrap_or("a validation error")
+        .to_string()
+}
+
 fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
     let need = u64::from(crate::BATCH_SIZE) * crate::frame::LIGHT_BYTES;
     let have = device.limits().max_uniform_buffer_binding_size;
@@ -66,6 +82,22 @@ impl Renderer {
     ) -> Result<Self, RenderError> {
         check_device(device)?;
         check_size(device, size)?;
+        // What a downlevel device refuses (formats, storage in fragment shaders, compute) shows as
+        // validation errors; they become one error instead of a panic or a broken renderer.
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let renderer = Self::create(device, queue, size, display_format);
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Unsupported { reason: innermost_cause(&e) });
+        }
+        renderer
+    }
+
+    fn create(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        size: (u32, u32),
+        display_format: wgpu::TextureFormat,
+    ) -> Result<Self, RenderError> {
         let tables = LtcGpuTables::embedded(device);
         let inputs = FrameInputs::new(device);
         let gbuffer_pass = GBufferPass::new(device)?;

@@ -143,18 +143,31 @@ fn main() -> Result<()> {
         whole_window,
     });
     let scene = args.scene.clone();
-    eframe::run_native(
+    // A headless screenshot run that cannot render ends with the reason instead of waiting.
+    let headless = screenshot.is_some();
+    let fatal = Arc::new(std::sync::Mutex::new(None::<String>));
+    let fatal_in_app = fatal.clone();
+    let result = eframe::run_native(
         "LTC point lights",
         options,
         Box::new(move |cc| {
             let mut app = ViewerApp::new(cc, settings, screenshot);
+            if let (true, Some(reason)) = (headless, app.fatal.clone()) {
+                if let Ok(mut f) = fatal_in_app.lock() {
+                    *f = Some(reason.clone());
+                }
+                return Err(reason.into());
+            }
             if let Some(p) = scene {
                 app.open_scene(&p);
             }
             Ok(Box::new(app))
         }),
-    )
-    .map_err(|e| {
+    );
+    if let Some(reason) = fatal.lock().ok().and_then(|mut f| f.take()) {
+        bail!("{reason}");
+    }
+    result.map_err(|e| {
         anyhow::anyhow!(
             "the viewer could not start ({e}); without a GPU driver install Mesa's lavapipe \
              (apt-get install mesa-vulkan-drivers libvulkan1), and run under a display (or xvfb-run)"

@@ -66,3 +66,31 @@ fn the_window_screenshot_shows_the_side_panel_beside_the_frame() {
 fn image_rgba(path: &std::path::Path) -> Vec<u8> {
     image::open(path).expect("a PNG screenshot").to_rgba8().into_raw()
 }
+
+/// On OpenGL (WGPU_BACKEND=gl, Mesa's llvmpipe here) the viewer either renders, or a headless run
+/// ends at once with one sentence saying why; it does not panic or wait forever.
+#[test]
+fn on_opengl_the_viewer_renders_or_says_why_in_one_sentence() {
+    let out = std::env::temp_dir().join(format!("viewer-gl-{}.png", std::process::id()));
+    let run = Command::new("timeout")
+        .args(["120", "xvfb-run", "-a", "-s", "-screen 0 1024x768x24"])
+        .arg(env!("CARGO_BIN_EXE_viewer"))
+        .args(["--window", "400x300", "--frames", "3", "--screenshot"])
+        .arg(&out)
+        .env("WGPU_BACKEND", "gl")
+        .env_remove("RUST_BACKTRACE")
+        .env_remove("RUST_LIB_BACKTRACE")
+        .output()
+        .expect("run xvfb-run");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_ne!(run.status.code(), Some(124), "the viewer hung on OpenGL");
+    assert!(!stderr.contains("panicked"), "the viewer panicked on OpenGL: {stderr}");
+    if !run.status.success() {
+        let errors: Vec<&str> = stderr.lines().filter(|l| l.starts_with("Error: ")).collect();
+        assert_eq!(errors.len(), 1, "one error line expected: {stderr}");
+        assert!(
+            errors[0].contains("cannot run the renderer") || errors[0].contains("could not start"),
+            "{stderr}"
+        );
+    }
+}
