@@ -57,8 +57,7 @@ fn innermost_cause(e: &wgpu::Error) -> String {
         .to_string()
         .lines()
         .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .last()
+        .rfind(|l| !l.is_empty())
         .unwrap_or("a validation error")
         .to_string()
 }
