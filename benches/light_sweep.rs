@@ -135,7 +135,7 @@ fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<PointLight> {
 }
 
 /// One frame's pass times: GPU timestamps, or wall time around a blocking poll (all of it
-/// counted as accumulation) where the adapter has none.
+/// counted as the lighting pass) where the adapter has none.
 fn frame(s: &mut Setup, case: &Case) -> (PassTimes, bool) {
     let settings = FrameSettings { mode: case.mode, light_loop: case.light_loop, ..Default::default() };
     let t0 = Instant::now();
@@ -146,7 +146,7 @@ fn frame(s: &mut Setup, case: &Case) -> (PassTimes, bool) {
         Some(Ok(t)) => (t, true),
         _ => {
             let _ = s.gpu.device.poll(wgpu::PollType::wait_indefinitely());
-            (PassTimes { accumulate: t0.elapsed().as_secs_f64(), ..Default::default() }, false)
+            (PassTimes { lighting: t0.elapsed().as_secs_f64(), ..Default::default() }, false)
         }
     }
 }
@@ -204,7 +204,7 @@ fn measure(s: &mut Setup, case: &Case, frames: usize, timestamps: &mut bool) -> 
     PassTimes {
         gbuffer: m(|t| t.gbuffer),
         assign: m(|t| t.assign),
-        accumulate: m(|t| t.accumulate),
+        lighting: m(|t| t.lighting),
         resolve: m(|t| t.resolve),
     }
 }
@@ -252,9 +252,9 @@ fn report() {
         s.size.1,
         date.trim()
     );
-    md.push_str("| lights | BRDF fps | LTC fps | time saved (ms) | frame ratio BRDF/LTC | accumulate BRDF (ms) | accumulate LTC (ms) | accumulate floor (ms) | accumulate ratio BRDF/LTC | LTC/floor |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    md.push_str("| lights | BRDF fps | LTC fps | time saved (ms) | frame ratio BRDF/LTC | lighting BRDF (ms) | lighting LTC (ms) | lighting floor (ms) | lighting ratio BRDF/LTC | LTC/floor |\n|---|---|---|---|---|---|---|---|---|---|\n");
     let mut csv =
-        String::from("section,lights,case,frame_ms,gbuffer_ms,assign_ms,accumulate_ms,resolve_ms,fps\n");
+        String::from("section,lights,case,frame_ms,gbuffer_ms,assign_ms,lighting_ms,resolve_ms,fps\n");
     for (i, r) in rows.iter().enumerate() {
         let (b, l, f) = (r[0], r[1], r[2]);
         md.push_str(&format!(
@@ -264,11 +264,11 @@ fn report() {
             1.0 / l.total(),
             ms(b.total() - l.total()),
             b.total() / l.total(),
-            ms(b.accumulate),
-            ms(l.accumulate),
-            ms(f.accumulate),
-            b.accumulate / l.accumulate,
-            l.accumulate / f.accumulate
+            ms(b.lighting),
+            ms(l.lighting),
+            ms(f.lighting),
+            b.lighting / l.lighting,
+            l.lighting / f.lighting
         ));
         for (k, case) in TABLE1.iter().chain(&CULLING).enumerate() {
             let t = r[k];
@@ -280,7 +280,7 @@ fn report() {
                 ms(t.total()),
                 ms(t.gbuffer),
                 ms(t.assign),
-                ms(t.accumulate),
+                ms(t.lighting),
                 ms(t.resolve),
                 1.0 / t.total()
             ));
@@ -294,7 +294,7 @@ fn report() {
     }
     md.push_str(&format!(
         "\n## Clustered culling: lights of range {LOCAL_RANGE} m, {LOCAL_INTENSITY} cd each\n\n\
-         | lights | LTC brute-force accumulate (ms) | LTC clustered: assignment (ms) | accumulate (ms) | frame (ms) | speed-up of the accumulation (brute/clustered) | speed-up incl. assignment | clustered LTC vs its 100-light time | BRDF clustered frame (ms) | light refs in clusters | most lights in a cluster |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
+         | lights | LTC brute-force lighting (ms) | LTC clustered: assignment (ms) | lighting (ms) | frame (ms) | speed-up of the lighting pass (brute/clustered) | speed-up incl. assignment | clustered LTC vs its 100-light time | BRDF clustered frame (ms) | light refs in clusters | most lights in a cluster |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
     ));
     let k0 = TABLE1.len();
     let base = rows[0][k0 + 1];
@@ -303,13 +303,13 @@ fn report() {
         md.push_str(&format!(
             "| {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1}× | {:.1}× | {:.2}× | {:.2} | {} | {} |\n",
             counts[i],
-            ms(brute.accumulate),
+            ms(brute.lighting),
             ms(cl.assign),
-            ms(cl.accumulate),
+            ms(cl.lighting),
             ms(cl.total()),
-            brute.accumulate / cl.accumulate,
-            brute.accumulate / (cl.accumulate + cl.assign),
-            (cl.accumulate + cl.assign) / (base.accumulate + base.assign),
+            brute.lighting / cl.lighting,
+            brute.lighting / (cl.lighting + cl.assign),
+            (cl.lighting + cl.assign) / (base.lighting + base.assign),
             ms(bc.total()),
             refs[i].total,
             refs[i].max_per_cluster

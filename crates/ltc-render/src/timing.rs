@@ -7,8 +7,8 @@ pub struct PassTimes {
     pub gbuffer: f64,
     /// Light assignment of clustered culling (0 for brute force).
     pub assign: f64,
-    /// Accumulation pass (all batches).
-    pub accumulate: f64,
+    /// Lighting pass (all batches).
+    pub lighting: f64,
     /// Resolve pass.
     pub resolve: f64,
 }
@@ -16,26 +16,26 @@ pub struct PassTimes {
 impl PassTimes {
     /// The sum of the four passes.
     pub fn total(&self) -> f64 {
-        self.gbuffer + self.assign + self.accumulate + self.resolve
+        self.gbuffer + self.assign + self.lighting + self.resolve
     }
 
     /// Each pass's name and seconds, in frame order.
     ///
     /// ```
-    /// let t = ltc_render::PassTimes { accumulate: 0.5, ..Default::default() };
+    /// let t = ltc_render::PassTimes { lighting: 0.5, ..Default::default() };
     /// assert_eq!(t.by_pass()[2], ("lighting", 0.5));
     /// ```
     pub fn by_pass(&self) -> [(&'static str, f64); 4] {
         [
             ("G-buffer", self.gbuffer),
             ("light assignment", self.assign),
-            ("lighting", self.accumulate),
+            ("lighting", self.lighting),
             ("resolve", self.resolve),
         ]
     }
 }
 
-/// A query set of 8 timestamps (begin and end of each pass: G-buffer, assign, accumulate,
+/// A query set of 8 timestamps (begin and end of each pass: G-buffer, light assignment, lighting,
 /// resolve) and its read-back buffers.
 pub struct GpuTimer {
     pub(crate) set: wgpu::QuerySet,
@@ -98,6 +98,6 @@ impl GpuTimer {
         let t: Vec<u64> =
             bytes.chunks_exact(8).map(|c| u64::from_le_bytes(c.try_into().unwrap_or([0; 8]))).collect();
         let secs = |a: usize| t[2 * a + 1].saturating_sub(t[2 * a]) as f64 * f64::from(self.period_ns) * 1e-9;
-        Ok(PassTimes { gbuffer: secs(0), assign: secs(1), accumulate: secs(2), resolve: secs(3) })
+        Ok(PassTimes { gbuffer: secs(0), assign: secs(1), lighting: secs(2), resolve: secs(3) })
     }
 }

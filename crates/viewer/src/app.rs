@@ -275,7 +275,7 @@ impl ViewerApp {
                     "GPU: G-buffer {:.2} ms · light assignment {:.2} ms · lighting {:.2} ms · resolve {:.2} ms",
                     t.gbuffer * 1e3,
                     t.assign * 1e3,
-                    t.accumulate * 1e3,
+                    t.lighting * 1e3,
                     t.resolve * 1e3
                 ));
             }
