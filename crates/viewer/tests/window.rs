@@ -1,7 +1,21 @@
 //! The real viewer in a window under Xvfb: it starts, renders, writes a screenshot and exits; the
 //! screenshot is not blank. Needs `xvfb-run` (Debian: `apt-get install xvfb`), which .ci/run installs.
 
-use std::process::Command;
+use std::process::{Command, Output};
+
+/// Runs the viewer in an 800×500 window under Xvfb for five frames, writing `out` with
+/// `screenshot_flag`; panics if it fails.
+fn run_viewer(screenshot_flag: &str, out: &std::path::Path) -> Output {
+    let run = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1024x768x24"])
+        .arg(env!("CARGO_BIN_EXE_viewer"))
+        .args(["--window", "800x500", "--frames", "5", "--no-animate", screenshot_flag])
+        .arg(out)
+        .output()
+        .expect("run xvfb-run");
+    assert!(run.status.success(), "viewer failed: {}", String::from_utf8_lossy(&run.stderr));
+    run
+}
 
 #[test]
 fn viewer_renders_a_non_blank_screenshot_under_xvfb() {
@@ -9,14 +23,7 @@ fn viewer_renders_a_non_blank_screenshot_under_xvfb() {
         Command::new("sh").args(["-c", "command -v xvfb-run"]).output().is_ok_and(|o| o.status.success());
     assert!(have_xvfb, "xvfb-run is missing: install xvfb (apt-get install xvfb) to run the window test");
     let out = std::env::temp_dir().join(format!("viewer-window-{}.png", std::process::id()));
-    let status = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1024x768x24"])
-        .arg(env!("CARGO_BIN_EXE_viewer"))
-        .args(["--window", "800x500", "--frames", "5", "--no-animate", "--screenshot"])
-        .arg(&out)
-        .output()
-        .expect("run xvfb-run");
-    assert!(status.status.success(), "viewer failed: {}", String::from_utf8_lossy(&status.stderr));
+    run_viewer("--screenshot", &out);
     let img = image_rgba(&out);
     let distinct: std::collections::HashSet<[u8; 3]> =
         img.chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect();
@@ -33,14 +40,7 @@ fn viewer_renders_a_non_blank_screenshot_under_xvfb() {
 #[test]
 fn the_window_screenshot_shows_the_side_panel_beside_the_frame() {
     let out = std::env::temp_dir().join(format!("viewer-whole-window-{}.png", std::process::id()));
-    let status = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1024x768x24"])
-        .arg(env!("CARGO_BIN_EXE_viewer"))
-        .args(["--window", "800x500", "--frames", "5", "--no-animate", "--window-screenshot"])
-        .arg(&out)
-        .output()
-        .expect("run xvfb-run");
-    assert!(status.status.success(), "viewer failed: {}", String::from_utf8_lossy(&status.stderr));
+    run_viewer("--window-screenshot", &out);
     let img = image::open(&out).expect("a PNG screenshot").to_rgb8();
     assert_eq!(img.dimensions(), (800, 500), "not the whole window");
     let region = |x0: u32, x1: u32| {
