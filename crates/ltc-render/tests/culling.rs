@@ -2,6 +2,10 @@
 //! window), exact list sizing with overflow recovery, and many lights.
 
 use glam::Vec3;
+#[allow(dead_code)]
+mod common;
+
+use common::max_rel_diff;
 use ltc_render::{
     FrameSettings, GpuContext, GpuScene, LightLoop, PointLight, Renderer, Scene, ShadingMode, View,
     DEFAULT_IRRADIANCE_CUTOFF,
@@ -44,21 +48,6 @@ fn hard_lights(scene: &Scene) -> Vec<PointLight> {
         scene.random_lights(12, 100).into_iter().map(|l| l.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF)),
     );
     v
-}
-
-fn max_rel_diff(a: &[[f32; 4]], b: &[[f32; 4]]) -> (f64, usize) {
-    let max = b.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0f32, f32::max) as f64;
-    let mut worst = (0.0, 0);
-    for (i, (p, q)) in a.iter().zip(b).enumerate() {
-        for k in 0..3 {
-            let (x, y) = (f64::from(p[k]), f64::from(q[k]));
-            let e = (x - y).abs() / y.abs().max(1e-6 * max);
-            if e > worst.0 {
-                worst = (e, i);
-            }
-        }
-    }
-    worst
 }
 
 #[test]

@@ -1,6 +1,10 @@
 //! GPU tests on lavapipe (or any Vulkan adapter): the GPU against its CPU twin, LTC against the
 //! exact BRDF, no NaN anywhere, light-count edge cases. Every test fails on a validation error.
 
+#[allow(dead_code)]
+mod common;
+
+use common::max_rel_diff;
 use glam::{Mat4, Vec3};
 use ltc_render::cpu::shade_image;
 use ltc_render::{
@@ -350,15 +354,9 @@ fn two_frames_recorded_into_one_encoder_are_both_correct() {
     assert!(!r.read_cluster_stats(&gpu.device).expect("stats").overflowed);
     // The clustered loop adds a cluster's lights in the order the assignment's atomics left them,
     // so the sums agree to rounding, not bit for bit.
-    let max_rel = |x: &[[f32; 4]], y: &[[f32; 4]]| {
-        x.iter()
-            .zip(y)
-            .flat_map(|(p, q)| (0..3).map(move |k| (p[k] - q[k]).abs() / q[k].abs().max(1e-3)))
-            .fold(0.0f32, f32::max)
-    };
-    let e = max_rel(&read_copy(&gpu, &r, a), &alone[0]);
+    let (e, _) = max_rel_diff(&read_copy(&gpu, &r, a), &alone[0]);
     assert!(e == 0.0, "the first frame took the second one's settings (relative difference {e})");
-    let e = max_rel(&read_copy(&gpu, &r, b), &alone[1]);
+    let (e, _) = max_rel_diff(&read_copy(&gpu, &r, b), &alone[1]);
     assert!(e <= 1e-5, "the second frame differs from rendering it alone (relative difference {e})");
     gpu.check().expect("no validation error");
 }
