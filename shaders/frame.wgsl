@@ -14,7 +14,8 @@ struct Frame {
 @group(0) @binding(1) var gbuf_normal_roughness: texture_2d<f32>;
 @group(0) @binding(2) var gbuf_base_metallic: texture_2d<f32>;
 @group(0) @binding(3) var gbuf_emissive: texture_2d<f32>;
-@group(0) @binding(4) var gbuf_distance: texture_2d<f32>;
+// The distance along the camera ray, stored as the bits of an f32.
+@group(0) @binding(4) var gbuf_distance: texture_2d<u32>;
 
 struct Surface {
     covered: bool,
@@ -46,7 +47,7 @@ fn pixel_surface(p: vec2<u32>) -> Surface {
 
 fn load_surface(p: vec2<u32>) -> Surface {
     var s: Surface;
-    let t = textureLoad(gbuf_distance, p, 0).x;
+    let t = bitcast<f32>(textureLoad(gbuf_distance, p, 0).x);
     s.covered = t > 0.0;
     let ray = pixel_ray(p);
     s.position = frame.camera_pos.xyz + ray * t;

@@ -79,7 +79,8 @@ struct GBuffer {
     @location(0) normal_roughness: vec4<f32>,
     @location(1) base_metallic: vec4<f32>,
     @location(2) emissive_occlusion: vec4<f32>,
-    @location(3) distance: f32,
+    // The f32 distance's bits: R32Uint is renderable on every backend, R32Float is not.
+    @location(3) distance: u32,
 }
 
 // 4x4 ordered-dither threshold in (0, 1) of a pixel, for screen-door transparency (BLEND).
@@ -147,6 +148,6 @@ fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     out.normal_roughness = vec4<f32>(n, roughness);
     out.base_metallic = vec4<f32>(base.rgb, metallic);
     out.emissive_occlusion = vec4<f32>(material.emissive_roughness.xyz * emissive_texel, occlusion);
-    out.distance = length(in.world - camera.position.xyz);
+    out.distance = bitcast<u32>(length(in.world - camera.position.xyz));
     return out;
 }

@@ -61,9 +61,9 @@ impl GpuContext {
         Self::from_adapter(adapter).await
     }
 
-    /// Whether an adapter has what the renderer needs: compute shaders, storage buffers in
-    /// fragment shaders, 32-bit float render targets and a 32 KiB uniform binding. Downlevel
-    /// backends (OpenGL ES, WebGL) usually do not.
+    /// Whether an adapter has what the renderer needs: compute shaders, six storage buffers per
+    /// shader stage, R32Uint and Rgba16Float render targets and a 32 KiB uniform binding.
+    /// WebGL, for one, does not.
     ///
     /// ```no_run
     /// let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
@@ -84,8 +84,8 @@ impl GpuContext {
             && limits.max_storage_buffers_per_shader_stage >= 6
             && limits.max_uniform_buffer_binding_size
                 >= u64::from(crate::BATCH_SIZE) * std::mem::size_of::<crate::GpuPointLight>() as u64
-            && renderable(wgpu::TextureFormat::R32Float)
-            && renderable(wgpu::TextureFormat::Rgba32Float)
+            && renderable(crate::passes::DISTANCE_FORMAT)
+            && renderable(crate::passes::RADIANCE_FORMAT_FALLBACK)
     }
 
     /// Creates the device on a given adapter (for windowed use, an adapter compatible with the

@@ -47,7 +47,7 @@ pub struct Renderer {
     timer: Option<GpuTimer>,
 }
 
-/// The deepest cause of a wgpu error, in one line ("Format R32Float is not renderable").
+/// The deepest cause of a wgpu error, in one line (e.g. "Format R32Float is not renderable").
 fn innermost_cause(e: &wgpu::Error) -> String {
     let mut cause: &dyn std::error::Error = e;
     while let Some(next) = cause.source() {
@@ -339,14 +339,21 @@ impl Renderer {
         self.targets.display_view()
     }
 
-    /// Linear radiance of the last frame, RGBA per pixel, rows top to bottom.
+    /// Linear radiance of the last frame, RGBA per pixel, rows top to bottom (half floats
+    /// widened where the device keeps radiance in [`crate::passes::RADIANCE_FORMAT_FALLBACK`]).
     pub fn read_radiance(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
     ) -> Result<Vec<[f32; 4]>, RenderError> {
-        let b = crate::readback::read_texture(device, queue, self.radiance_texture(), 16)?;
-        Ok(crate::readback::f32s(&b).chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect())
+        use crate::readback::{f16s, f32s, read_texture};
+        let texture = self.radiance_texture();
+        let values = if texture.format() == crate::passes::RADIANCE_FORMAT {
+            f32s(&read_texture(device, queue, texture, 16)?)
+        } else {
+            f16s(&read_texture(device, queue, texture, 8)?)
+        };
+        Ok(values.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect())
     }
 
     /// The display target's bytes (4 per pixel).

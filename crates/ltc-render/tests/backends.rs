@@ -52,6 +52,7 @@ fn the_gl_backend_renders_like_vulkan_or_refuses_in_one_sentence() {
                 nv_flip::DEFAULT_PIXELS_PER_DEGREE,
             );
             let mean = nv_flip::FlipPool::from_image(&flip).mean();
+            println!("{} renders; mean FLIP against {}: {mean:.5}", gl.adapter_name(), vulkan.adapter_name());
             assert!(mean <= 0.01, "GL differs from Vulkan by mean FLIP {mean}");
         }
     }

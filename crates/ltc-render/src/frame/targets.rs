@@ -1,7 +1,7 @@
 //! [`FrameTargets`]: everything whose size is the frame's.
 
 use super::FrameInputs;
-use crate::passes::{target, GBuffer, LightingPass, ResolvePass, RADIANCE_FORMAT};
+use crate::passes::{target, GBuffer, LightingPass, ResolvePass};
 use crate::RenderError;
 
 /// Bytes of per-pixel sums: a specular and a diffuse `vec4<f32>`.
@@ -73,7 +73,7 @@ impl FrameTargets {
             frame_group: inputs.bind(device, &gbuffer),
             sums_group: lighting.bind_sums(device, &sums),
             resolve_group: resolve.bind_sums(device, &sums),
-            radiance: target(device, "radiance", size, RADIANCE_FORMAT),
+            radiance: target(device, "radiance", size, resolve.radiance_format()),
             display: target(device, "display", size, display_format),
             gbuffer,
             sums,

@@ -55,14 +55,15 @@ impl FrameInputs {
     /// Creates the layout and the uniform buffer.
     pub fn new(device: &wgpu::Device) -> Self {
         let vis = wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT;
+        let float = wgpu::TextureSampleType::Float { filterable: false };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame + g-buffer"),
             entries: &[
                 uniform_entry(0, vis),
-                texture_entry(1, vis),
-                texture_entry(2, vis),
-                texture_entry(3, vis),
-                texture_entry(4, vis),
+                texture_entry(1, vis, float),
+                texture_entry(2, vis, float),
+                texture_entry(3, vis, float),
+                texture_entry(4, vis, wgpu::TextureSampleType::Uint),
             ],
         });
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {

@@ -17,10 +17,13 @@ mod light_assign;
 mod lighting;
 mod resolve;
 
-pub use gbuffer::{target, GBuffer, GBufferPass};
+pub use gbuffer::{
+    target, GBuffer, GBufferPass, BASE_METALLIC_FORMAT, DEPTH_FORMAT, DISTANCE_FORMAT, EMISSIVE_FORMAT,
+    NORMAL_ROUGHNESS_FORMAT,
+};
 pub use light_assign::{ClusterStats, LightAssignPass, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
 pub use lighting::{LightingPass, BATCH_SIZE};
-pub use resolve::{ResolvePass, RADIANCE_FORMAT};
+pub use resolve::{ResolvePass, RADIANCE_FORMAT, RADIANCE_FORMAT_FALLBACK};
 // The structs that mirror WGSL structs, for the layout test in `shaders.rs`.
 #[cfg(test)]
 pub(crate) use {
@@ -57,12 +60,16 @@ pub(crate) fn storage_entry(
     }
 }
 
-pub(crate) fn texture_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+pub(crate) fn texture_entry(
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+    sample_type: wgpu::TextureSampleType,
+) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility,
         ty: wgpu::BindingType::Texture {
-            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+            sample_type,
             view_dimension: wgpu::TextureViewDimension::D2,
             multisampled: false,
         },

@@ -5,6 +5,20 @@ use crate::{LtcGpuTables, RenderError};
 
 /// Format of the HDR radiance target.
 pub const RADIANCE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+/// The radiance target's format on devices that cannot render to [`RADIANCE_FORMAT`] (OpenGL ES).
+pub const RADIANCE_FORMAT_FALLBACK: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
+/// [`RADIANCE_FORMAT`] where the device can render to it, else [`RADIANCE_FORMAT_FALLBACK`]:
+/// a device (unlike an adapter) does not say which formats it renders to, so a one-texel target
+/// is tried inside an error scope.
+pub(crate) fn radiance_format(device: &wgpu::Device) -> wgpu::TextureFormat {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    drop(super::target(device, "radiance format probe", (1, 1), RADIANCE_FORMAT));
+    match pollster::block_on(scope.pop()) {
+        None => RADIANCE_FORMAT,
+        Some(_) => RADIANCE_FORMAT_FALLBACK,
+    }
+}
 
 /// The resolve's settings (`Resolve` in `resolve.wgsl`).
 #[repr(C)]
@@ -22,16 +36,20 @@ pub struct ResolvePass {
     pipeline: wgpu::RenderPipeline,
     uniform: wgpu::Buffer,
     display_format: wgpu::TextureFormat,
+    radiance_format: wgpu::TextureFormat,
 }
 
 impl ResolvePass {
-    /// Builds the pipeline for a display format (e.g. `Rgba8UnormSrgb`, or a surface's format).
+    /// Builds the pipeline for a display format (e.g. `Rgba8UnormSrgb`, or a surface's format);
+    /// the radiance target is [`RADIANCE_FORMAT`], or [`RADIANCE_FORMAT_FALLBACK`] where the
+    /// device cannot render to it.
     pub fn new(
         device: &wgpu::Device,
         inputs: &FrameInputs,
         tables: &LtcGpuTables,
         display_format: wgpu::TextureFormat,
     ) -> Result<Self, RenderError> {
+        let radiance_format = radiance_format(device);
         let module = crate::shaders::module(device, crate::shaders::RESOLVE)?;
         let f = wgpu::ShaderStages::FRAGMENT;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -61,7 +79,7 @@ impl ResolvePass {
                 module: &module,
                 entry_point: Some("fs_resolve"),
                 compilation_options: Default::default(),
-                targets: &[target(RADIANCE_FORMAT), target(display_format)],
+                targets: &[target(radiance_format), target(display_format)],
             }),
             multiview_mask: None,
             cache: None,
@@ -72,12 +90,17 @@ impl ResolvePass {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Ok(Self { layout, pipeline, uniform, display_format })
+        Ok(Self { layout, pipeline, uniform, display_format, radiance_format })
     }
 
     /// The display target's format.
     pub fn display_format(&self) -> wgpu::TextureFormat {
         self.display_format
+    }
+
+    /// The radiance target's format on this device.
+    pub fn radiance_format(&self) -> wgpu::TextureFormat {
+        self.radiance_format
     }
 
     /// Group 2 over a frame's sums.
