@@ -40,18 +40,27 @@ fn main() -> anyhow::Result<()> {
     // 3. Lighting only, over a G-buffer your own pass filled: write `renderer.gbuffer()`'s
     //    textures (their formats are in `ltc_render::passes`) in your render pass, then record
     //    the lighting. Here the G-buffer still holds the frame above; it is lit again with the
-    //    exact BRDF and the clustered light loop.
+    //    exact BRDF and the clustered light loop, over lights of range 0.6 m. A clustered frame
+    //    you submit yourself may overflow the cluster lists: read the stats, grow, record again
+    //    (`Renderer::render` does this for you).
+    renderer.set_lights(&device, &scene.random_local_lights(7, 500, 0.6, 0.3))?;
     let settings =
         FrameSettings { mode: ShadingMode::Brdf, light_loop: LightLoop::Clustered, ..Default::default() };
-    let mut encoder = device.create_command_encoder(&Default::default());
-    renderer.encode_lighting(&device, &mut encoder, &scene.camera, &settings);
-    queue.submit([encoder.finish()]);
-    let stats = renderer.read_cluster_stats(&device)?;
+    let stats = loop {
+        let mut encoder = device.create_command_encoder(&Default::default());
+        renderer.encode_lighting(&device, &mut encoder, &scene.camera, &settings);
+        queue.submit([encoder.finish()]);
+        let stats = renderer.read_cluster_stats(&device)?;
+        if !stats.overflowed {
+            break stats;
+        }
+        renderer.set_cluster_capacity(&device, stats.total)?;
+    };
     println!(
-        "lit the G-buffer again: {} lights, {} light references in the clusters (overflowed: {})",
+        "lit the G-buffer again: {} lights, {} light references in the clusters, at most {} in one",
         renderer.light_set().len(),
         stats.total,
-        stats.overflowed
+        stats.max_per_cluster
     );
     Ok(())
 }
