@@ -82,8 +82,7 @@ impl GpuContext {
         let limits = adapter.limits();
         down.flags.contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
             && limits.max_storage_buffers_per_shader_stage >= 6
-            && limits.max_uniform_buffer_binding_size
-                >= u64::from(crate::BATCH_SIZE) * std::mem::size_of::<crate::GpuPointLight>() as u64
+            && limits.max_uniform_buffer_binding_size >= crate::frame::BATCH_BYTES
             && renderable(crate::passes::DISTANCE_FORMAT)
             && renderable(crate::passes::RADIANCE_FORMAT_FALLBACK)
     }

@@ -63,7 +63,7 @@ fn innermost_cause(e: &wgpu::Error) -> String {
 }
 
 fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
-    let need = u64::from(crate::BATCH_SIZE) * crate::frame::LIGHT_BYTES;
+    let need = crate::frame::BATCH_BYTES;
     let have = device.limits().max_uniform_buffer_binding_size;
     if have < need {
         return Err(RenderError::UniformBindingTooSmall { need, have });
@@ -200,7 +200,7 @@ impl Renderer {
     }
 
     fn frame(&self) -> Frame<'_> {
-        Frame { inputs: &self.inputs, targets: &self.targets, lights: &self.lights, tables: &self.tables }
+        Frame { targets: &self.targets, lights: &self.lights, tables: &self.tables }
     }
 
     /// Records a whole frame: G-buffer, (light assignment,) lighting in `settings.mode`,

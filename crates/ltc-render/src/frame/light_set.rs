@@ -6,6 +6,9 @@ use crate::RenderError;
 
 pub(crate) const LIGHT_BYTES: u64 = std::mem::size_of::<GpuPointLight>() as u64;
 
+/// Bytes of one brute-force batch: the uniform window one dispatch binds.
+pub(crate) const BATCH_BYTES: u64 = BATCH_SIZE as u64 * LIGHT_BYTES;
+
 /// Light references the cluster lists of a new light set hold before they first grow.
 pub(crate) const INITIAL_CLUSTER_CAPACITY: u32 = 1 << 20;
 

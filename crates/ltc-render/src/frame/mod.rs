@@ -17,7 +17,7 @@ mod uniforms;
 #[cfg(test)]
 pub(crate) use light_set::BatchUniform;
 pub use light_set::LightSet;
-pub(crate) use light_set::{INITIAL_CLUSTER_CAPACITY, LIGHT_BYTES};
+pub(crate) use light_set::{BATCH_BYTES, INITIAL_CLUSTER_CAPACITY};
 pub(crate) use targets::check_size;
 pub use targets::{FrameTargets, PixelSums, SUM_BYTES_PER_PIXEL};
 pub(crate) use uniforms::Uploads;
@@ -26,8 +26,6 @@ pub use uniforms::{FrameInputs, FrameUniform};
 /// What one frame's passes read and write.
 #[derive(Clone, Copy)]
 pub struct Frame<'a> {
-    /// Group 0 (frame uniform and G-buffer layout).
-    pub inputs: &'a FrameInputs,
     /// The size-dependent targets.
     pub targets: &'a FrameTargets,
     /// The light list.

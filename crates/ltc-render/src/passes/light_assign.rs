@@ -1,4 +1,4 @@
-use super::{compute_pipeline, storage_entry, uniform_entry};
+use super::{buffer_entry, compute_pipeline, storage_entry, uniform_entry};
 use crate::frame::{LightSet, Uploads};
 use crate::{Camera, RenderError};
 
@@ -120,20 +120,17 @@ impl LightAssignPass {
         lights: &wgpu::Buffer,
         indices: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
-        fn e(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
-            wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
-        }
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("light assignment"),
             layout: &self.layout,
             entries: &[
-                e(0, &self.grid),
-                e(1, lights),
-                e(2, &self.counts),
-                e(3, &self.offsets),
-                e(4, &self.cursors),
-                e(5, indices),
-                e(6, &self.stats),
+                buffer_entry(0, &self.grid),
+                buffer_entry(1, lights),
+                buffer_entry(2, &self.counts),
+                buffer_entry(3, &self.offsets),
+                buffer_entry(4, &self.cursors),
+                buffer_entry(5, indices),
+                buffer_entry(6, &self.stats),
             ],
         })
     }

@@ -1,5 +1,5 @@
-use super::{compute_pipeline, storage_entry, uniform_entry, LightAssignPass};
-use crate::frame::{Frame, FrameInputs, LIGHT_BYTES};
+use super::{buffer_entry, compute_pipeline, storage_entry, uniform_entry, LightAssignPass};
+use crate::frame::{Frame, FrameInputs, BATCH_BYTES};
 use crate::settings::{LightLoop, ShadingMode};
 use crate::{LtcGpuTables, RenderError};
 
@@ -56,7 +56,7 @@ impl LightingPass {
         let lights_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lighting lights"),
             entries: &[
-                dynamic_uniform(0, u64::from(BATCH_SIZE) * LIGHT_BYTES),
+                dynamic_uniform(0, BATCH_BYTES),
                 dynamic_uniform(1, 16),
                 uniform_entry(2, c),
                 storage_entry(3, c, true),
@@ -117,23 +117,17 @@ impl LightingPass {
                 size: wgpu::BufferSize::new(size),
             })
         };
-        fn whole(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
-            wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
-        }
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("lighting lights"),
             layout: &self.lights_layout,
             entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: window(lights, u64::from(BATCH_SIZE) * LIGHT_BYTES),
-                },
+                wgpu::BindGroupEntry { binding: 0, resource: window(lights, BATCH_BYTES) },
                 wgpu::BindGroupEntry { binding: 1, resource: window(batches, 16) },
-                whole(2, &assign.grid),
-                whole(3, lights),
-                whole(4, &assign.counts),
-                whole(5, &assign.offsets),
-                whole(6, cluster_indices),
+                buffer_entry(2, &assign.grid),
+                buffer_entry(3, lights),
+                buffer_entry(4, &assign.counts),
+                buffer_entry(5, &assign.offsets),
+                buffer_entry(6, cluster_indices),
             ],
         })
     }
@@ -165,7 +159,7 @@ impl LightingPass {
         match light_loop {
             LightLoop::BruteForce => {
                 for b in 0..lights.batch_count() {
-                    let light_offset = (u64::from(b) * u64::from(BATCH_SIZE) * LIGHT_BYTES) as u32;
+                    let light_offset = (u64::from(b) * BATCH_BYTES) as u32;
                     let batch_offset = (u64::from(b) * lights.batch_stride) as u32;
                     pass.set_bind_group(3, &lights.lighting_group, &[light_offset, batch_offset]);
                     pass.dispatch_workgroups(groups.0, groups.1, 1);

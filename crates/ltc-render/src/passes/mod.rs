@@ -77,6 +77,11 @@ pub(crate) fn texture_entry(
     }
 }
 
+/// A bind group entry over a whole buffer.
+pub(crate) fn buffer_entry(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+    wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
+}
+
 /// A compute pipeline of an entry point, with pipeline-overridable constants.
 pub(crate) fn compute_pipeline(
     device: &wgpu::Device,
