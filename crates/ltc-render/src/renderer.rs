@@ -214,8 +214,10 @@ impl Renderer {
         camera: &Camera,
         settings: &FrameSettings,
     ) {
+        // One staging buffer for all of the frame's uniforms, ahead of all of its passes.
         let mut uploads = Uploads::default();
         self.gbuffer_pass.upload(&mut uploads, camera, self.size());
+        self.upload_lighting(&mut uploads, camera, settings);
         uploads.record(device, encoder);
         self.gbuffer_pass.encode(
             encoder,
@@ -223,7 +225,17 @@ impl Renderer {
             scene,
             self.timer.as_ref().map(|t| t.render_writes(0)),
         );
-        self.encode_lighting(device, encoder, camera, settings);
+        self.encode_lighting_passes(encoder, settings);
+    }
+
+    /// Queues the uniforms of the light assignment, lighting and resolve passes.
+    fn upload_lighting<'a>(&'a self, uploads: &mut Uploads<'a>, camera: &Camera, settings: &FrameSettings) {
+        let size = self.size();
+        uploads.write(&self.inputs.uniform, bytemuck::bytes_of(&FrameUniform::new(camera, size.0, size.1)));
+        self.resolve_pass.upload(uploads, settings.mode, &settings.output);
+        if settings.light_loop == LightLoop::Clustered {
+            self.assign_pass.upload(uploads, camera, size, &self.lights);
+        }
     }
 
     /// Records the lighting only (light assignment, lighting and resolve) over the current
@@ -235,14 +247,14 @@ impl Renderer {
         camera: &Camera,
         settings: &FrameSettings,
     ) {
-        let size = self.size();
         let mut uploads = Uploads::default();
-        uploads.write(&self.inputs.uniform, bytemuck::bytes_of(&FrameUniform::new(camera, size.0, size.1)));
-        self.resolve_pass.upload(&mut uploads, settings.mode, &settings.output);
-        if settings.light_loop == LightLoop::Clustered {
-            self.assign_pass.upload(&mut uploads, camera, size, &self.lights);
-        }
+        self.upload_lighting(&mut uploads, camera, settings);
         uploads.record(device, encoder);
+        self.encode_lighting_passes(encoder, settings);
+    }
+
+    /// Records the light assignment, lighting and resolve passes (their uniforms already queued).
+    fn encode_lighting_passes(&self, encoder: &mut wgpu::CommandEncoder, settings: &FrameSettings) {
         let ts = |pass| self.timer.as_ref().map(|t| t.compute_writes(pass));
         let frame = self.frame();
         match settings.light_loop {
