@@ -63,22 +63,7 @@ fn load_surface(p: vec2<u32>) -> Surface {
     return s;
 }
 
-// n.v as every shading path uses it: clamped away from 0, so grazing views and normals facing
-// away from the viewer stay finite.
+// n.v as every shading path uses it (ltc.wgsl).
 fn shading_n_dot_v(s: Surface) -> f32 {
-    return clamp(dot(s.normal, s.view), 1e-4, 1.0);
-}
-
-// The local frame (docs/method.md, §3): t1 = normalize(v - n (n.v)), t2 = n x t1. Where v is along n,
-// any unit t1 orthogonal to n (Duff et al. 2017).
-fn tangent_t1(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
-    let t = v - n * dot(n, v);
-    let len2 = dot(t, t);
-    if len2 > 1e-10 {
-        return t * inverseSqrt(len2);
-    }
-    let sign = select(-1.0, 1.0, n.z >= 0.0);
-    let a = -1.0 / (sign + n.z);
-    let b = n.x * n.y * a;
-    return vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+    return ltc_n_dot_v(s.normal, s.view);
 }

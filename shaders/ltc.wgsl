@@ -1,17 +1,26 @@
-// LTC tables and their lookup; CPU twin: LtcTable::lookup in ltc-fit/src/table.rs.
-// Each table is N_R x N_T nodes of two vec4 in interpolation form:
-//   (m00, m02, m20', m22'), (magnitude, fresnel, 0, 0), flat index a + N_R * t,
-// where row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored form).
+// The LTC shading functions: table lookup, the per-light term of Eq. 27 and the per-pixel
+// resolve factor (docs/method.md, §3–§5). One copy of this math serves the crate's own passes
+// (shaders::compose substitutes the two slot numbers) and any renderer that imports it through
+// naga_oil as `ltc_render::ltc` (ltc_render::composable). CPU twins: LtcTable::lookup in
+// ltc-fit/src/table.rs and ltc_render::cpu.
+//
+// The tables: one storage buffer, a header and both tables of N_R x N_T nodes, each node two
+// vec4 in interpolation form (m00, m02, m20', m22'), (magnitude, fresnel, 0, 0), flat index
+// a + N_R * t; row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored form).
+// Its group and binding are the caller's: the shader defs LTC_TABLES_GROUP, LTC_TABLES_BINDING.
+#define_import_path ltc_render::ltc
 
-struct LtcTableInfo {
+struct LtcTables {
     // n_roughness, n_theta, specular_alpha_factored (1 or 0), diffuse offset in vec4s
     dims: vec4<u32>,
-    // alpha_min of the specular table
+    // alpha_min of the specular table, 0, 0, 0
     params: vec4<f32>,
+    nodes: array<vec4<f32>>,
 }
 
-@group(1) @binding(0) var<uniform> ltc_info: LtcTableInfo;
-@group(1) @binding(1) var<storage, read> ltc_nodes: array<vec4<f32>>;
+@group(#{LTC_TABLES_GROUP}) @binding(#{LTC_TABLES_BINDING}) var<storage, read> ltc_tables: LtcTables;
+
+const LTC_PI: f32 = 3.14159265358979;
 
 // An interpolated LTC: M^-1 rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]].
 struct LtcSample {
@@ -22,8 +31,8 @@ struct LtcSample {
 
 // Bilinear lookup of one table (base: its first vec4), at roughness r and view cosine c.
 fn ltc_lookup(base: u32, roughness: f32, cos_theta: f32, alpha_factored: bool) -> LtcSample {
-    let nr = ltc_info.dims.x;
-    let nt = ltc_info.dims.y;
+    let nr = ltc_tables.dims.x;
+    let nt = ltc_tables.dims.y;
     let r = clamp(roughness, 0.0, 1.0);
     let c = clamp(cos_theta, 0.0, 1.0);
     let u = clamp(r * f32(nr - 1u), 0.0, f32(nr - 1u));
@@ -36,28 +45,125 @@ fn ltc_lookup(base: u32, roughness: f32, cos_theta: f32, alpha_factored: bool) -
     let i10 = i00 + 2u;
     let i01 = i00 + 2u * nr;
     let i11 = i01 + 2u;
-    let m_lo = mix(ltc_nodes[i00], ltc_nodes[i10], fa);
-    let m_hi = mix(ltc_nodes[i01], ltc_nodes[i11], fa);
-    let k_lo = mix(ltc_nodes[i00 + 1u], ltc_nodes[i10 + 1u], fa);
-    let k_hi = mix(ltc_nodes[i01 + 1u], ltc_nodes[i11 + 1u], fa);
+    let m_lo = mix(ltc_tables.nodes[i00], ltc_tables.nodes[i10], fa);
+    let m_hi = mix(ltc_tables.nodes[i01], ltc_tables.nodes[i11], fa);
+    let k_lo = mix(ltc_tables.nodes[i00 + 1u], ltc_tables.nodes[i10 + 1u], fa);
+    let k_hi = mix(ltc_tables.nodes[i01 + 1u], ltc_tables.nodes[i11 + 1u], fa);
     var m = mix(m_lo, m_hi, ft);
     let k = mix(k_lo, k_hi, ft);
     if alpha_factored {
-        let a = max(r * r, ltc_info.params.x);
+        let a = max(r * r, ltc_tables.params.x);
         m = vec4<f32>(m.x, m.y, m.z * a, m.w * a);
     }
     return LtcSample(m, k.x, k.y);
 }
 
+// The specular (GGX, height-correlated Smith) LTC at perceptual roughness r (alpha = r^2).
 fn ltc_specular(roughness: f32, cos_theta: f32) -> LtcSample {
-    return ltc_lookup(0u, roughness, cos_theta, ltc_info.dims.z == 1u);
+    return ltc_lookup(0u, roughness, cos_theta, ltc_tables.dims.z == 1u);
 }
 
+// The diffuse (Burley) LTC at perceptual roughness r.
 fn ltc_diffuse(roughness: f32, cos_theta: f32) -> LtcSample {
-    return ltc_lookup(ltc_info.dims.w, roughness, cos_theta, false);
+    return ltc_lookup(ltc_tables.dims.w, roughness, cos_theta, false);
 }
 
 // |M^-1| of an interpolated LTC.
 fn ltc_det(s: LtcSample) -> f32 {
     return s.m.x * s.m.w - s.m.y * s.m.z;
+}
+
+// n.v as every shading path uses it: clamped away from 0, so grazing views and normals facing
+// away from the viewer stay finite.
+fn ltc_n_dot_v(n: vec3<f32>, v: vec3<f32>) -> f32 {
+    return clamp(dot(n, v), 1e-4, 1.0);
+}
+
+// The local frame (docs/method.md, §3): t1 = normalize(v - n (n.v)), t2 = n x t1. Where v is along n,
+// any unit t1 orthogonal to n (Duff et al. 2017).
+fn ltc_tangent(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let t = v - n * dot(n, v);
+    let len2 = dot(t, t);
+    if len2 > 1e-10 {
+        return t * inverseSqrt(len2);
+    }
+    let sign = select(-1.0, 1.0, n.z >= 0.0);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    return vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+}
+
+// The LTC set-up of a shading point, once per pixel: the local frame, the position's
+// coordinates in it, and the free entries of both M^-1: rows [[m.x, 0, m.y], [0, 1, 0],
+// [m.z, 0, m.w]].
+struct LtcPixel {
+    tangent: vec3<f32>,
+    bitangent: vec3<f32>,
+    n: vec3<f32>,
+    // (t1.p, t2.p, n.p)
+    p_local: vec3<f32>,
+    spec: vec4<f32>,
+    diff: vec4<f32>,
+}
+
+// The set-up at world position p with unit normal n, unit direction to the viewer v, and
+// perceptual roughness r.
+fn ltc_pixel(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, roughness: f32) -> LtcPixel {
+    let nv = ltc_n_dot_v(n, v);
+    let t1 = ltc_tangent(n, v);
+    let t2 = cross(n, t1);
+    let ls = ltc_specular(roughness, nv);
+    let ld = ltc_diffuse(roughness, nv);
+    return LtcPixel(t1, t2, n, vec3<f32>(dot(t1, p), dot(t2, p), dot(n, p)), ls.m, ld.m);
+}
+
+// R (p_light - p): the vector to a light at p_light in the pixel's local frame, unnormalized;
+// its z is n.L, its length the distance.
+fn ltc_light_local(px: LtcPixel, light_position: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(dot(px.tangent, light_position), dot(px.bitangent, light_position), dot(px.n, light_position)) - px.p_local;
+}
+
+// Eq. 27 for one light, as the weights (specular, diffuse) of its colour x intensity: with
+// w = M^-1 l, k max(0, w.z) / (w.w)^2 per lobe. For a point light l is ltc_light_local's
+// vector and k = |l| x attenuation (E = I/d^2 folded in: I d max(0, w.z)/(w.w)^2 equals
+// (I/d^2) max(0, w_u.z)/(w_u.w_u)^2 for w_u = w/d); for a directional light l is the unit
+// direction to it in the local frame and k = 1. The caller tests the horizon (l.z > 0) first:
+// the lobes leak below it. The determinants, 1/pi and magnitudes are applied by ltc_resolve.
+fn ltc_light_weights(px: LtcPixel, l: vec3<f32>, k: f32) -> vec2<f32> {
+    let y2 = l.y * l.y;
+    let sx = px.spec.x * l.x + px.spec.y * l.z;
+    let sz = max(px.spec.z * l.x + px.spec.w * l.z, 0.0);
+    let ws = sx * sx + y2 + sz * sz;
+    let dx = px.diff.x * l.x + px.diff.y * l.z;
+    let dz = max(px.diff.z * l.x + px.diff.w * l.z, 0.0);
+    let wd = dx * dx + y2 + dz * dz;
+    return vec2<f32>(k * sz / (ws * ws), k * dz / (wd * wd));
+}
+
+// An unbounded point light at light_position: its weights (specular, diffuse) for its colour x
+// intensity in candela, zero below the horizon. Sum them over the lights, then resolve.
+fn ltc_point_light(px: LtcPixel, light_position: vec3<f32>) -> vec2<f32> {
+    let l = ltc_light_local(px, light_position);
+    if l.z <= 0.0 {
+        return vec2<f32>(0.0);
+    }
+    return ltc_light_weights(px, l, length(l));
+}
+
+// What turns the two sums of weights x intensity into radiance: radiance =
+// specular x S_spec + diffuse_color x diffuse x S_diff, with diffuse_color the base colour x
+// (1 - metallic). specular = (F0 n_D + (1 - F0) f_D) |M_s^-1| / pi, diffuse = n_d |M_d^-1| / pi.
+struct LtcResolve {
+    specular: vec3<f32>,
+    diffuse: f32,
+}
+
+// The resolve factors at normal n, view v, perceptual roughness r and specular colour f0
+// (mix(vec3(0.04), base_color, metallic) for glTF's metallic-roughness materials).
+fn ltc_resolve(n: vec3<f32>, v: vec3<f32>, roughness: f32, f0: vec3<f32>) -> LtcResolve {
+    let nv = ltc_n_dot_v(n, v);
+    let ls = ltc_specular(roughness, nv);
+    let ld = ltc_diffuse(roughness, nv);
+    let scale = f0 * ls.magnitude + (vec3<f32>(1.0) - f0) * ls.fresnel;
+    return LtcResolve(scale * (ltc_det(ls) / LTC_PI), ld.magnitude * ltc_det(ld) / LTC_PI);
 }

@@ -38,13 +38,10 @@ fn resolve_lobes(s: Surface, spec_sum: vec3<f32>, diff_sum: vec3<f32>, mode: u32
     if mode == MODE_FLOOR {
         return array<vec3<f32>, 2>(vec3<f32>(0.0), diff_sum);
     }
-    let nv = shading_n_dot_v(s);
-    let ls = ltc_specular(s.roughness, nv);
-    let ld = ltc_diffuse(s.roughness, nv);
     let f0 = mix(vec3<f32>(0.04), s.base_color, s.metallic);
-    let scale = f0 * ls.magnitude + (vec3<f32>(1.0) - f0) * ls.fresnel;
-    let spec = scale * (ltc_det(ls) / PI) * spec_sum;
-    let diff = c * (ld.magnitude * ltc_det(ld) / PI) * diff_sum;
+    let r = ltc_resolve(s.normal, s.view, s.roughness, f0);
+    let spec = r.specular * spec_sum;
+    let diff = c * r.diffuse * diff_sum;
     return array<vec3<f32>, 2>(spec, diff);
 }
 

@@ -15,50 +15,24 @@
 
 override SHADING_MODE: u32 = MODE_LTC;
 
-// The LTC set-up of a pixel: the local frame, the position's coordinates in it, and the free
-// entries of both M^-1: rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]].
-struct LtcPixel {
-    t1: vec3<f32>,
-    t2: vec3<f32>,
-    n: vec3<f32>,
-    // (t1.p, t2.p, n.p)
-    p_local: vec3<f32>,
-    spec: vec4<f32>,
-    diff: vec4<f32>,
-}
-
-fn ltc_pixel(s: Surface) -> LtcPixel {
-    let n = s.normal;
-    let nv = shading_n_dot_v(s);
-    let t1 = tangent_t1(n, s.view);
-    let t2 = cross(n, t1);
-    let p = s.position;
-    let ls = ltc_specular(s.roughness, nv);
-    let ld = ltc_diffuse(s.roughness, nv);
-    return LtcPixel(t1, t2, n, vec3<f32>(dot(t1, p), dot(t2, p), dot(n, p)), ls.m, ld.m);
+// The LTC set-up of a pixel (ltc.wgsl).
+fn ltc_surface(s: Surface) -> LtcPixel {
+    return ltc_pixel(s.position, s.normal, s.view, s.roughness);
 }
 
 // A light in the pixel's local frame.
 fn ltc_light_sample(px: LtcPixel, light_position: vec3<f32>) -> LightSample {
-    let l = vec3<f32>(dot(px.t1, light_position), dot(px.t2, light_position), dot(px.n, light_position)) - px.p_local;
-    // Written out so that l.y^2 is shared with ltc_light's.
+    let l = ltc_light_local(px, light_position);
+    // Written out so that l.y^2 is shared with ltc_light_weights'.
     let d2 = l.x * l.x + l.y * l.y + l.z * l.z;
     return LightSample(l, d2, l.z, 0.0, 0.0);
 }
 
-// One light's LTC terms (Eq. 27), for its colour x intensity in candela.
+// One light's LTC terms (Eq. 27, ltc.wgsl), for its colour x intensity in candela.
 fn ltc_light(px: LtcPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
-    let l = s.l;
-    let y2 = l.y * l.y;
-    let k = sqrt(s.d2) * s.window;
-    let sx = px.spec.x * l.x + px.spec.y * l.z;
-    let sz = max(px.spec.z * l.x + px.spec.w * l.z, 0.0);
-    let ws = sx * sx + y2 + sz * sz;
-    (*acc).spec += intensity * (k * sz / (ws * ws));
-    let dx = px.diff.x * l.x + px.diff.y * l.z;
-    let dz = max(px.diff.z * l.x + px.diff.w * l.z, 0.0);
-    let wd = dx * dx + y2 + dz * dz;
-    (*acc).diff += intensity * (k * dz / (wd * wd));
+    let w = ltc_light_weights(px, s.l, sqrt(s.d2) * s.window);
+    (*acc).spec += intensity * w.x;
+    (*acc).diff += intensity * w.y;
 }
 
 // The BRDF set-up of a pixel.
@@ -127,7 +101,7 @@ fn shading_point(s: Surface) -> ShadingPoint {
     px.position = s.position;
     px.n = s.normal;
     if SHADING_MODE == MODE_LTC {
-        px.ltc = ltc_pixel(s);
+        px.ltc = ltc_surface(s);
     } else if SHADING_MODE == MODE_BRDF {
         px.brdf = brdf_pixel(s);
     }

@@ -56,6 +56,7 @@ pub fn child_main() -> Result<(), String> {
     eprintln!("{BEGIN}");
     let pass = ltc_render::LightingPass::new(&gpu.device, &inputs, &tables).map_err(|e| e.to_string())?;
     eprintln!("{END}");
+    gpu.check().map_err(|e| e.to_string())?;
     drop(pass);
     Ok(())
 }

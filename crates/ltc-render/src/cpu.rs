@@ -82,12 +82,12 @@ impl GBufferData {
     }
 }
 
-/// n·v clamped to [1e-4, 1], as `shading_n_dot_v` in `frame.wgsl`.
+/// n·v clamped to [1e-4, 1], as `ltc_n_dot_v` in `ltc.wgsl`.
 pub fn shading_n_dot_v(s: &SurfacePoint) -> f64 {
     s.normal.dot(s.view).clamp(1e-4, 1.0)
 }
 
-/// t1 of the local frame, as `tangent_t1` in `frame.wgsl`.
+/// t1 of the local frame, as `ltc_tangent` in `ltc.wgsl`.
 pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
     let t = v - n * n.dot(v);
     if t.length_squared() > 1e-10 {

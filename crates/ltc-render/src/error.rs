@@ -20,6 +20,9 @@ pub enum RenderError {
         #[source]
         source: wgpu::RequestDeviceError,
     },
+    /// A specular and a diffuse table of different sizes.
+    #[error(transparent)]
+    Tables(#[from] crate::TableSizeMismatch),
     /// The light list does not fit what the device can bind.
     #[error(
         "{count} lights need {bytes} bytes of light storage, over this device's limit of {limit} bytes \

@@ -39,6 +39,8 @@
 #![warn(missing_docs)]
 
 pub mod compare;
+#[cfg(feature = "naga_oil")]
+pub mod composable;
 pub mod cpu;
 mod error;
 pub mod frame;
@@ -71,5 +73,5 @@ pub use scene::{
     GRID_ROUGHNESS,
 };
 pub use settings::{FrameSettings, LightLoop, Output, ShadingMode, ToneMap, View};
-pub use tables::LtcGpuTables;
+pub use tables::{LtcGpuTables, TableSizeMismatch, TableSlot};
 pub use timing::PassTimes;

@@ -186,17 +186,14 @@ impl Renderer {
     }
 
     /// Shades with other tables than the embedded ones (e.g. a fit of another resolution);
-    /// pipelines are kept.
-    ///
-    /// # Panics
-    /// If the two tables differ in size.
+    /// pipelines are kept. Both tables must have one size.
     pub fn set_tables(
         &mut self,
         device: &wgpu::Device,
         specular: &ltc_fit::LtcTable,
         diffuse: &ltc_fit::LtcTable,
-    ) {
-        self.tables.replace(device, specular, diffuse);
+    ) -> Result<(), RenderError> {
+        Ok(self.tables.replace(device, specular, diffuse)?)
     }
 
     fn frame(&self) -> Frame<'_> {

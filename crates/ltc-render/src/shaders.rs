@@ -11,11 +11,13 @@ use crate::settings::{LightLoop, ShadingMode, ToneMap, View};
 /// Every WGSL file of `shaders/` with the files it needs (directly), by name.
 ///
 /// Libraries declare functions and types; `frame.wgsl`, `ltc.wgsl` and the entry files also
-/// declare bindings. The entry files are `lighting.wgsl`, `light_assign.wgsl`, `resolve.wgsl`
+/// declare bindings. `ltc.wgsl` is also the naga_oil module `ltc_render::ltc` that other
+/// renderers import ([`crate::TableSlot`]): its `#define_import_path` line is dropped here and
+/// its slot's shader defs are replaced by [`crate::TableSlot::RENDERER`]. The entry files are `lighting.wgsl`, `light_assign.wgsl`, `resolve.wgsl`
 /// and `gbuffer.wgsl`.
 pub const MODULES: &[(&str, &str, &[&str])] = &[
     ("brdf.wgsl", include_str!("../shaders/brdf.wgsl"), &[]),
-    ("frame.wgsl", include_str!("../shaders/frame.wgsl"), &[]),
+    ("frame.wgsl", include_str!("../shaders/frame.wgsl"), &["ltc.wgsl"]),
     ("ltc.wgsl", include_str!("../shaders/ltc.wgsl"), &[]),
     ("lights.wgsl", include_str!("../shaders/lights.wgsl"), &[]),
     ("tonemap.wgsl", include_str!("../shaders/tonemap.wgsl"), &[]),
@@ -111,6 +113,24 @@ pub fn files_of(entry: &str) -> Result<Vec<&'static str>, UnknownShader> {
     Ok(out)
 }
 
+/// A file as it enters a module: the naga_oil directive dropped, the shader defs of the
+/// tables' slot replaced by the renderer's own slot.
+fn preprocess(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        if line.trim_start().starts_with("#define_import_path") {
+            continue;
+        }
+        let mut line = line.to_string();
+        for (name, value) in crate::TableSlot::RENDERER.shader_defs() {
+            line = line.replace(&format!("#{{{name}}}"), &value.to_string());
+        }
+        out.push_str(&line);
+        out.push('\n');
+    }
+    out
+}
+
 /// The module of an entry file: [`constants`], then [`files_of`] concatenated.
 ///
 /// ```
@@ -123,8 +143,7 @@ pub fn compose(entry: &str) -> Result<String, UnknownShader> {
     let mut s = constants();
     for name in files_of(entry)? {
         s.push_str(&format!("// ---- {name} ----\n"));
-        s.push_str(source(name)?.0);
-        s.push('\n');
+        s.push_str(&preprocess(source(name)?.0));
     }
     Ok(s)
 }
@@ -197,7 +216,17 @@ mod tests {
         mirrors!(GridUniform, LIGHTING, "ClusterGrid", [dims, view, proj, limits]);
         mirrors!(GridUniform, LIGHT_ASSIGN, "ClusterGrid", [dims, view, proj, limits]);
         mirrors!(ClusterStatsRaw, LIGHT_ASSIGN, "ClusterStats", [total, max_count, overflow, capacity]);
-        mirrors!(crate::tables::LtcTableInfo, LIGHTING, "LtcTableInfo", [dims, params]);
+        // The tables' header, then the nodes (a runtime-sized array) right after it.
+        let (_, members) = wgsl_struct(LIGHTING, "LtcTables");
+        let header = std::mem::size_of::<crate::tables::LtcTablesHeader>() as u32;
+        assert_eq!(
+            members,
+            [
+                ("dims".to_string(), std::mem::offset_of!(crate::tables::LtcTablesHeader, dims) as u32),
+                ("params".to_string(), std::mem::offset_of!(crate::tables::LtcTablesHeader, params) as u32),
+                ("nodes".to_string(), header),
+            ]
+        );
         mirrors!(ResolveUniform, RESOLVE, "Resolve", [flags, params]);
         mirrors!(CameraUniform, GBUFFER, "Camera", [view_proj, position]);
         mirrors!(
@@ -217,6 +246,18 @@ mod tests {
         }
         let r = std::panic::catch_unwind(|| mirrors!(Short, LIGHTING, "Frame", [camera_pos]));
         assert!(r.is_err());
+    }
+
+    #[test]
+    fn every_module_is_plain_wgsl_after_preprocessing() {
+        for (name, _, _) in MODULES {
+            let src = compose(name).expect("composes");
+            assert!(!src.contains("#{") && !src.contains("#define"), "{name}: a naga_oil directive is left");
+        }
+        let lighting = compose(LIGHTING).expect("composes");
+        let slot = crate::TableSlot::RENDERER;
+        let decl = format!("@group({}) @binding({}) var<storage, read> ltc_tables", slot.group, slot.binding);
+        assert!(lighting.contains(&decl), "{decl}");
     }
 
     #[test]

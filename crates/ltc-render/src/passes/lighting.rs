@@ -152,7 +152,7 @@ impl LightingPass {
         });
         pass.set_pipeline(self.pipeline(mode, light_loop));
         pass.set_bind_group(0, &targets.frame_group, &[]);
-        pass.set_bind_group(1, &frame.tables.bind_group, &[]);
+        pass.set_bind_group(crate::TableSlot::RENDERER.group, &frame.tables.bind_group, &[]);
         pass.set_bind_group(2, &targets.sums_group, &[]);
         let (w, h) = targets.size();
         let groups = (w.div_ceil(8), h.div_ceil(8));

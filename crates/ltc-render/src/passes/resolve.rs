@@ -153,7 +153,7 @@ impl ResolvePass {
         });
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &targets.frame_group, &[]);
-        pass.set_bind_group(1, &frame.tables.bind_group, &[]);
+        pass.set_bind_group(crate::TableSlot::RENDERER.group, &frame.tables.bind_group, &[]);
         pass.set_bind_group(2, &targets.resolve_group, &[]);
         pass.draw(0..3, 0..1);
     }

@@ -1,0 +1,207 @@
+//! The LTC shading functions as a WGSL module that another renderer imports into its own
+//! shaders through [`naga_oil`] (Bevy's shader composer), with its own light loop.
+//!
+//! The module `ltc_render::ltc` is `shaders/ltc.wgsl`, the same text the crate's own lighting
+//! and resolve passes are composed from. It declares one binding, the tables' storage buffer
+//! ([`crate::LtcGpuTables`]), at the [`TableSlot`] the caller picks, and these functions:
+//!
+//! | function | what it is |
+//! |---|---|
+//! | `ltc_pixel(p, n, v, roughness) -> LtcPixel` | per-pixel set-up: local frame, both M⁻¹ looked up |
+//! | `ltc_point_light(px, light_position) -> vec2<f32>` | one unbounded point light's (specular, diffuse) weights of Eq. 27, 0 below the horizon |
+//! | `ltc_light_local(px, light_position) -> vec3<f32>` | the vector to a light in the local frame (z = n·L) |
+//! | `ltc_light_weights(px, l, k) -> vec2<f32>` | Eq. 27 for a local vector `l` and a scale `k` (distance × attenuation, or 1 for a unit direction) |
+//! | `ltc_resolve(n, v, roughness, f0) -> LtcResolve` | the per-pixel factors that turn the sums into radiance |
+//! | `ltc_specular`, `ltc_diffuse`, `ltc_det` | the table lookup (α-factored bilinear) and |M⁻¹| |
+//!
+//! Roughness is glTF's perceptual roughness (α = roughness²). With the sums
+//! `S_spec = Σ I_i w_i.x` and `S_diff = Σ I_i w_i.y` over the lights (I_i colour × intensity in
+//! candela), the radiance is `r.specular * S_spec + diffuse_color * r.diffuse * S_diff` for
+//! `r = ltc_resolve(...)` and `diffuse_color = base_color * (1 - metallic)`.
+//!
+//! ```
+//! use ltc_render::composable::{self, naga_oil::compose::{Composer, NagaModuleDescriptor}};
+//! let mut composer = Composer::default();
+//! composable::add_to(&mut composer, ltc_render::TableSlot { group: 2, binding: 0 })?;
+//! let module = composer.make_naga_module(NagaModuleDescriptor {
+//!     source: "#import ltc_render::ltc as ltc
+//!         @fragment fn main(@location(0) p: vec3<f32>, @location(1) n: vec3<f32>) -> @location(0) vec4<f32> {
+//!             let v = vec3<f32>(0.0, 0.0, 1.0);
+//!             let px = ltc::ltc_pixel(p, n, v, 0.5);
+//!             let w = ltc::ltc_point_light(px, vec3<f32>(0.0, 2.0, 0.0));
+//!             let r = ltc::ltc_resolve(n, v, 0.5, vec3<f32>(0.04));
+//!             return vec4<f32>(r.specular * w.x + r.diffuse * w.y, 1.0);
+//!         }",
+//!     file_path: "my_shader.wgsl",
+//!     ..Default::default()
+//! })?;
+//! assert_eq!(module.entry_points.len(), 1);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use crate::TableSlot;
+use std::collections::HashMap;
+
+/// The naga_oil this module is built for (0.23, with naga 30 as wgpu 30 uses it).
+pub use naga_oil;
+use naga_oil::compose::{
+    ComposableModuleDescriptor, Composer, ComposerError, ShaderDefValue, ShaderLanguage,
+};
+
+/// The module's import path: `#import ltc_render::ltc` (or `ltc_render::ltc::{ltc_pixel, ...}`).
+pub const MODULE_NAME: &str = "ltc_render::ltc";
+
+/// The module's WGSL text (`shaders/ltc.wgsl`).
+pub const SOURCE: &str = include_str!("../shaders/ltc.wgsl");
+
+/// The file path naga_oil reports errors against.
+pub const FILE_PATH: &str = "ltc_render/shaders/ltc.wgsl";
+
+/// The shader defs that place the tables' binding at `slot`, as naga_oil takes them.
+///
+/// ```
+/// use ltc_render::composable::{naga_oil::compose::ShaderDefValue, shader_defs};
+/// let defs = shader_defs(ltc_render::TableSlot { group: 3, binding: 1 });
+/// assert_eq!(defs["LTC_TABLES_GROUP"], ShaderDefValue::UInt(3));
+/// ```
+pub fn shader_defs(slot: TableSlot) -> HashMap<String, ShaderDefValue> {
+    slot.shader_defs()
+        .into_iter()
+        .map(|(name, value)| (name.to_string(), ShaderDefValue::UInt(value)))
+        .collect()
+}
+
+/// The module's descriptor, with the tables at `slot`.
+///
+/// ```
+/// let d = ltc_render::composable::module_descriptor(ltc_render::TableSlot::RENDERER);
+/// assert!(d.source.contains("#define_import_path ltc_render::ltc"));
+/// ```
+pub fn module_descriptor(slot: TableSlot) -> ComposableModuleDescriptor<'static> {
+    ComposableModuleDescriptor {
+        source: SOURCE,
+        file_path: FILE_PATH,
+        language: ShaderLanguage::Wgsl,
+        as_name: None,
+        additional_imports: &[],
+        shader_defs: shader_defs(slot),
+    }
+}
+
+/// Adds the module to `composer`, with the tables at `slot`; shaders composed after it can
+/// `#import ltc_render::ltc`.
+///
+/// ```
+/// let mut composer = ltc_render::composable::naga_oil::compose::Composer::default();
+/// ltc_render::composable::add_to(&mut composer, ltc_render::TableSlot { group: 0, binding: 7 })?;
+/// assert!(composer.contains_module(ltc_render::composable::MODULE_NAME));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn add_to(composer: &mut Composer, slot: TableSlot) -> Result<(), Box<ComposerError>> {
+    composer.add_composable_module(module_descriptor(slot)).map(|_| ()).map_err(Box::new)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use naga_oil::compose::NagaModuleDescriptor;
+
+    /// A shader of another renderer: its own bindings in groups 0 and 1 and a light loop that
+    /// calls the module.
+    const HOST: &str = "
+#import ltc_render::ltc as ltc
+struct Light { position: vec4<f32>, color: vec4<f32> }
+@group(0) @binding(0) var<uniform> view_position: vec4<f32>;
+@group(0) @binding(1) var<storage, read> lights: array<Light>;
+@group(0) @binding(2) var albedo: texture_2d<f32>;
+@group(1) @binding(0) var<uniform> roughness: vec4<f32>;
+@fragment
+fn fs(@builtin(position) frag: vec4<f32>, @location(0) p: vec3<f32>, @location(1) n: vec3<f32>) -> @location(0) vec4<f32> {
+    let v = normalize(view_position.xyz - p);
+    let base = textureLoad(albedo, vec2<u32>(frag.xy), 0).rgb;
+    let px = ltc::ltc_pixel(p, n, v, roughness.x);
+    var s = vec2<f32>(0.0);
+    for (var i = 0u; i < arrayLength(&lights); i++) {
+        s += lights[i].color.r * ltc::ltc_point_light(px, lights[i].position.xyz);
+    }
+    let r = ltc::ltc_resolve(n, v, roughness.x, vec3<f32>(0.04));
+    return vec4<f32>(r.specular * s.x + base * r.diffuse * s.y, 1.0);
+}";
+
+    /// The host composed with the module's tables at `slot`, validated, and every resource
+    /// binding of the result, by variable name (naga_oil decorates the module's names).
+    fn compose_at(slot: TableSlot) -> Vec<(String, u32, u32)> {
+        let mut composer = Composer::default();
+        add_to(&mut composer, slot).unwrap_or_else(|e| panic!("{}", e.emit_to_string(&composer)));
+        let module = composer
+            .make_naga_module(NagaModuleDescriptor {
+                source: HOST,
+                file_path: "host.wgsl",
+                ..Default::default()
+            })
+            .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&composer)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::default(),
+        )
+        .validate(&module)
+        .expect("the composed module validates");
+        let mut out: Vec<(String, u32, u32)> = module
+            .global_variables
+            .iter()
+            .filter_map(|(_, g)| g.binding.map(|b| (g.name.clone().unwrap_or_default(), b.group, b.binding)))
+            .collect();
+        out.sort_by_key(|(_, g, b)| (*g, *b));
+        out
+    }
+
+    fn tables_binding(bindings: &[(String, u32, u32)]) -> (u32, u32) {
+        let found: Vec<_> = bindings.iter().filter(|(n, _, _)| n.starts_with("ltc_tables")).collect();
+        assert_eq!(found.len(), 1, "{bindings:?}");
+        (found[0].1, found[0].2)
+    }
+
+    #[test]
+    fn the_tables_go_where_the_caller_puts_them_beside_its_own_bindings() {
+        // In each of the host's groups, after its bindings, and in a group of their own.
+        for slot in [
+            TableSlot { group: 0, binding: 3 },
+            TableSlot { group: 1, binding: 1 },
+            TableSlot { group: 2, binding: 7 },
+        ] {
+            let bindings = compose_at(slot);
+            assert_eq!(tables_binding(&bindings), (slot.group, slot.binding), "{bindings:?}");
+            // The module adds one binding and moves none of the host's.
+            assert_eq!(bindings.len(), 5, "{bindings:?}");
+            for (name, group, binding) in
+                [("view_position", 0, 0), ("lights", 0, 1), ("albedo", 0, 2), ("roughness", 1, 0)]
+            {
+                assert!(bindings.contains(&(name.to_string(), group, binding)), "{name} moved: {bindings:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_slot_that_collides_with_the_hosts_binding_is_refused_by_validation() {
+        // The slot is a real parameter: put on the host's own binding, the composer's validation
+        // refuses the shader.
+        let mut composer = Composer::default();
+        add_to(&mut composer, TableSlot { group: 0, binding: 1 }).expect("adds");
+        let r = composer.make_naga_module(NagaModuleDescriptor {
+            source: HOST,
+            file_path: "host.wgsl",
+            ..Default::default()
+        });
+        let e = r.expect_err("two variables at (0, 1) composed");
+        assert!(e.emit_to_string(&composer).contains("conflict"), "{}", e.emit_to_string(&composer));
+    }
+
+    #[test]
+    fn the_crate_s_passes_are_composed_from_the_same_text() {
+        let lighting = crate::shaders::compose(crate::shaders::LIGHTING).expect("composes");
+        let resolve = crate::shaders::compose(crate::shaders::RESOLVE).expect("composes");
+        for line in SOURCE.lines().filter(|l| !l.contains("#define_import_path") && !l.contains("#{")) {
+            assert!(lighting.contains(line) && resolve.contains(line), "not in the crate's passes: {line}");
+        }
+    }
+}
