@@ -14,7 +14,7 @@
 
 use criterion::{criterion_group, Criterion};
 use ltc_render::{
-    wgpu, FrameSettings, GpuContext, GpuScene, LightLoop, PassTimes, PointLight, Renderer, Scene, ShadingMode,
+    wgpu, FrameSettings, GpuContext, GpuScene, Light, LightLoop, PassTimes, Renderer, Scene, ShadingMode,
 };
 use std::time::{Duration, Instant};
 
@@ -125,7 +125,7 @@ fn setup() -> Setup {
     Setup { gpu, scene, gpu_scene, renderer, size, scale }
 }
 
-fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<PointLight> {
+fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<Light> {
     match kind {
         Lights::Unbounded => s.scene.random_lights(SEED, n),
         Lights::Local => {

@@ -10,6 +10,9 @@ struct ClusterGrid {
     proj: vec4<f32>,
     // capacity of the index list, width, height, 0
     limits: vec4<u32>,
+    // point lights, spot lights, directional lights, 0: the light list holds them in this
+    // order; dims.w = points + spots are clustered, the directional lights are not
+    lights: vec4<u32>,
 }
 
 fn grid_cluster_count(g: ClusterGrid) -> u32 {
@@ -18,6 +21,13 @@ fn grid_cluster_count(g: ClusterGrid) -> u32 {
 
 fn cluster_index(g: ClusterGrid, x: u32, y: u32, z: u32) -> u32 {
     return x + g.dims.x * (y + g.dims.y * z);
+}
+
+// Each cluster has two list slots, its point lights then its spot lights: the counts, offsets
+// and cursors are indexed by cluster_slot(cluster, is_spot), so a cluster's list is its point
+// lights followed by its spot lights.
+fn cluster_slot(cluster: u32, is_spot: bool) -> u32 {
+    return 2u * cluster + select(0u, 1u, is_spot);
 }
 
 // Depth slice of a view depth (distance along the view axis), clamped to the grid.
@@ -43,10 +53,10 @@ struct ClusterBox {
     valid: bool,
 }
 
-fn light_cluster_box(g: ClusterGrid, light: Light) -> ClusterBox {
+// The box of a sphere at world position `centre` with radius r (r <= 0: unbounded).
+fn light_cluster_box(g: ClusterGrid, centre: vec3<f32>, r: f32) -> ClusterBox {
     var b: ClusterBox;
     b.valid = false;
-    let r = light.position_range.w;
     let full_hi = vec3<u32>(g.dims.x - 1u, g.dims.y - 1u, g.dims.z - 1u);
     if r <= 0.0 {
         // Unbounded: every cluster.
@@ -55,7 +65,7 @@ fn light_cluster_box(g: ClusterGrid, light: Light) -> ClusterBox {
         b.valid = true;
         return b;
     }
-    let c = (g.view * vec4<f32>(light.position_range.xyz, 1.0)).xyz;
+    let c = (g.view * vec4<f32>(centre, 1.0)).xyz;
     let near = g.proj.z;
     let far = g.proj.w;
     let dmin = -c.z - r;
@@ -90,10 +100,14 @@ fn light_cluster_box(g: ClusterGrid, light: Light) -> ClusterBox {
     return b;
 }
 
-// Whether a light's sphere (view-space centre c, radius r) touches the view-space box around
-// froxel (x, y, z). The box holds every point whose pixel and depth fall in the froxel, so the
-// test only removes clusters the light cannot reach.
-fn sphere_touches_froxel(g: ClusterGrid, c: vec3<f32>, r: f32, x: u32, y: u32, z: u32) -> bool {
+// The view-space box around froxel (x, y, z), with depth positive (x, y, -z of view space):
+// it holds every point whose pixel and depth fall in the froxel.
+struct FroxelBox {
+    lo: vec3<f32>,
+    hi: vec3<f32>,
+}
+
+fn froxel_box(g: ClusterGrid, x: u32, y: u32, z: u32) -> FroxelBox {
     let near = g.proj.z;
     let far = g.proj.w;
     let k = log(far / near) / f32(g.dims.z);
@@ -106,13 +120,67 @@ fn sphere_touches_froxel(g: ClusterGrid, c: vec3<f32>, r: f32, x: u32, y: u32, z
     let ay = vec2<f32>(1.0 - f32(y + 1u) / n.y * 2.0, 1.0 - f32(y) / n.y * 2.0) / g.proj.y;
     let lo = vec3<f32>(min(ax.x * d0, ax.x * d1), min(ay.x * d0, ay.x * d1), d0);
     let hi = vec3<f32>(max(ax.y * d0, ax.y * d1), max(ay.y * d0, ay.y * d1), d1);
+    return FroxelBox(lo, hi);
+}
+
+// Whether a sphere (view-space centre c, radius r) touches a froxel's box. The test only
+// removes clusters the sphere cannot reach.
+fn sphere_touches_froxel(f: FroxelBox, c: vec3<f32>, r: f32) -> bool {
     let p = vec3<f32>(c.x, c.y, -c.z);
-    let q = clamp(p, lo, hi);
+    let q = clamp(p, f.lo, f.hi);
     let rr = r * 1.0001 + 1e-5;
     return dot(p - q, p - q) <= rr * rr;
 }
 
-// The light's view-space centre (for sphere_touches_froxel).
-fn light_view_centre(g: ClusterGrid, light: Light) -> vec3<f32> {
-    return (g.view * vec4<f32>(light.position_range.xyz, 1.0)).xyz;
+// A spot light as the light assignment sees it, in view space: apex, unit axis, range (0:
+// unbounded), and the outer cone's cosine and sine; `bound` is the world-space bounding sphere
+// of the lit region (the cone cut by the range sphere; centre xyz, radius w).
+struct SpotCone {
+    apex: vec3<f32>,
+    axis: vec3<f32>,
+    range: f32,
+    cos_outer: f32,
+    sin_outer: f32,
+    bound: vec4<f32>,
+}
+
+fn spot_cone(g: ClusterGrid, light: Light, cone: vec4<f32>) -> SpotCone {
+    var s: SpotCone;
+    let scale = length(cone.xyz);
+    let axis_world = cone.xyz / scale;
+    // o = -cos(outer) s.
+    s.cos_outer = clamp(-cone.w / scale, 0.0, 1.0);
+    s.sin_outer = sqrt(max(1.0 - s.cos_outer * s.cos_outer, 0.0));
+    s.range = light.position_range.w;
+    s.apex = (g.view * vec4<f32>(light.position_range.xyz, 1.0)).xyz;
+    s.axis = (g.view * vec4<f32>(axis_world, 0.0)).xyz;
+    // The smallest sphere around the cone of slant length r: through the apex and the cap's
+    // rim for a narrow cone (outer <= 45 degrees), around the cap's disc for a wide one; both
+    // hold the spherical cap too.
+    let r = s.range;
+    if s.cos_outer >= 0.70710678 {
+        let radius = r / (2.0 * s.cos_outer);
+        s.bound = vec4<f32>(light.position_range.xyz + axis_world * radius, radius);
+    } else {
+        s.bound = vec4<f32>(light.position_range.xyz + axis_world * (r * s.cos_outer), r * s.sin_outer);
+    }
+    return s;
+}
+
+// Whether a spot light's cone can reach a froxel: the froxel's bounding sphere against the cone
+// (the sphere-cone test of Wronski 2016, conservative), past the apex and within the range.
+fn cone_touches_froxel(f: FroxelBox, s: SpotCone) -> bool {
+    // Back to view space (z negative in front of the camera).
+    let lo = vec3<f32>(f.lo.x, f.lo.y, -f.hi.z);
+    let hi = vec3<f32>(f.hi.x, f.hi.y, -f.lo.z);
+    let centre = 0.5 * (lo + hi);
+    let radius = 0.5 * length(hi - lo) * 1.0001 + 1e-5;
+    let v = centre - s.apex;
+    let v2 = dot(v, v);
+    let along = dot(v, s.axis);
+    let across = sqrt(max(v2 - along * along, 0.0));
+    // The distance from the sphere's centre to the cone's side (negative inside).
+    let to_side = s.cos_outer * across - along * s.sin_outer;
+    let beyond = s.range > 0.0 && along > radius + s.range;
+    return !(to_side > radius || beyond || along < -radius);
 }

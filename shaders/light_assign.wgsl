@@ -1,4 +1,6 @@
-// The light-assignment pass: three dispatches that build exact per-cluster light lists.
+// The light-assignment pass: three dispatches that build exact per-cluster light lists of the
+// point and spot lights (the directional lights are not clustered), each cluster's list its
+// point lights then its spot lights (cluster_slot).
 //   1. cluster_count (one invocation per light): +1 on every cluster of the light's box;
 //   2. cluster_scan (one workgroup): exclusive prefix sum of the counts -> offsets, and the
 //      total, the largest count and a copy of the offsets as fill cursors;
@@ -20,33 +22,50 @@ struct ClusterStats {
 @group(0) @binding(4) var<storage, read_write> cursors: array<atomic<u32>>;
 @group(0) @binding(5) var<storage, read_write> indices: array<u32>;
 @group(0) @binding(6) var<storage, read_write> stats: ClusterStats;
+@group(0) @binding(7) var<storage, read> all_cones: array<vec4<f32>>;
 
-// Visits every cluster light `i` reaches: counts it (pass 1) or writes it (pass 3).
+// Visits every cluster light `i` (a point or spot light) reaches: counts it (pass 1) or writes
+// it (pass 3), in the cluster's slot of its type. A spot light's clusters are those its cone can
+// reach: inside the box of the cone's bounding sphere, touched by that sphere and by the cone.
 fn assign_light(i: u32, fill: bool) {
     if i >= grid.dims.w {
         return;
     }
     let light = all_lights[i];
-    let b = light_cluster_box(grid, light);
+    let is_spot = i >= grid.lights.x;
+    var centre = light.position_range.xyz;
+    var r = light.position_range.w;
+    var cone: SpotCone;
+    if is_spot {
+        cone = spot_cone(grid, light, all_cones[i]);
+        if r > 0.0 {
+            centre = cone.bound.xyz;
+            r = cone.bound.w;
+        }
+    }
+    let b = light_cluster_box(grid, centre, r);
     if !b.valid {
         return;
     }
-    let c = light_view_centre(grid, light);
-    let r = light.position_range.w;
+    let c = (grid.view * vec4<f32>(centre, 1.0)).xyz;
     for (var z = b.lo.z; z <= b.hi.z; z++) {
         for (var y = b.lo.y; y <= b.hi.y; y++) {
             for (var x = b.lo.x; x <= b.hi.x; x++) {
-                if r > 0.0 && !sphere_touches_froxel(grid, c, r, x, y, z) {
+                let f = froxel_box(grid, x, y, z);
+                if r > 0.0 && !sphere_touches_froxel(f, c, r) {
                     continue;
                 }
-                let cluster = cluster_index(grid, x, y, z);
+                if is_spot && !cone_touches_froxel(f, cone) {
+                    continue;
+                }
+                let slot = cluster_slot(cluster_index(grid, x, y, z), is_spot);
                 if !fill {
-                    atomicAdd(&counts[cluster], 1u);
+                    atomicAdd(&counts[slot], 1u);
                     continue;
                 }
-                let slot = atomicAdd(&cursors[cluster], 1u);
-                if slot < stats.capacity {
-                    indices[slot] = i;
+                let at = atomicAdd(&cursors[slot], 1u);
+                if at < stats.capacity {
+                    indices[at] = i;
                 } else {
                     atomicStore(&stats.overflow, 1u);
                 }
@@ -65,14 +84,15 @@ var<workgroup> partial: array<u32, SCAN_THREADS>;
 
 @compute @workgroup_size(256, 1, 1)
 fn cluster_scan(@builtin(local_invocation_id) lid: vec3<u32>) {
-    let n = grid_cluster_count(grid);
-    let per = (n + SCAN_THREADS - 1u) / SCAN_THREADS;
-    let start = lid.x * per;
-    let end = min(start + per, n);
+    // Whole clusters per thread (both slots), so `largest` is a cluster's total.
+    let clusters = grid_cluster_count(grid);
+    let per = (clusters + SCAN_THREADS - 1u) / SCAN_THREADS;
+    let start = 2u * lid.x * per;
+    let end = min(start + 2u * per, 2u * clusters);
     var sum = 0u;
     var largest = 0u;
-    for (var i = start; i < end; i++) {
-        let c = atomicLoad(&counts[i]);
+    for (var i = start; i < end; i += 2u) {
+        let c = atomicLoad(&counts[i]) + atomicLoad(&counts[i + 1u]);
         sum += c;
         largest = max(largest, c);
     }

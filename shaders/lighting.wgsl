@@ -17,8 +17,10 @@ struct Batch {
     // Index of the batch's first light in the whole list (the binding starts there).
     first: u32,
     count: u32,
-    _pad0: u32,
-    _pad1: u32,
+    // Where the batch's spot lights and directional lights begin, within the batch: its
+    // lights are in type order.
+    spot_begin: u32,
+    directional_begin: u32,
 }
 
 @group(3) @binding(0) var<uniform> batch_lights: array<Light, BATCH_SIZE>;
@@ -28,50 +30,151 @@ struct Batch {
 @group(3) @binding(4) var<storage, read> cluster_counts: array<u32>;
 @group(3) @binding(5) var<storage, read> cluster_offsets: array<u32>;
 @group(3) @binding(6) var<storage, read> cluster_indices: array<u32>;
+// The lights' direction array (lights.wgsl), as the batch window and whole.
+@group(3) @binding(7) var<uniform> batch_cones: array<vec4<f32>, BATCH_SIZE>;
+@group(3) @binding(8) var<storage, read> all_cones: array<vec4<f32>>;
 
 fn pixel_index(p: vec2<u32>) -> u32 {
     return 2u * (p.x + p.y * frame.size.x);
 }
 
-// The pixel's lights: indices [first, end) of `light_at`.
+// The pixel's lights: for each type, indices [first, end) of `light_at`.
 struct LightRange {
     first: u32,
     end: u32,
 }
 
-fn pixel_lights(p: vec2<u32>, s: Surface) -> LightRange {
+struct PixelLights {
+    points: LightRange,
+    spots: LightRange,
+    directionals: LightRange,
+}
+
+fn pixel_lights(p: vec2<u32>, s: Surface) -> PixelLights {
     if LIGHT_LOOP == LOOP_CLUSTERED {
         let depth = dot(s.position - frame.camera_pos.xyz, frame.forward.xyz);
         let c = pixel_cluster(grid, p, depth);
-        let first = cluster_offsets[c];
-        return LightRange(first, min(first + cluster_counts[c], grid.limits.x));
+        let first = cluster_offsets[cluster_slot(c, false)];
+        let spots = first + cluster_counts[cluster_slot(c, false)];
+        let end = spots + cluster_counts[cluster_slot(c, true)];
+        let cap = grid.limits.x;
+        // The directional lights follow the clustered ones in the light list, read directly.
+        let d = grid.dims.w;
+        return PixelLights(
+            LightRange(first, min(spots, cap)),
+            LightRange(min(spots, cap), min(end, cap)),
+            LightRange(d, d + grid.lights.z),
+        );
     }
-    return LightRange(0u, min(batch.count, BATCH_SIZE));
+    let count = min(batch.count, BATCH_SIZE);
+    let spot_begin = min(batch.spot_begin, count);
+    let directional_begin = clamp(batch.directional_begin, spot_begin, count);
+    return PixelLights(
+        LightRange(0u, spot_begin),
+        LightRange(spot_begin, directional_begin),
+        LightRange(directional_begin, count),
+    );
 }
 
-fn light_at(i: u32) -> Light {
+// The light-list index of entry `i` of a range: through the cluster index list (`listed`) or
+// directly; brute force reads the batch window.
+fn light_index(i: u32, listed: bool) -> u32 {
+    if LIGHT_LOOP == LOOP_CLUSTERED && listed {
+        return cluster_indices[i];
+    }
+    return i;
+}
+
+fn light_at(index: u32) -> Light {
     if LIGHT_LOOP == LOOP_CLUSTERED {
-        return all_lights[cluster_indices[i]];
+        return all_lights[index];
     }
-    return batch_lights[i];
+    return batch_lights[index];
 }
 
-// Whether a light reaches the point: in front of its horizon (the LTC lobe leaks below it) and
-// within its range window.
-fn reaches(s: LightSample, light: Light) -> bool {
-    return s.n_dot_l > 0.0 && !out_of_range(s.d2, light.intensity.w);
+// The direction and cone of a spot or directional light (lights.wgsl).
+fn cone_at(index: u32) -> vec4<f32> {
+    if LIGHT_LOOP == LOOP_CLUSTERED {
+        return all_cones[index];
+    }
+    return batch_cones[index];
+}
+
+// The geometry of a light of type `kind` at the point, with its cone's attenuation in the window
+// for a spot light and a window of 1 for a directional one.
+fn sample_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> LightSample {
+    if kind == LIGHT_DIRECTIONAL {
+        return direction_sample(px, cone.xyz);
+    }
+    var s = light_sample(px, light.position_range.xyz);
+    if kind == LIGHT_SPOT {
+        s.window = spot_attenuation(cone, px.position - light.position_range.xyz, inverseSqrt(s.d2));
+    }
+    return s;
+}
+
+// Whether a light reaches the point: in front of its horizon (the LTC lobe leaks below it),
+// within its range window, and for a spot light inside its outer cone.
+fn reaches(s: LightSample, light: Light, kind: u32) -> bool {
+    let lit = s.n_dot_l > 0.0 && !out_of_range(s.d2, light.intensity.w);
+    if kind == LIGHT_SPOT {
+        return lit && s.window > 0.0;
+    }
+    return lit;
 }
 
 // The term of a light that reaches the point, with its range window.
-fn add_reached(px: ShadingPoint, s: LightSample, light: Light, acc: ptr<function, Sums>) {
+fn add_reached(px: ShadingPoint, s: LightSample, light: Light, kind: u32, acc: ptr<function, Sums>) {
     var w = s;
-    w.window = range_window(s.d2, light.intensity.w);
+    if kind == LIGHT_POINT {
+        w.window = range_window(s.d2, light.intensity.w);
+    } else if kind == LIGHT_SPOT {
+        w.window = s.window * range_window(s.d2, light.intensity.w);
+    }
     shade_light(px, w, light.intensity.xyz, acc);
 }
 
 // Lights fetched together: the group's loads issue at once, its lights' geometry and tests are
 // computed before any branch, and the loop's own scalar work is shared by the group.
 const LIGHT_GROUP: u32 = 4u;
+
+// The loop over one type's lights, written once; called with a constant `kind`, so each type's
+// loop compiles to its own code.
+fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, acc: ptr<function, Sums>) {
+    var i = lights.first;
+    for (; i + LIGHT_GROUP <= lights.end; i += LIGHT_GROUP) {
+        var group: array<Light, LIGHT_GROUP>;
+        var samples: array<LightSample, LIGHT_GROUP>;
+        var reached: array<bool, LIGHT_GROUP>;
+        for (var k = 0u; k < LIGHT_GROUP; k++) {
+            let index = light_index(i + k, listed);
+            group[k] = light_at(index);
+            var cone = vec4<f32>(0.0);
+            if kind != LIGHT_POINT {
+                cone = cone_at(index);
+            }
+            samples[k] = sample_light(px, group[k], cone, kind);
+            reached[k] = reaches(samples[k], group[k], kind);
+        }
+        for (var k = 0u; k < LIGHT_GROUP; k++) {
+            if reached[k] {
+                add_reached(px, samples[k], group[k], kind, acc);
+            }
+        }
+    }
+    for (; i < lights.end; i++) {
+        let index = light_index(i, listed);
+        let light = light_at(index);
+        var cone = vec4<f32>(0.0);
+        if kind != LIGHT_POINT {
+            cone = cone_at(index);
+        }
+        let sample = sample_light(px, light, cone, kind);
+        if reaches(sample, light, kind) {
+            add_reached(px, sample, light, kind, acc);
+        }
+    }
+}
 
 @compute @workgroup_size(8, 8, 1)
 fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
@@ -83,32 +186,13 @@ fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
     let lights = pixel_lights(p, s);
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
-    var i = lights.first;
-    for (; i + LIGHT_GROUP <= lights.end; i += LIGHT_GROUP) {
-        var group: array<Light, LIGHT_GROUP>;
-        var samples: array<LightSample, LIGHT_GROUP>;
-        var reached: array<bool, LIGHT_GROUP>;
-        for (var k = 0u; k < LIGHT_GROUP; k++) {
-            group[k] = light_at(i + k);
-            samples[k] = light_sample(px, group[k].position_range.xyz);
-            reached[k] = reaches(samples[k], group[k]);
-        }
-        for (var k = 0u; k < LIGHT_GROUP; k++) {
-            if reached[k] {
-                add_reached(px, samples[k], group[k], &acc);
-            }
-        }
-    }
-    for (; i < lights.end; i++) {
-        let light = light_at(i);
-        let sample = light_sample(px, light.position_range.xyz);
-        if reaches(sample, light) {
-            add_reached(px, sample, light, &acc);
-        }
-    }
+    shade_lights(px, lights.points, LIGHT_POINT, true, &acc);
+    shade_lights(px, lights.spots, LIGHT_SPOT, true, &acc);
+    shade_lights(px, lights.directionals, LIGHT_DIRECTIONAL, false, &acc);
     // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums.
     let o = pixel_index(p);
-    let tested = select(0.0, f32(lights.end - lights.first), LIGHT_LOOP == LOOP_CLUSTERED);
+    let looped = lights.directionals.end - lights.directionals.first + lights.spots.end - lights.points.first;
+    let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED);
     sums[o] += vec4<f32>(acc.spec, 0.0);
     sums[o + 1u] += vec4<f32>(acc.diff, tested);
 }

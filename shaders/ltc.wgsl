@@ -123,11 +123,16 @@ fn ltc_light_local(px: LtcPixel, light_position: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(dot(px.tangent, light_position), dot(px.bitangent, light_position), dot(px.n, light_position)) - px.p_local;
 }
 
+// A direction (unit, from the point towards a directional light) in the pixel's local frame.
+fn ltc_direction_local(px: LtcPixel, direction: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(dot(px.tangent, direction), dot(px.bitangent, direction), dot(px.n, direction));
+}
+
 // Eq. 27 for one light, as the weights (specular, diffuse) of its colour x intensity: with
 // w = M^-1 l, k max(0, w.z) / (w.w)^2 per lobe. For a point light l is ltc_light_local's
 // vector and k = |l| x attenuation (E = I/d^2 folded in: I d max(0, w.z)/(w.w)^2 equals
-// (I/d^2) max(0, w_u.z)/(w_u.w_u)^2 for w_u = w/d); for a directional light l is the unit
-// direction to it in the local frame and k = 1. The caller tests the horizon (l.z > 0) first:
+// (I/d^2) max(0, w_u.z)/(w_u.w_u)^2 for w_u = w/d); for a directional light l is
+// ltc_direction_local's vector and k = 1 (colour x illuminance in lux as its intensity). The caller tests the horizon (l.z > 0) first:
 // the lobes leak below it. The determinants, 1/pi and magnitudes are applied by ltc_resolve.
 fn ltc_light_weights(px: LtcPixel, l: vec3<f32>, k: f32) -> vec2<f32> {
     let y2 = l.y * l.y;
@@ -138,6 +143,16 @@ fn ltc_light_weights(px: LtcPixel, l: vec3<f32>, k: f32) -> vec2<f32> {
     let dz = max(px.diff.z * l.x + px.diff.w * l.z, 0.0);
     let wd = dx * dx + y2 + dz * dz;
     return vec2<f32>(k * sz / (ws * ws), k * dz / (wd * wd));
+}
+
+// A directional light shining along `direction` (unit): its weights (specular, diffuse) for
+// its colour x illuminance in lux, zero below the horizon.
+fn ltc_directional_light(px: LtcPixel, direction: vec3<f32>) -> vec2<f32> {
+    let l = ltc_direction_local(px, -direction);
+    if l.z <= 0.0 {
+        return vec2<f32>(0.0);
+    }
+    return ltc_light_weights(px, l, 1.0);
 }
 
 // An unbounded point light at light_position: its weights (specular, diffuse) for its colour x

@@ -28,6 +28,12 @@ fn ltc_light_sample(px: LtcPixel, light_position: vec3<f32>) -> LightSample {
     return LightSample(l, d2, l.z, 0.0, 0.0);
 }
 
+// A directional light in the pixel's local frame: `to_light` is the unit direction to it.
+fn ltc_direction_sample(px: LtcPixel, to_light: vec3<f32>) -> LightSample {
+    let l = ltc_direction_local(px, to_light);
+    return LightSample(l, 1.0, l.z, 1.0, 1.0);
+}
+
 // One light's LTC terms (Eq. 27, ltc.wgsl), for its colour x intensity in candela.
 fn ltc_light(px: LtcPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
     let w = ltc_light_weights(px, s.l, sqrt(s.d2) * s.window);
@@ -81,6 +87,11 @@ fn floor_light_sample(position: vec3<f32>, n: vec3<f32>, light_position: vec3<f3
     return LightSample(l, dot(l, l), dot(n, l), 0.0, 0.0);
 }
 
+// A directional light for the exact BRDF and the floor: the unit direction to it, d = 1.
+fn world_direction_sample(n: vec3<f32>, to_light: vec3<f32>) -> LightSample {
+    return LightSample(to_light, 1.0, dot(n, to_light), 1.0, 1.0);
+}
+
 // One light's floor term, E n.l, into the diffuse sum.
 fn floor_light(s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
     let inv_d = inverseSqrt(s.d2);
@@ -114,6 +125,15 @@ fn light_sample(px: ShadingPoint, light_position: vec3<f32>) -> LightSample {
         case MODE_LTC: { return ltc_light_sample(px.ltc, light_position); }
         case MODE_BRDF: { return brdf_light_sample(px.brdf, light_position); }
         case MODE_FLOOR, default: { return floor_light_sample(px.position, px.n, light_position); }
+    }
+}
+
+// The geometry of a directional light shining along `direction` (unit), with d = 1 so that the
+// point-light terms give E = illuminance; its window is 1.
+fn direction_sample(px: ShadingPoint, direction: vec3<f32>) -> LightSample {
+    switch SHADING_MODE {
+        case MODE_LTC: { return ltc_direction_sample(px.ltc, -direction); }
+        case MODE_BRDF, MODE_FLOOR, default: { return world_direction_sample(px.n, -direction); }
     }
 }
 

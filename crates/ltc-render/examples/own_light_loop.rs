@@ -8,7 +8,7 @@
 //! Run with `cargo run --release -p ltc-render --example own_light_loop [-- out.png]`.
 
 use ltc_render::composable::naga_oil::compose::{Composer, NagaModuleDescriptor};
-use ltc_render::{composable, wgpu, Camera, LtcGpuTables, PointLight, Scene, TableSlot, Vertex};
+use ltc_render::{composable, wgpu, Camera, Light, LtcGpuTables, Scene, TableSlot, Vertex};
 use wgpu::util::DeviceExt;
 
 /// Where this renderer's fragment shader finds the LTC tables.
@@ -175,7 +175,7 @@ impl ForwardLtc {
         queue: &wgpu::Queue,
         scene: &Scene,
         camera: &Camera,
-        lights: &[PointLight],
+        lights: &[Light],
         size: (u32, u32),
     ) -> anyhow::Result<Vec<[f32; 4]>> {
         let init = |label, contents: &[u8], usage| {

@@ -181,6 +181,29 @@ impl Counts {
         self.valu + 4.0 * self.transcendental
     }
 
+    /// The two counts added (`sign` 1) or the second taken from the first (`sign` -1).
+    fn combine(&self, o: &Counts, sign: f64) -> Self {
+        Counts {
+            valu: self.valu + sign * o.valu,
+            transcendental: self.transcendental + sign * o.transcendental,
+            salu: self.salu + sign * o.salu,
+            smem: self.smem + sign * o.smem,
+            vmem: self.vmem + sign * o.vmem,
+            waits: self.waits + sign * o.waits,
+            smem_waits: self.smem_waits + sign * o.smem_waits,
+        }
+    }
+
+    /// Both counts together.
+    pub fn plus(&self, o: &Counts) -> Self {
+        self.combine(o, 1.0)
+    }
+
+    /// These counts without `o`'s.
+    pub fn minus(&self, o: &Counts) -> Self {
+        self.combine(o, -1.0)
+    }
+
     /// Every count divided by `n`.
     pub fn per(&self, n: f64) -> Self {
         Counts {
@@ -249,16 +272,7 @@ impl Shader {
     /// Everything outside a loop: the per-pixel set-up and the final store.
     pub fn outside(&self, l: Loop) -> Counts {
         let inside = Counts::of(self.instructions(l.first, l.last));
-        let all = Counts::of(self.instructions(0, self.blocks.len().saturating_sub(1)));
-        Counts {
-            valu: all.valu - inside.valu,
-            transcendental: all.transcendental - inside.transcendental,
-            salu: all.salu - inside.salu,
-            smem: all.smem - inside.smem,
-            vmem: all.vmem - inside.vmem,
-            waits: all.waits - inside.waits,
-            smem_waits: all.smem_waits - inside.smem_waits,
-        }
+        Counts::of(self.instructions(0, self.blocks.len().saturating_sub(1))).minus(&inside)
     }
 }
 
@@ -302,7 +316,69 @@ pub struct KernelCost {
     pub waves_per_simd: u64,
 }
 
-/// The cost of a lighting kernel, or `None` when it has no loop.
+/// Bytes of light data an instruction loads: buffer loads (scalar or per lane), not the
+/// descriptor loads (`s_load_*`) from constant memory.
+fn light_bytes(instruction: &str) -> u32 {
+    let op = instruction.split_whitespace().next().unwrap_or_default();
+    let data =
+        op.starts_with("s_buffer_load") || op.starts_with("buffer_load") || op.starts_with("global_load");
+    if !data {
+        return 0;
+    }
+    let width = op.rsplit('_').next().unwrap_or_default();
+    match width {
+        "b32" | "dword" => 4,
+        "b64" | "dwordx2" => 8,
+        "b96" | "dwordx3" => 12,
+        "b128" | "dwordx4" => 16,
+        "b256" | "dwordx8" => 32,
+        "b512" | "dwordx16" => 64,
+        _ => 0,
+    }
+}
+
+/// The costs of a kernel that loops over each light type in turn (points, spots, directional
+/// lights), one per type in program order: each type's loop is a grouped loop (several lights
+/// per iteration) followed by its remainder loop (one light per iteration), so the lights one
+/// grouped iteration fetches are the ratio of the light data the two load. `None` unless the
+/// kernel's top-level loops come in such pairs.
+pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
+    let all = loops(shader);
+    let top: Vec<Loop> = all
+        .iter()
+        .copied()
+        .filter(|l| !all.iter().any(|o| o != l && o.first <= l.first && l.last <= o.last))
+        .collect();
+    if top.len() < 4 || top.len() % 2 != 0 {
+        return None;
+    }
+    let mut inside = Counts::default();
+    for l in &top {
+        inside = inside.plus(&Counts::of(shader.instructions(l.first, l.last)));
+    }
+    let everything = Counts::of(shader.instructions(0, shader.blocks.len().saturating_sub(1)));
+    let setup = everything.minus(&inside);
+    top.chunks_exact(2)
+        .map(|pair| {
+            let bytes = |l: &Loop| shader.instructions(l.first, l.last).map(|i| light_bytes(i)).sum::<u32>();
+            let (grouped, one) = (bytes(&pair[0]), bytes(&pair[1]));
+            if one == 0 || grouped % one != 0 {
+                return None;
+            }
+            let lights = grouped / one;
+            Some(KernelCost {
+                per_light: Counts::of(shader.instructions(pair[0].first, pair[0].last))
+                    .per(f64::from(lights)),
+                lights_per_iteration: lights,
+                setup,
+                vgprs: shader.stats.get("VGPRs").copied().unwrap_or(0),
+                waves_per_simd: shader.stats.get("Subgroups per SIMD").copied().unwrap_or(0),
+            })
+        })
+        .collect()
+}
+
+/// The cost of a lighting kernel with one light loop, or `None` when it has no loop.
 pub fn kernel_cost(shader: &Shader) -> Option<KernelCost> {
     let l = shader.light_loop()?;
     let lights = lights_per_iteration(shader.instructions(l.first, l.last));

@@ -87,6 +87,8 @@ pub struct KernelRow {
     pub mode: ShadingMode,
     /// Light loop.
     pub light_loop: LightLoop,
+    /// The light type of the row's loop: `point`, `spot` or `directional`.
+    pub light: &'static str,
     /// The counts.
     pub cost: aco::KernelCost,
 }
@@ -108,9 +110,12 @@ pub const COLUMNS: [&str; 12] = [
 ];
 
 impl KernelRow {
-    /// `ltc/brute-force`, …
+    /// `ltc/brute-force` (point lights), `ltc/brute-force/spot`, …
     pub fn kernel(&self) -> String {
-        format!("{}/{}", self.mode.name(), self.light_loop.name())
+        match self.light {
+            "point" => format!("{}/{}", self.mode.name(), self.light_loop.name()),
+            light => format!("{}/{}/{light}", self.mode.name(), self.light_loop.name()),
+        }
     }
 
     /// The figures, in [`COLUMNS`] order (per light, except the last three).
@@ -148,7 +153,11 @@ pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
     })
 }
 
-/// The six kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`].
+/// The light types in the order every lighting kernel loops over them.
+pub const LIGHT_TYPES: [&str; 3] = ["point", "spot", "directional"];
+
+/// The six kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`], each with one
+/// row per light type.
 pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
     let shaders: Vec<aco::Shader> =
         aco::parse_dump(dump).into_iter().filter(|s| s.stage.contains("(CS)")).collect();
@@ -156,15 +165,16 @@ pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
     if shaders.len() != kernels.len() {
         return Err(format!("{gpu}: {} compute shaders, expected {}", shaders.len(), kernels.len()));
     }
-    shaders
-        .iter()
-        .zip(kernels)
-        .map(|(s, (mode, light_loop))| {
-            let cost =
-                aco::kernel_cost(s).ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has no loop"))?;
-            Ok(KernelRow { gpu: gpu.to_string(), mode, light_loop, cost })
-        })
-        .collect()
+    let mut rows = vec![];
+    for (s, (mode, light_loop)) in shaders.iter().zip(kernels) {
+        let costs = aco::typed_kernel_costs(s)
+            .filter(|c| c.len() == LIGHT_TYPES.len())
+            .ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has not one loop pair per light type"))?;
+        for (cost, light) in costs.into_iter().zip(LIGHT_TYPES) {
+            rows.push(KernelRow { gpu: gpu.to_string(), mode, light_loop, light, cost });
+        }
+    }
+    Ok(rows)
 }
 
 fn find<'a>(
@@ -173,7 +183,7 @@ fn find<'a>(
     mode: ShadingMode,
     light_loop: LightLoop,
 ) -> Option<&'a KernelRow> {
-    rows.iter().find(|r| r.gpu == gpu && r.mode == mode && r.light_loop == light_loop)
+    rows.iter().find(|r| r.gpu == gpu && r.mode == mode && r.light_loop == light_loop && r.light == "point")
 }
 
 /// The report as Markdown.
@@ -188,9 +198,11 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
          sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
          memory latency are not modelled. Set-up: the per-pixel code outside the loop. Waves / \
-         SIMD: the driver's occupancy figure for the kernel's registers. A light with a range \
-         takes the same path as one without (the range window has no branch), so it has no row \
-         of its own.\n\n\
+         SIMD: the driver's occupancy figure for the kernel's registers. Each kernel loops over \
+         the point, spot and directional lights in turn, each type with its own loop: a kernel's \
+         plain row is its point lights' loop, the `/spot` and `/directional` rows the others. A \
+         light with a range takes the same path as one without (the range window has no branch), \
+         so it has no row of its own.\n\n\
          What it predicts: where the lighting pass is bound by its arithmetic (many lights, so that \
          the per-light work outweighs the set-up), its time ratio BRDF / LTC tends to the \
          VALU-cycle ratio below; memory latency, occupancy and the G-buffer and resolve passes, \
@@ -228,7 +240,7 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
             {
                 let _ = writeln!(
                     md,
-                    "- {light_loop}: BRDF / LTC **{:.2}×**, LTC / floor {:.2}×, LTC / BRDF {:.3} (VALU-cycles per light)",
+                    "- {light_loop}: BRDF / LTC **{:.2}×**, LTC / floor {:.2}×, LTC / BRDF {:.3} (VALU-cycles per point light)",
                     b / l,
                     l / f,
                     l / b
@@ -301,9 +313,10 @@ pub fn check_budget(rows: &[KernelRow], budget: &str) -> (Vec<String>, bool) {
             }
         }
     }
-    if entries.len() != ltc_render::LightingPass::KERNELS.len() {
+    let expected = ltc_render::LightingPass::KERNELS.len() * LIGHT_TYPES.len();
+    if entries.len() != expected {
         ok = false;
-        lines.push(format!("the budget lists {} kernels", entries.len()));
+        lines.push(format!("the budget lists {} kernels, not {expected}", entries.len()));
     }
     (lines, ok)
 }

@@ -5,7 +5,7 @@
 //! LTC in its textbook form, E·D_o(ω) with D_o from [`ltc_fit::Ltc::eval`], rather than the
 //! shaders' unnormalized-vector algebra, so the two check each other.
 
-use crate::{Camera, PointLight, ShadingMode};
+use crate::{Camera, Light, ShadingMode};
 use glam::DVec3;
 use ltc_fit::brdf::{
     alpha_from_roughness, d_ggx, diffuse_burley, fresnel_schlick, visibility_smith_ggx_correlated, Material,
@@ -99,14 +99,11 @@ pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
     DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
 }
 
-fn window(l: &PointLight, d: DVec3) -> f64 {
-    crate::range_window(d.length_squared(), f64::from(l.range))
-}
-
-/// Specular and diffuse radiance of one surface point lit by `lights`, in a shading mode.
+/// Specular and diffuse radiance of one surface point lit by `lights` (any type, through
+/// [`Light::incidence`]), in a shading mode.
 pub fn shade(
     s: &SurfacePoint,
-    lights: &[PointLight],
+    lights: &[Light],
     mode: ShadingMode,
     specular: &LtcTable,
     diffuse: &LtcTable,
@@ -124,12 +121,11 @@ pub fn shade(
             let f0 = m.f0();
             let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
             for l in lights {
-                let d = l.position.as_dvec3() - s.position;
-                if n.dot(d) <= 0.0 {
+                let (w, irradiance) = l.incidence(s.position);
+                if n.dot(w) <= 0.0 {
                     continue;
                 }
-                let e = (l.color * l.intensity).as_dvec3() / d.length_squared() * window(l, d);
-                let w = d.normalize();
+                let e = l.color.as_dvec3() * irradiance;
                 let local = DVec3::new(t1.dot(w), t2.dot(w), n.dot(w));
                 spec += e * ls.ltc.eval(local);
                 diff += e * ld.ltc.eval(local);
@@ -139,15 +135,14 @@ pub fn shade(
         ShadingMode::Brdf => {
             let alpha = alpha_from_roughness(m.roughness);
             for l in lights {
-                let d = l.position.as_dvec3() - s.position;
-                let w = d.normalize_or_zero();
+                let (w, irradiance) = l.incidence(s.position);
                 let nl = n.dot(w);
                 if nl <= 0.0 {
                     continue;
                 }
                 let h = (s.view + w).normalize();
                 let (nh, lh) = (n.dot(h).clamp(0.0, 1.0), w.dot(h).clamp(0.0, 1.0));
-                let e = (l.color * l.intensity).as_dvec3() / d.length_squared() * nl * window(l, d);
+                let e = l.color.as_dvec3() * irradiance * nl;
                 let dv = d_ggx(nh, alpha) * visibility_smith_ggx_correlated(nv, nl, alpha);
                 spec += e * dv * fresnel_schlick(m.f0(), lh);
                 diff += e * diffuse_burley(nv, nl, lh, m.roughness);
@@ -156,9 +151,8 @@ pub fn shade(
         }
         ShadingMode::Floor => {
             for l in lights {
-                let d = l.position.as_dvec3() - s.position;
-                let nl = n.dot(d.normalize_or_zero()).max(0.0);
-                diff += (l.color * l.intensity).as_dvec3() / d.length_squared() * nl * window(l, d);
+                let (w, irradiance) = l.incidence(s.position);
+                diff += l.color.as_dvec3() * irradiance * n.dot(w).max(0.0);
             }
             (DVec3::ZERO, diff)
         }
@@ -170,7 +164,7 @@ pub fn shade(
 pub fn shade_image(
     g: &GBufferData,
     camera: &Camera,
-    lights: &[PointLight],
+    lights: &[Light],
     mode: ShadingMode,
     specular: &LtcTable,
     diffuse: &LtcTable,

@@ -64,12 +64,13 @@ pub use error::{ReadbackError, RenderError};
 pub use frame::{FrameTargets, LightSet, PixelSums};
 pub use gpu::GpuContext;
 pub use lights::{
-    random_lights, range_window, GpuPointLight, LightRange, PointLight, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
+    random_lights, range_window, spot_attenuation, spot_scale_offset, GpuLight, GpuLightCone, Light,
+    LightKind, LightRange, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
 };
 pub use passes::{ClusterStats, GBufferPass, LightAssignPass, LightingPass, ResolvePass, BATCH_SIZE};
 pub use renderer::Renderer;
 pub use scene::{
-    AlphaMode, Bounds, Camera, GpuScene, Instance, Material, Mesh, Scene, Vertex, GRID_METALLIC,
+    AlphaMode, Bounds, Camera, GpuScene, Instance, LightMix, Material, Mesh, Scene, Vertex, GRID_METALLIC,
     GRID_ROUGHNESS,
 };
 pub use settings::{FrameSettings, LightLoop, Output, ShadingMode, ToneMap, View};

@@ -90,7 +90,7 @@ pub struct FrameRecord<'a> {
     /// Vertical field of view, degrees.
     pub fov_y_degrees: f32,
     /// Every light.
-    pub lights: &'a [crate::PointLight],
+    pub lights: &'a [crate::Light],
     /// GPU seconds per pass, where timestamps are available.
     pub gpu_times: Option<crate::PassTimes>,
 }

@@ -8,7 +8,7 @@ use crate::passes::{ClusterStats, GBuffer, GBufferPass, LightAssignPass, Lightin
 use crate::scene::{Camera, GpuScene};
 use crate::settings::{FrameSettings, LightLoop};
 use crate::timing::{GpuTimer, PassTimes};
-use crate::{LtcGpuTables, PointLight, RenderError};
+use crate::{Light, LtcGpuTables, RenderError};
 
 /// A complete frame: G-buffer, light assignment (clustered loop), lighting and resolve, on the
 /// caller's device and queue.
@@ -126,7 +126,7 @@ impl Renderer {
     }
 
     /// The current lights.
-    pub fn lights(&self) -> &[PointLight] {
+    pub fn lights(&self) -> &[Light] {
         self.lights.lights()
     }
 
@@ -165,7 +165,7 @@ impl Renderer {
 
     /// Replaces the light list. Lists longer than a batch are drawn in several dispatches; a list
     /// beyond what the device can bind is refused with [`RenderError::TooManyLights`].
-    pub fn set_lights(&mut self, device: &wgpu::Device, lights: &[PointLight]) -> Result<(), RenderError> {
+    pub fn set_lights(&mut self, device: &wgpu::Device, lights: &[Light]) -> Result<(), RenderError> {
         let capacity = self.lights.cluster_capacity();
         self.lights = LightSet::new(device, &self.lighting_pass, &self.assign_pass, lights, capacity)?;
         Ok(())
@@ -177,7 +177,7 @@ impl Renderer {
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        lights: &[PointLight],
+        lights: &[Light],
     ) -> Result<(), RenderError> {
         if lights.is_empty() || !self.lights.write(queue, lights) {
             return self.set_lights(device, lights);

@@ -69,6 +69,7 @@ pub fn constants() -> String {
         ToneMap::WGSL_CONSTANTS,
         crate::scene::AlphaMode::WGSL_CONSTANTS,
         crate::scene::TEXTURE_FLAGS,
+        crate::lights::LIGHT_KIND_CONSTANTS,
     ] {
         for &(name, value) in list {
             add(name, value);
@@ -211,10 +212,10 @@ mod tests {
         use crate::frame::{BatchUniform, FrameUniform};
         use crate::passes::{CameraUniform, ClusterStatsRaw, GridUniform, ResolveUniform};
         mirrors!(FrameUniform, LIGHTING, "Frame", [camera_pos, forward, right, up, size]);
-        mirrors!(crate::GpuPointLight, LIGHTING, "Light", [position_range, intensity]);
-        mirrors!(BatchUniform, LIGHTING, "Batch", [first, count, _pad0, _pad1]);
-        mirrors!(GridUniform, LIGHTING, "ClusterGrid", [dims, view, proj, limits]);
-        mirrors!(GridUniform, LIGHT_ASSIGN, "ClusterGrid", [dims, view, proj, limits]);
+        mirrors!(crate::GpuLight, LIGHTING, "Light", [position_range, intensity]);
+        mirrors!(BatchUniform, LIGHTING, "Batch", [first, count, spot_begin, directional_begin]);
+        mirrors!(GridUniform, LIGHTING, "ClusterGrid", [dims, view, proj, limits, lights]);
+        mirrors!(GridUniform, LIGHT_ASSIGN, "ClusterGrid", [dims, view, proj, limits, lights]);
         mirrors!(ClusterStatsRaw, LIGHT_ASSIGN, "ClusterStats", [total, max_count, overflow, capacity]);
         // The tables' header, then the nodes (a runtime-sized array) right after it.
         let (_, members) = wgsl_struct(LIGHTING, "LtcTables");

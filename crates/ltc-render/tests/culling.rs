@@ -7,7 +7,7 @@ mod common;
 
 use common::max_rel_diff;
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, LightLoop, PointLight, Renderer, Scene, ShadingMode, View,
+    FrameSettings, GpuContext, GpuScene, Light, LightLoop, Renderer, Scene, ShadingMode, View,
     DEFAULT_IRRADIANCE_CUTOFF,
 };
 
@@ -21,15 +21,10 @@ fn settings(mode: ShadingMode, light_loop: LightLoop) -> FrameSettings {
 
 /// Lights that straddle cluster borders, the near plane, the far plane and the camera, lights
 /// behind the camera and beyond the far plane reaching in, and lights with a derived range.
-fn hard_lights(scene: &Scene) -> Vec<PointLight> {
+fn hard_lights(scene: &Scene) -> Vec<Light> {
     let cam = scene.camera;
     let fwd = (cam.target - cam.position).normalize();
-    let light = |p: Vec3, range: f32| PointLight {
-        position: p,
-        color: Vec3::new(1.0, 0.8, 0.6),
-        intensity: 2.0,
-        range,
-    };
+    let light = |p: Vec3, range: f32| Light::point(p, Vec3::new(1.0, 0.8, 0.6), 2.0).with_range(range);
     let mut v = vec![
         light(cam.position, 2.0),                          // at the camera
         light(cam.position + fwd * cam.near, 1.0),         // on the near plane

@@ -210,24 +210,44 @@ fn a_node_cycle_is_an_error_not_a_hang() {
 }
 
 #[test]
-fn spot_and_directional_lights_are_reported_and_point_lights_load() {
+fn every_khr_lights_punctual_type_loads_with_its_node_transform() {
+    use ltc_render::LightKind;
     let path = quad_file("lights", 16, |root, _| {
         root["extensionsUsed"] = json!(["KHR_lights_punctual"]);
         root["extensions"] = json!({ "KHR_lights_punctual": { "lights": [
             { "type": "point", "intensity": 20.0, "color": [1.0, 0.5, 0.25], "range": 3.0 },
-            { "type": "spot", "name": "Spot", "spot": {} },
-            { "type": "directional", "name": "Sun" },
+            { "type": "spot", "name": "Spot", "intensity": 8.0, "spot": { "innerConeAngle": 0.2, "outerConeAngle": 0.5 } },
+            { "type": "directional", "name": "Sun", "intensity": 3.0 },
+            { "type": "spot", "name": "Default cone", "spot": {} },
+            { "type": "spot", "name": "Bad cone", "spot": { "innerConeAngle": 0.9, "outerConeAngle": 0.3 } },
         ] } });
-        let light = |i: u32, t: [f32; 3]| json!({ "translation": t, "extensions": { "KHR_lights_punctual": { "light": i } } });
-        root["nodes"] = json!([{ "mesh": 0 }, light(0, [0.0, 0.0, 2.0]), light(1, [0.0, 1.0, 2.0]), light(2, [0.0, 2.0, 2.0])]);
-        root["scenes"] = json!([{ "nodes": [0, 1, 2, 3] }]);
+        // Rotated -90 degrees about x: the node's -Z points down (-Y).
+        let down = [-std::f32::consts::FRAC_1_SQRT_2, 0.0, 0.0, std::f32::consts::FRAC_1_SQRT_2];
+        let light = |i: u32, t: [f32; 3]| json!({ "translation": t, "rotation": down, "extensions": { "KHR_lights_punctual": { "light": i } } });
+        root["nodes"] = json!([{ "mesh": 0 }, light(0, [0.0, 0.0, 2.0]), light(1, [0.0, 1.0, 2.0]), light(2, [0.0, 2.0, 2.0]), light(3, [1.0, 1.0, 0.0]), light(4, [2.0, 1.0, 0.0])]);
+        root["scenes"] = json!([{ "nodes": [0, 1, 2, 3, 4, 5] }]);
     });
     let loaded = load(&path).expect("loads");
     let l = &loaded.scene.lights;
-    assert_eq!(l.len(), 1);
-    assert_eq!((l[0].position, l[0].intensity, l[0].range), (glam::Vec3::new(0.0, 0.0, 2.0), 20.0, 3.0));
-    assert!(loaded.warnings.iter().any(|w| w.contains("light 'Spot' is a spot light")));
-    assert!(loaded.warnings.iter().any(|w| w.contains("light 'Sun' is a directional light")));
+    assert_eq!(l.len(), 5, "{l:?}");
+    assert_eq!(
+        (l[0].kind, l[0].position, l[0].intensity, l[0].range),
+        (LightKind::Point, glam::Vec3::new(0.0, 0.0, 2.0), 20.0, 3.0)
+    );
+    assert_eq!(l[1].kind, LightKind::Spot { inner_cone_angle: 0.2, outer_cone_angle: 0.5 });
+    assert_eq!((l[1].position, l[1].intensity), (glam::Vec3::new(0.0, 1.0, 2.0), 8.0));
+    assert!((l[1].direction - glam::Vec3::NEG_Y).length() < 1e-6, "{:?}", l[1].direction);
+    assert_eq!((l[2].kind, l[2].intensity), (LightKind::Directional, 3.0));
+    assert!((l[2].direction - glam::Vec3::NEG_Y).length() < 1e-6, "{:?}", l[2].direction);
+    // The specification's defaults: inner 0, outer pi/4.
+    assert_eq!(
+        l[3].kind,
+        LightKind::Spot { inner_cone_angle: 0.0, outer_cone_angle: std::f32::consts::FRAC_PI_4 }
+    );
+    // inner > outer: clamped, with a warning that names the light.
+    assert_eq!(l[4].kind, LightKind::Spot { inner_cone_angle: 0.3, outer_cone_angle: 0.3 });
+    assert!(loaded.warnings.iter().any(|w| w.contains("'Bad cone'")), "{:?}", loaded.warnings);
+    assert_eq!(loaded.warnings.len(), 1, "{:?}", loaded.warnings);
 }
 
 #[test]

@@ -8,7 +8,7 @@ use common::max_rel_diff;
 use glam::{Mat4, Vec3};
 use ltc_render::cpu::shade_image;
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, Instance, Material, Mesh, PointLight, RenderError, Renderer, Scene,
+    FrameSettings, GpuContext, GpuScene, Instance, Light, Material, Mesh, RenderError, Renderer, Scene,
     ShadingMode, View,
 };
 
@@ -52,7 +52,7 @@ fn save_failure(name: &str, size: (u32, u32), actual: &[[f32; 4]], expected: &[[
 
 /// GPU radiance against the CPU twin on the same G-buffer: relative error per pixel and channel
 /// ≤ 1e-3, pixels below 1e-4 of the image maximum excepted.
-fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[PointLight], mode: ShadingMode, name: &str) {
+fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[Light], mode: ShadingMode, name: &str) {
     let size = (96, 64);
     let mut r = renderer(gpu, size);
     r.set_lights(&gpu.device, lights).expect("lights");
@@ -130,7 +130,7 @@ fn ltc_is_within_five_percent_of_the_brdf_on_the_default_scene() {
 /// A scene of edge cases: a plane seen at grazing angle, spheres at roughness 0 and 1, metallic
 /// 0 and 1, a sphere whose normals point inward (facing away from the viewer), lights on the
 /// surface, inside a sphere and behind the plane.
-fn edge_scene() -> (Scene, Vec<PointLight>) {
+fn edge_scene() -> (Scene, Vec<Light>) {
     let mut s = Scene::sphere_grid();
     let inward = Mesh {
         vertices: Mesh::uv_sphere(16, 8)
@@ -155,7 +155,7 @@ fn edge_scene() -> (Scene, Vec<PointLight>) {
     }
     s.camera.position = Vec3::new(0.0, 0.05, 6.0); // grazing over the plane
     s.camera.target = Vec3::new(0.0, 0.0, 0.0);
-    let white = |p: Vec3| PointLight { position: p, color: Vec3::ONE, intensity: 5.0, range: 0.0 };
+    let white = |p: Vec3| Light::point(p, Vec3::ONE, 5.0);
     let mut lights = vec![
         white(Vec3::new(0.0, 0.0, 0.0)),    // on the plane
         white(Vec3::new(-3.0, 0.8, -1.5)),  // at a sphere's surface (r = 0.4 at y = 0.4)
@@ -219,14 +219,13 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     // 65,536 lights: 64 batches; the sum equals one batch of 1,024 with 64× the intensity
     // when every batch repeats the same lights.
     let base = scene.random_lights(5, 1024);
-    let many: Vec<PointLight> = (0..64).flat_map(|_| base.iter().copied()).collect();
+    let many: Vec<Light> = (0..64).flat_map(|_| base.iter().copied()).collect();
     assert_eq!(many.len(), 65_536);
     r.set_lights(&gpu.device, &many).expect("65,536 lights");
     assert_eq!(r.light_set().batch_count(), 64);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("render");
     let big = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-    let boosted: Vec<PointLight> =
-        base.iter().map(|l| PointLight { intensity: l.intensity * 64.0, ..*l }).collect();
+    let boosted: Vec<Light> = base.iter().map(|l| Light { intensity: l.intensity * 64.0, ..*l }).collect();
     r.set_lights(&gpu.device, &boosted).expect("lights");
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("render");
     let one = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
@@ -249,7 +248,7 @@ fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
     assert!(max >= 32_768);
     let mut r =
         Renderer::new(&device, &queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
-    let lights = vec![PointLight { position: Vec3::Y, color: Vec3::ONE, intensity: 1.0, range: 0.0 }; 40_000];
+    let lights = vec![Light::point(Vec3::Y, Vec3::ONE, 1.0); 40_000];
     match r.set_lights(&device, &lights) {
         Err(e @ RenderError::TooManyLights { .. }) => assert!(e.to_string().contains("40000 lights")),
         other => panic!("expected TooManyLights, got {:?}", other.err()),

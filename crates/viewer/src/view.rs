@@ -5,8 +5,8 @@
 use crate::OrbitCamera;
 use glam::Vec3;
 use ltc_render::{
-    wgpu, FrameSettings, GpuScene, LightLoop, LightRange, Output, PassTimes, PointLight, RenderError,
-    Renderer, Scene, ShadingMode, ToneMap, View,
+    wgpu, FrameSettings, GpuScene, Light, LightLoop, LightRange, Output, PassTimes, RenderError, Renderer,
+    Scene, ShadingMode, ToneMap, View,
 };
 
 /// What the view shows (`--mode` on the command line).
@@ -84,7 +84,7 @@ pub struct ViewCore {
     /// The renderer (on the caller's device).
     pub renderer: Renderer,
     gpu_scene: GpuScene,
-    base_lights: Vec<PointLight>,
+    base_lights: Vec<Light>,
     lights_key: (usize, u64, u32),
     applied_override: Option<(f32, f32)>,
     time: f32,
@@ -290,7 +290,7 @@ impl ViewCore {
         let diagonal = |(lo, hi): (Vec3, Vec3)| (hi - lo).length();
         let radius =
             0.35 * diagonal(self.scene.light_bounds) / diagonal(ltc_render::scene::SPHERE_GRID_LIGHT_BOUNDS);
-        let lights: Vec<PointLight> = self
+        let lights: Vec<Light> = self
             .base_lights
             .iter()
             .enumerate()
@@ -300,7 +300,7 @@ impl ViewCore {
                 let w = 0.4 + 0.6 * ((i * 7919) % 97) as f32 / 97.0;
                 let offset = Vec3::new((t * w + phase).cos(), 0.0, (t * w + phase).sin()) * radius;
                 range.apply(
-                    PointLight { position: l.position + offset, intensity: l.intensity * k, ..*l },
+                    Light { position: l.position + offset, intensity: l.intensity * k, ..*l },
                     light_loop,
                 )
             })

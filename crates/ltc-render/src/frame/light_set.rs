@@ -1,13 +1,16 @@
 //! [`LightSet`]: everything whose lifetime is the light list's.
 
-use crate::lights::{GpuPointLight, PointLight};
+use crate::lights::{GpuLight, GpuLightCone, Light};
 use crate::passes::{LightAssignPass, LightingPass, BATCH_SIZE};
 use crate::RenderError;
 
-pub(crate) const LIGHT_BYTES: u64 = std::mem::size_of::<GpuPointLight>() as u64;
+pub(crate) const LIGHT_BYTES: u64 = std::mem::size_of::<GpuLight>() as u64;
 
 /// Bytes of one brute-force batch: the uniform window one dispatch binds.
 pub(crate) const BATCH_BYTES: u64 = BATCH_SIZE as u64 * LIGHT_BYTES;
+pub(crate) const CONE_BYTES: u64 = std::mem::size_of::<GpuLightCone>() as u64;
+/// Bytes of one batch's window of the direction array.
+pub(crate) const BATCH_CONE_BYTES: u64 = BATCH_SIZE as u64 * CONE_BYTES;
 
 /// Light references the cluster lists of a new light set hold before they first grow.
 pub(crate) const INITIAL_CLUSTER_CAPACITY: u32 = 1 << 20;
@@ -18,16 +21,21 @@ pub(crate) const INITIAL_CLUSTER_CAPACITY: u32 = 1 << 20;
 pub(crate) struct BatchUniform {
     pub(crate) first: u32,
     pub(crate) count: u32,
-    pub(crate) _pad0: u32,
-    pub(crate) _pad1: u32,
+    pub(crate) spot_begin: u32,
+    pub(crate) directional_begin: u32,
 }
 
 /// A light list on the GPU: the light buffer, the per-batch uniforms of the brute-force loop,
 /// the cluster index list of the clustered loop, and the bind groups over them.
 /// [`crate::Renderer::set_lights`] rebuilds it; a resize does not touch it.
+///
+/// The light buffer holds the lights in type order — point, spot, directional lights, each type
+/// in the order given — so that each loop runs over one type.
 pub struct LightSet {
-    lights: Vec<PointLight>,
+    lights: Vec<Light>,
+    type_counts: [u32; 3],
     pub(crate) buffer: wgpu::Buffer,
+    pub(crate) cones: wgpu::Buffer,
     batches: wgpu::Buffer,
     pub(crate) batch_stride: u64,
     pub(crate) cluster_indices: wgpu::Buffer,
@@ -60,7 +68,7 @@ impl LightSet {
         device: &wgpu::Device,
         lighting: &LightingPass,
         assign: &LightAssignPass,
-        lights: &[PointLight],
+        lights: &[Light],
         cluster_capacity: u32,
     ) -> Result<Self, RenderError> {
         use wgpu::util::DeviceExt;
@@ -75,25 +83,36 @@ impl LightSet {
         }
         let batch = BATCH_SIZE as usize;
         let nbatches = lights.len().div_ceil(batch).max(1);
-        let mut raw: Vec<GpuPointLight> = lights.iter().map(GpuPointLight::from).collect();
+        let type_counts = type_counts(lights);
+        let (mut raw, mut raw_cones) = gpu_lights(lights);
         // Whole batches: each binds a full BATCH_SIZE window; the padding is never read.
         raw.resize(nbatches * batch, bytemuck::Zeroable::zeroed());
+        raw_cones.resize(nbatches * batch, bytemuck::Zeroable::zeroed());
+        let usage = wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("lights"),
             contents: bytemuck::cast_slice(&raw),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            usage,
+        });
+        let cones = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("light cones"),
+            contents: bytemuck::cast_slice(&raw_cones),
+            usage,
         });
         let batch_stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         let mut batch_bytes = vec![0u8; nbatches * batch_stride as usize];
+        let spots_at = type_counts[0];
+        let directionals_at = type_counts[0] + type_counts[1];
         for b in 0..nbatches {
             let first = (b * batch) as u32;
             let count = (lights.len() as u32).saturating_sub(first).min(BATCH_SIZE);
+            let within = |at: u32| at.saturating_sub(first).min(count);
             let o = b * batch_stride as usize;
             batch_bytes[o..o + 16].copy_from_slice(bytemuck::bytes_of(&BatchUniform {
                 first,
                 count,
-                _pad0: 0,
-                _pad1: 0,
+                spot_begin: within(spots_at),
+                directional_begin: within(directionals_at),
             }));
         }
         let batches = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -104,10 +123,12 @@ impl LightSet {
         let cluster_capacity = cluster_capacity.clamp(1, Self::max_cluster_refs(device));
         let cluster_indices = cluster_index_buffer(device, cluster_capacity);
         Ok(Self {
-            lighting_group: lighting.bind_lights(device, &buffer, &batches, assign, &cluster_indices),
-            assign_group: assign.bind(device, &buffer, &cluster_indices),
+            lighting_group: lighting.bind_lights(device, &buffer, &cones, &batches, assign, &cluster_indices),
+            assign_group: assign.bind(device, &buffer, &cones, &cluster_indices),
             lights: lights.to_vec(),
+            type_counts,
             buffer,
+            cones,
             batches,
             batch_stride,
             cluster_indices,
@@ -116,8 +137,13 @@ impl LightSet {
     }
 
     /// The lights, as given.
-    pub fn lights(&self) -> &[PointLight] {
+    pub fn lights(&self) -> &[Light] {
         &self.lights
+    }
+
+    /// How many point, spot and directional lights the set holds.
+    pub fn type_counts(&self) -> [u32; 3] {
+        self.type_counts
     }
 
     /// Number of lights.
@@ -135,7 +161,8 @@ impl LightSet {
         (self.lights.len() as u32).div_ceil(BATCH_SIZE)
     }
 
-    /// The light buffer: [`crate::GpuPointLight`]s, padded to whole batches.
+    /// The light buffer: [`crate::GpuLight`]s in type order (points, spots, directionals),
+    /// padded to whole batches.
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
     }
@@ -145,14 +172,15 @@ impl LightSet {
         self.cluster_capacity
     }
 
-    /// Overwrites the lights in place (one buffer write) when the count is unchanged; returns
-    /// `false`, changing nothing, when it is not.
-    pub(crate) fn write(&mut self, queue: &wgpu::Queue, lights: &[PointLight]) -> bool {
-        if lights.len() != self.lights.len() {
+    /// Overwrites the lights in place (one buffer write) when the count of each type is
+    /// unchanged; returns `false`, changing nothing, when it is not.
+    pub(crate) fn write(&mut self, queue: &wgpu::Queue, lights: &[Light]) -> bool {
+        if lights.len() != self.lights.len() || type_counts(lights) != self.type_counts {
             return false;
         }
-        let raw: Vec<GpuPointLight> = lights.iter().map(GpuPointLight::from).collect();
+        let (raw, raw_cones) = gpu_lights(lights);
         queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&raw));
+        queue.write_buffer(&self.cones, 0, bytemuck::cast_slice(&raw_cones));
         self.lights.clear();
         self.lights.extend_from_slice(lights);
         true
@@ -172,11 +200,39 @@ impl LightSet {
         }
         self.cluster_capacity = refs.next_power_of_two().min(max);
         self.cluster_indices = cluster_index_buffer(device, self.cluster_capacity);
-        self.lighting_group =
-            lighting.bind_lights(device, &self.buffer, &self.batches, assign, &self.cluster_indices);
-        self.assign_group = assign.bind(device, &self.buffer, &self.cluster_indices);
+        self.lighting_group = lighting.bind_lights(
+            device,
+            &self.buffer,
+            &self.cones,
+            &self.batches,
+            assign,
+            &self.cluster_indices,
+        );
+        self.assign_group = assign.bind(device, &self.buffer, &self.cones, &self.cluster_indices);
         Ok(())
     }
+}
+
+/// How many lights of each type (by [`crate::LightKind::code`]).
+fn type_counts(lights: &[Light]) -> [u32; 3] {
+    let mut n = [0u32; 3];
+    for l in lights {
+        n[l.kind.code() as usize] += 1;
+    }
+    n
+}
+
+/// The GPU records and their cones in type order, each type in the order given.
+fn gpu_lights(lights: &[Light]) -> (Vec<GpuLight>, Vec<GpuLightCone>) {
+    let mut raw = Vec::with_capacity(lights.len());
+    let mut cones = Vec::with_capacity(lights.len());
+    for code in 0..3 {
+        for l in lights.iter().filter(|l| l.kind.code() == code) {
+            raw.push(GpuLight::from(l));
+            cones.push(GpuLightCone::from(l));
+        }
+    }
+    (raw, cones)
 }
 
 fn cluster_index_buffer(device: &wgpu::Device, capacity: u32) -> wgpu::Buffer {

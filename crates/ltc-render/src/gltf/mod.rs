@@ -20,7 +20,7 @@ mod material;
 mod mesh;
 
 use crate::scene::{Camera, Instance, Material, Scene};
-use crate::PointLight;
+use crate::Light;
 use glam::{Mat4, Vec3};
 use std::collections::HashMap;
 use std::path::Path;
@@ -374,27 +374,37 @@ impl<'a> Builder<'a> {
 
     fn light(&mut self, light: &gltf::khr_lights_punctual::Light<'_>, world: Mat4) {
         let name = light.name().map_or(format!("light {}", light.index()), |n| format!("light '{n}'"));
-        match light.kind() {
-            gltf::khr_lights_punctual::Kind::Point => {
-                let intensity = light.intensity();
-                if !intensity.is_finite() || intensity < 0.0 {
-                    self.problems.warn(format!("{name} has an invalid intensity and is not drawn"));
-                    return;
-                }
-                self.scene.lights.push(PointLight {
-                    position: world.transform_point3(Vec3::ZERO),
-                    color: Vec3::from(light.color()).max(Vec3::ZERO),
-                    intensity,
-                    range: light.range().filter(|r| r.is_finite() && *r > 0.0).unwrap_or(0.0),
-                });
-            }
-            gltf::khr_lights_punctual::Kind::Spot { .. } => self
-                .problems
-                .warn(format!("{name} is a spot light; spot lights are not supported yet (not drawn)")),
-            gltf::khr_lights_punctual::Kind::Directional => self.problems.warn(format!(
-                "{name} is a directional light; directional lights are not supported yet (not drawn)"
-            )),
+        let intensity = light.intensity();
+        if !intensity.is_finite() || intensity < 0.0 {
+            self.problems.warn(format!("{name} has an invalid intensity and is not drawn"));
+            return;
         }
+        let color = Vec3::from(light.color()).max(Vec3::ZERO);
+        let range = light.range().filter(|r| r.is_finite() && *r > 0.0).unwrap_or(0.0);
+        // KHR_lights_punctual: a light sits at its node's origin and points along its -Z.
+        let position = world.transform_point3(Vec3::ZERO);
+        let direction = world.transform_vector3(Vec3::NEG_Z);
+        if !direction.is_finite() || direction.length_squared() < 1e-20 {
+            self.problems.warn(format!("{name}'s node transform has no direction; the light is not drawn"));
+            return;
+        }
+        let light = match light.kind() {
+            gltf::khr_lights_punctual::Kind::Point => Light::point(position, color, intensity),
+            gltf::khr_lights_punctual::Kind::Spot { inner_cone_angle, outer_cone_angle } => {
+                let (inner, outer) = (inner_cone_angle, outer_cone_angle);
+                if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer) {
+                    self.problems.warn(format!(
+                        "{name} has cone angles inner {inner} and outer {outer} (0 <= inner <= outer expected); \
+                         drawn with them clamped"
+                    ));
+                }
+                let outer = if outer.is_finite() { outer } else { std::f32::consts::FRAC_PI_4 };
+                let inner = if inner.is_finite() { inner } else { 0.0 };
+                Light::spot(position, direction, color, intensity, inner, outer)
+            }
+            gltf::khr_lights_punctual::Kind::Directional => Light::directional(direction, color, intensity),
+        };
+        self.scene.lights.push(light.with_range(range));
     }
 
     fn material(&mut self, m: &gltf::Material<'_>) -> usize {

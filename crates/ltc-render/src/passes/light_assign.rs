@@ -9,6 +9,8 @@ pub const CLUSTERS_Y: u32 = 18;
 /// Depth slices, exponentially spaced between the camera's near and far planes.
 pub const CLUSTERS_Z: u32 = 48;
 const CLUSTER_COUNT: u64 = (CLUSTERS_X * CLUSTERS_Y * CLUSTERS_Z) as u64;
+/// List slots: two per cluster, its point lights and its spot lights.
+const SLOT_COUNT: u64 = 2 * CLUSTER_COUNT;
 
 /// What the last light assignment produced, read back from the GPU.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
@@ -31,6 +33,7 @@ pub(crate) struct GridUniform {
     pub(crate) view: [[f32; 4]; 4],
     pub(crate) proj: [f32; 4],
     pub(crate) limits: [u32; 4],
+    pub(crate) lights: [u32; 4],
 }
 
 /// The assignment's statistics (`ClusterStats` in `light_assign.wgsl`).
@@ -74,6 +77,7 @@ impl LightAssignPass {
                 storage_entry(4, c, false),
                 storage_entry(5, c, false),
                 storage_entry(6, c, false),
+                storage_entry(7, c, true),
             ],
         });
         let module = crate::shaders::module(device, crate::shaders::LIGHT_ASSIGN)?;
@@ -100,9 +104,9 @@ impl LightAssignPass {
                 std::mem::size_of::<GridUniform>() as u64,
                 wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             ),
-            counts: buf("cluster counts", CLUSTER_COUNT * 4, rw),
-            offsets: buf("cluster offsets", CLUSTER_COUNT * 4, rw),
-            cursors: buf("cluster cursors", CLUSTER_COUNT * 4, rw),
+            counts: buf("cluster counts", SLOT_COUNT * 4, rw),
+            offsets: buf("cluster offsets", SLOT_COUNT * 4, rw),
+            cursors: buf("cluster cursors", SLOT_COUNT * 4, rw),
             stats: buf("cluster stats", std::mem::size_of::<ClusterStatsRaw>() as u64, rw),
             stats_readback: buf(
                 "cluster stats readback",
@@ -118,6 +122,7 @@ impl LightAssignPass {
         &self,
         device: &wgpu::Device,
         lights: &wgpu::Buffer,
+        cones: &wgpu::Buffer,
         indices: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -131,6 +136,7 @@ impl LightAssignPass {
                 buffer_entry(4, &self.cursors),
                 buffer_entry(5, indices),
                 buffer_entry(6, &self.stats),
+                buffer_entry(7, cones),
             ],
         })
     }
@@ -147,11 +153,13 @@ impl LightAssignPass {
         let aspect = size.0 as f32 / size.1 as f32;
         let t = (0.5 * camera.fov_y).tan();
         let capacity = lights.cluster_capacity();
+        let [points, spots, directionals] = lights.type_counts();
         let grid = GridUniform {
-            dims: [CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z, lights.len() as u32],
+            dims: [CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z, points + spots],
             view: glam::Mat4::look_at_rh(camera.position, camera.target, glam::Vec3::Y).to_cols_array_2d(),
             proj: [1.0 / (t * aspect), 1.0 / t, camera.near, camera.far],
             limits: [capacity, size.0, size.1, 0],
+            lights: [points, spots, directionals, 0],
         };
         uploads.write(&self.grid, bytemuck::bytes_of(&grid));
         let stats = ClusterStatsRaw { total: 0, max_count: 0, overflow: 0, capacity };
@@ -172,7 +180,8 @@ impl LightAssignPass {
             timestamp_writes: timestamps,
         });
         pass.set_bind_group(0, &lights.assign_group, &[]);
-        let groups = (lights.len() as u32).div_ceil(64).max(1);
+        let [points, spots, _] = lights.type_counts();
+        let groups = (points + spots).div_ceil(64).max(1);
         pass.set_pipeline(&self.count);
         pass.dispatch_workgroups(groups, 1, 1);
         pass.set_pipeline(&self.scan);

@@ -1,5 +1,5 @@
 use super::{buffer_entry, compute_pipeline, storage_entry, uniform_entry, LightAssignPass};
-use crate::frame::{Frame, FrameInputs, BATCH_BYTES};
+use crate::frame::{Frame, FrameInputs, BATCH_BYTES, BATCH_CONE_BYTES};
 use crate::settings::{LightLoop, ShadingMode};
 use crate::{LtcGpuTables, RenderError};
 
@@ -63,6 +63,8 @@ impl LightingPass {
                 storage_entry(4, c, true),
                 storage_entry(5, c, true),
                 storage_entry(6, c, true),
+                dynamic_uniform(7, BATCH_CONE_BYTES),
+                storage_entry(8, c, true),
             ],
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -106,6 +108,7 @@ impl LightingPass {
         &self,
         device: &wgpu::Device,
         lights: &wgpu::Buffer,
+        cones: &wgpu::Buffer,
         batches: &wgpu::Buffer,
         assign: &LightAssignPass,
         cluster_indices: &wgpu::Buffer,
@@ -128,6 +131,8 @@ impl LightingPass {
                 buffer_entry(4, &assign.counts),
                 buffer_entry(5, &assign.offsets),
                 buffer_entry(6, cluster_indices),
+                wgpu::BindGroupEntry { binding: 7, resource: window(cones, BATCH_CONE_BYTES) },
+                buffer_entry(8, cones),
             ],
         })
     }
@@ -161,12 +166,17 @@ impl LightingPass {
                 for b in 0..lights.batch_count() {
                     let light_offset = (u64::from(b) * BATCH_BYTES) as u32;
                     let batch_offset = (u64::from(b) * lights.batch_stride) as u32;
-                    pass.set_bind_group(3, &lights.lighting_group, &[light_offset, batch_offset]);
+                    let cone_offset = (u64::from(b) * BATCH_CONE_BYTES) as u32;
+                    pass.set_bind_group(
+                        3,
+                        &lights.lighting_group,
+                        &[light_offset, batch_offset, cone_offset],
+                    );
                     pass.dispatch_workgroups(groups.0, groups.1, 1);
                 }
             }
             LightLoop::Clustered => {
-                pass.set_bind_group(3, &lights.lighting_group, &[0, 0]);
+                pass.set_bind_group(3, &lights.lighting_group, &[0, 0, 0]);
                 pass.dispatch_workgroups(groups.0, groups.1, 1);
             }
         }
