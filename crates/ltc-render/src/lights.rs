@@ -203,7 +203,11 @@ impl Light {
         }
         let d = self.position.as_dvec3() - p;
         let d2 = d.length_squared();
-        let w = d.normalize_or_zero();
+        if d2 <= 0.0 {
+            // At the light itself: no direction, and no surface faces it (the shaders skip it).
+            return (DVec3::ZERO, 0.0);
+        }
+        let w = d / d2.sqrt();
         let mut e = intensity / d2 * range_window(d2, f64::from(self.range));
         if let LightKind::Spot { inner_cone_angle, outer_cone_angle } = self.kind {
             let (scale, offset) = spot_scale_offset(inner_cone_angle, outer_cone_angle);
@@ -438,4 +442,66 @@ pub fn random_lights(seed: u64, count: usize, min: Vec3, max: Vec3, intensity: f
             Light::point(min + (max - min) * t, color, intensity)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_spot_cone_follows_the_specification_at_its_edges() {
+        let spot =
+            |inner: f32, outer: f32| Light::spot(Vec3::ZERO, Vec3::NEG_Y, Vec3::ONE, 1.0, inner, outer);
+        let at = |l: &Light, angle: f64| l.incidence(DVec3::new(angle.sin(), -angle.cos(), 0.0)).1;
+        let s = spot(0.2, 0.4);
+        // Full inside the inner cone, zero outside the outer one, smooth and squared between.
+        assert_eq!(at(&s, 0.0), 1.0);
+        assert_eq!(at(&s, 0.19), 1.0);
+        assert_eq!(at(&s, 0.41), 0.0);
+        let (scale, offset) = spot_scale_offset(0.2, 0.4);
+        let mid = ((0.3f64.cos() * scale + offset).clamp(0.0, 1.0)).powi(2);
+        assert!((at(&s, 0.3) - mid).abs() < 1e-12 && mid > 0.0 && mid < 1.0);
+        // inner = outer: a hard edge (the specification's 0.001 floor on cos inner - cos outer).
+        let hard = spot(0.3, 0.3);
+        assert_eq!(at(&hard, 0.29), 1.0);
+        assert_eq!(at(&hard, 0.31), 0.0);
+        // inner > outer is clamped to inner = outer.
+        assert_eq!(spot(0.5, 0.3).kind, LightKind::Spot { inner_cone_angle: 0.3, outer_cone_angle: 0.3 });
+        // At the apex: no direction, no light, and no NaN.
+        assert_eq!(s.incidence(DVec3::ZERO), (DVec3::ZERO, 0.0));
+        // Behind the light: nothing.
+        assert_eq!(s.incidence(DVec3::new(0.0, 1.0, 0.0)).1, 0.0);
+    }
+
+    #[test]
+    fn a_directional_light_has_no_falloff_no_range_and_shines_along_its_direction() {
+        let sun = Light::directional(Vec3::new(0.0, -2.0, 0.0), Vec3::ONE, 4.0).with_range(3.0);
+        for p in [DVec3::ZERO, DVec3::new(100.0, -50.0, 7.0)] {
+            assert_eq!(sun.incidence(p), (DVec3::Y, 4.0));
+        }
+        let gpu = GpuLight::from(&sun);
+        assert_eq!(gpu.position_range[3], 0.0, "no range on the GPU either");
+        assert_eq!(gpu.intensity[3], 0.0);
+        assert_eq!(GpuLightCone::from(&sun).cone, [0.0, -1.0, 0.0, 0.0]);
+        assert_eq!(LightRange::Fixed(2.0).apply(sun, crate::LightLoop::Clustered), sun);
+        assert_eq!(sun.effective_range(1e-3), 0.0);
+    }
+
+    #[test]
+    fn lights_round_trip_through_their_khr_json() {
+        let lights = [
+            Light::point(Vec3::new(1.0, 2.0, 3.0), Vec3::ONE, 5.0).with_range(2.0),
+            Light::spot(Vec3::Y, Vec3::NEG_Y, Vec3::new(1.0, 0.5, 0.25), 8.0, 0.1, 0.6),
+            Light::directional(Vec3::NEG_Y, Vec3::ONE, 2.0),
+        ];
+        let json = serde_json::to_value(lights).expect("serialises");
+        assert_eq!(json[1]["type"], "spot");
+        assert!((json[1]["spot"]["outerConeAngle"].as_f64().expect("a number") - 0.6).abs() < 1e-6);
+        assert_eq!(json[0]["range"], 2.0);
+        assert!(json[2].get("position").is_none() && json[2].get("range").is_none());
+        let back: Vec<Light> = serde_json::from_value(json).expect("deserialises");
+        assert_eq!(back, lights);
+        let bad = serde_json::from_str::<Light>(r#"{"type":"area","color":[1,1,1],"intensity":1}"#);
+        assert!(bad.is_err_and(|e| e.to_string().contains("unknown light type `area`")));
+    }
 }

@@ -5,11 +5,11 @@
 mod common;
 
 use common::max_rel_diff;
+use common::twin::check_twin;
 use glam::{Mat4, Vec3};
-use ltc_render::cpu::shade_image;
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, Instance, Light, Material, Mesh, RenderError, Renderer, Scene,
-    ShadingMode, View,
+    FrameSettings, GpuContext, GpuScene, Instance, Light, LightLoop, Material, Mesh, RenderError, Renderer,
+    Scene, ShadingMode, View,
 };
 
 fn gpu() -> GpuContext {
@@ -27,87 +27,14 @@ fn settings(mode: ShadingMode) -> FrameSettings {
     FrameSettings { mode, ..Default::default() }
 }
 
-/// Writes `-actual` (GPU) and `-difference` images of a failed comparison under target/.
-fn save_failure(name: &str, size: (u32, u32), actual: &[[f32; 4]], expected: &[[f64; 3]]) -> String {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/test-output");
-    let _ = std::fs::create_dir_all(&dir);
-    let max = expected.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(1e-30, f64::max);
-    let to8 = |x: f64| ((x / max).clamp(0.0, 1.0).sqrt() * 255.0) as u8;
-    let a: Vec<u8> =
-        actual.iter().flat_map(|p| [to8(p[0].into()), to8(p[1].into()), to8(p[2].into()), 255]).collect();
-    let d: Vec<u8> = actual
-        .iter()
-        .zip(expected)
-        .flat_map(|(p, q)| {
-            let e = (0..3).map(|k| (f64::from(p[k]) - q[k]).abs()).fold(0.0, f64::max);
-            [to8(e * 100.0), 0, 0, 255]
-        })
-        .collect();
-    let pa = dir.join(format!("{name}-actual.png"));
-    let pd = dir.join(format!("{name}-difference.png"));
-    let _ = ltc_render::output::write_png(&pa, size.0, size.1, &a);
-    let _ = ltc_render::output::write_png(&pd, size.0, size.1, &d);
-    format!("wrote {} and {}", pa.display(), pd.display())
-}
-
-/// GPU radiance against the CPU twin on the same G-buffer: relative error per pixel and channel
-/// ≤ 1e-3, pixels below 1e-4 of the image maximum excepted.
-fn check_twin(gpu: &GpuContext, scene: &Scene, lights: &[Light], mode: ShadingMode, name: &str) {
-    let size = (96, 64);
-    let mut r = renderer(gpu, size);
-    r.set_lights(&gpu.device, lights).expect("lights");
-    let gs = GpuScene::new(&gpu.device, &gpu.queue, scene);
-    // The floor has no specular lobe: only its full view is compared.
-    let views: &[View] =
-        if mode == ShadingMode::Floor { &[View::Full] } else { &[View::Full, View::Specular] };
-    for &view in views {
-        let mut s = settings(mode);
-        s.output.view = view;
-        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
-        let got = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-        let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
-        let (spec, diff) = (
-            ltc_fit::embedded_table(ltc_fit::Lobe::Specular),
-            ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse),
-        );
-        let cpu = shade_image(&g, &scene.camera, lights, mode, &spec, &diff);
-        let want: Vec<[f64; 3]> = cpu
-            .iter()
-            .map(|[sp, di]| match view {
-                View::Specular => sp.to_array(),
-                _ => (*sp + *di).to_array(),
-            })
-            .collect();
-        let max = want.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0, f64::max);
-        assert!(max > 0.0, "{name}: the CPU image is black");
-        let mut worst = (0.0, 0);
-        for (i, (p, q)) in got.iter().zip(&want).enumerate() {
-            for k in 0..3 {
-                if q[k] < 1e-4 * max && f64::from(p[k]) < 1e-4 * max {
-                    continue;
-                }
-                let e = (f64::from(p[k]) - q[k]).abs() / q[k].max(1e-4 * max);
-                if e > worst.0 {
-                    worst = (e, i);
-                }
-            }
-        }
-        if worst.0 > 1e-3 {
-            let msg = save_failure(&format!("{name}-{view:?}"), size, &got, &want);
-            panic!("{name} {view:?}: relative error {} at pixel {} > 1e-3; {msg}", worst.0, worst.1);
-        }
-    }
-    gpu.check().expect("no validation error");
-}
-
 #[test]
 fn gpu_matches_cpu_twin_in_ltc_and_brdf_modes() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let lights = scene.random_lights(3, 100);
-    check_twin(&gpu, &scene, &lights, ShadingMode::Ltc, "twin-ltc");
-    check_twin(&gpu, &scene, &lights, ShadingMode::Brdf, "twin-brdf");
-    check_twin(&gpu, &scene, &lights, ShadingMode::Floor, "twin-floor");
+    check_twin(&gpu, &scene, &lights, ShadingMode::Ltc, LightLoop::BruteForce, "twin-ltc");
+    check_twin(&gpu, &scene, &lights, ShadingMode::Brdf, LightLoop::BruteForce, "twin-brdf");
+    check_twin(&gpu, &scene, &lights, ShadingMode::Floor, LightLoop::BruteForce, "twin-floor");
 }
 
 #[test]

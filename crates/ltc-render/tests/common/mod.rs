@@ -1,4 +1,5 @@
 pub mod gltf_writer;
+pub mod twin;
 
 /// The largest relative difference between two radiance images over RGB, with its pixel; values
 /// are compared against 1e-6 of the second image's maximum at least.
