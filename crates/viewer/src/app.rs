@@ -1,7 +1,7 @@
 //! The egui application: a side panel of settings, the rendered view with orbit/pan/zoom, a
 //! help window, keyboard shortcuts, GPU times and a plot of frame and pass times.
 
-use crate::view::{DisplayMode, ViewCore, ViewSettings, MAX_LIGHTS};
+use crate::view::{DisplayMode, ViewCore, ViewSettings, MAX_DIRECTIONAL_LIGHTS, MAX_LIGHTS};
 use eframe::egui;
 use eframe::egui_wgpu;
 use ltc_render::{wgpu, LightLoop, ToneMap};
@@ -192,7 +192,7 @@ impl ViewerApp {
     fn side_panel(&mut self, ui: &mut egui::Ui, dt: f32) {
         let fps = self.fps();
         let Some(core) = self.core.as_mut() else { return };
-        ui.heading("LTC point lights");
+        ui.heading("LTC lights");
         ui.label(format!("adapter: {}", self.adapter));
         ui.horizontal(|ui| {
             ui.label(format!("scene: {}", core.scene_name));
@@ -232,7 +232,7 @@ impl ViewerApp {
         ui.checkbox(&mut culled, "clustered light culling");
         s.light_loop = if culled { LightLoop::Clustered } else { LightLoop::BruteForce };
         ui.separator();
-        ui.add(egui::Slider::new(&mut s.light_count, 0..=MAX_LIGHTS).logarithmic(true).text("lights"));
+        ui.add(egui::Slider::new(&mut s.light_count, 0..=MAX_LIGHTS).logarithmic(true).text("point lights"));
         ui.horizontal(|ui| {
             for n in [100, 500, 1000, 5000] {
                 if ui.button(n.to_string()).clicked() {
@@ -240,6 +240,11 @@ impl ViewerApp {
                 }
             }
         });
+        ui.add(egui::Slider::new(&mut s.spot_count, 0..=MAX_LIGHTS).logarithmic(true).text("spot lights"));
+        ui.add(
+            egui::Slider::new(&mut s.directional_count, 0..=MAX_DIRECTIONAL_LIGHTS)
+                .text("directional lights"),
+        );
         ui.add(egui::Slider::new(&mut s.light_range, 0.0..=5.0).text("light range (m, 0 = unbounded)"));
         ui.checkbox(&mut s.animate, "animate lights");
         ui.add(egui::Slider::new(&mut s.intensity, 0.0..=10.0).logarithmic(true).text("intensity"));

@@ -15,4 +15,4 @@ mod view;
 
 pub use app::{ScreenshotRequest, ViewerApp, SHORTCUTS};
 pub use camera::OrbitCamera;
-pub use view::{DisplayMode, ViewCore, ViewSettings, BUILT_IN_SCENE, MAX_LIGHTS};
+pub use view::{DisplayMode, ViewCore, ViewSettings, BUILT_IN_SCENE, MAX_DIRECTIONAL_LIGHTS, MAX_LIGHTS};

@@ -7,7 +7,7 @@ use eframe::egui_wgpu;
 use ltc_render::{wgpu, LightLoop, ToneMap};
 use std::path::PathBuf;
 use std::sync::Arc;
-use viewer::{DisplayMode, ScreenshotRequest, ViewSettings, ViewerApp, MAX_LIGHTS};
+use viewer::{DisplayMode, ScreenshotRequest, ViewSettings, ViewerApp, MAX_DIRECTIONAL_LIGHTS, MAX_LIGHTS};
 
 /// Many point lights, shaded with LTC or the exact BRDF; every panel setting is also a flag.
 #[derive(Parser)]
@@ -21,6 +21,12 @@ struct Args {
     /// Number of point lights (0–65536).
     #[arg(long, default_value_t = 100)]
     lights: usize,
+    /// Number of spot lights (0–65536), aimed at random points of the scene.
+    #[arg(long = "spot-lights", default_value_t = 0)]
+    spot_lights: usize,
+    /// Number of directional lights (0–8).
+    #[arg(long = "directional-lights", default_value_t = 0)]
+    directional_lights: usize,
     /// Seed of the light set.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -67,8 +73,11 @@ struct Args {
 }
 
 fn settings(a: &Args) -> Result<ViewSettings> {
-    if a.lights > MAX_LIGHTS {
-        bail!("--lights must be at most {MAX_LIGHTS}");
+    if a.lights > MAX_LIGHTS || a.spot_lights > MAX_LIGHTS {
+        bail!("--lights and --spot-lights must each be at most {MAX_LIGHTS}");
+    }
+    if a.directional_lights > MAX_DIRECTIONAL_LIGHTS {
+        bail!("--directional-lights must be at most {MAX_DIRECTIONAL_LIGHTS}");
     }
     for (name, v) in [("--scale", a.scale), ("--exposure", a.exposure), ("--intensity", a.intensity)] {
         if !(v.is_finite() && v >= 0.0) {
@@ -85,6 +94,8 @@ fn settings(a: &Args) -> Result<ViewSettings> {
     Ok(ViewSettings {
         display: a.mode,
         light_count: a.lights,
+        spot_count: a.spot_lights,
+        directional_count: a.directional_lights,
         seed: a.seed,
         animate: !a.no_animate,
         intensity: a.intensity,
@@ -118,7 +129,7 @@ fn main() -> Result<()> {
         ..Default::default()
     });
     let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default().with_inner_size([w, h]).with_title("LTC point lights"),
+        viewport: egui::ViewportBuilder::default().with_inner_size([w, h]).with_title("LTC lights"),
         renderer: eframe::Renderer::Wgpu,
         wgpu_options: egui_wgpu::WgpuConfiguration {
             wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup),
@@ -148,7 +159,7 @@ fn main() -> Result<()> {
     let fatal = Arc::new(std::sync::Mutex::new(None::<String>));
     let fatal_in_app = fatal.clone();
     let result = eframe::run_native(
-        "LTC point lights",
+        "LTC lights",
         options,
         Box::new(move |cc| {
             let mut app = ViewerApp::new(cc, settings, screenshot);

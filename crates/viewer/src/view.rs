@@ -5,8 +5,8 @@
 use crate::OrbitCamera;
 use glam::Vec3;
 use ltc_render::{
-    wgpu, FrameSettings, GpuScene, Light, LightLoop, LightRange, Output, PassTimes, RenderError, Renderer,
-    Scene, ShadingMode, ToneMap, View,
+    wgpu, FrameSettings, GpuScene, Light, LightLoop, LightMix, LightRange, Output, PassTimes, RenderError,
+    Renderer, Scene, ShadingMode, ToneMap, View,
 };
 
 /// What the view shows (`--mode` on the command line).
@@ -29,6 +29,10 @@ pub struct ViewSettings {
     pub display: DisplayMode,
     /// Number of point lights, 0 to 65,536.
     pub light_count: usize,
+    /// Number of spot lights, 0 to 65,536 (aimed at random points of the scene).
+    pub spot_count: usize,
+    /// Number of directional lights, 0 to [`MAX_DIRECTIONAL_LIGHTS`].
+    pub directional_count: usize,
     /// Seed of the light set.
     pub seed: u64,
     /// Whether lights move.
@@ -56,6 +60,8 @@ impl Default for ViewSettings {
         Self {
             display: DisplayMode::Ltc,
             light_count: 100,
+            spot_count: 0,
+            directional_count: 0,
             seed: 1,
             animate: true,
             intensity: 1.0,
@@ -70,8 +76,10 @@ impl Default for ViewSettings {
     }
 }
 
-/// The most lights the viewer offers.
+/// The most point (and the most spot) lights the viewer offers.
 pub const MAX_LIGHTS: usize = 65_536;
+/// The most directional lights the viewer offers.
+pub const MAX_DIRECTIONAL_LIGHTS: usize = 8;
 
 /// The render core of the viewer.
 pub struct ViewCore {
@@ -85,7 +93,7 @@ pub struct ViewCore {
     pub renderer: Renderer,
     gpu_scene: GpuScene,
     base_lights: Vec<Light>,
-    lights_key: (usize, u64, u32),
+    lights_key: (LightMix, u64),
     applied_override: Option<(f32, f32)>,
     time: f32,
     /// relL1 between LTC and BRDF of the last difference frame.
@@ -124,7 +132,7 @@ impl ViewCore {
             scene,
             renderer,
             base_lights: vec![],
-            lights_key: (usize::MAX, 0, 0),
+            lights_key: (LightMix { points: usize::MAX, ..LightMix::default() }, 0),
             applied_override: None,
             time: 0.0,
             last_rel_l1: None,
@@ -266,22 +274,21 @@ impl ViewCore {
         self.gpu_scene = GpuScene::new(device, queue, &scene);
         self.camera = OrbitCamera::from_camera(&scene.camera);
         self.scene = scene;
-        self.lights_key = (usize::MAX, 0, 0);
+        self.lights_key = (LightMix { points: usize::MAX, ..LightMix::default() }, 0);
         self.applied_override = None;
     }
 
     fn update_lights(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<(), RenderError> {
         let s = &self.settings;
-        let n = s.light_count.min(MAX_LIGHTS);
-        let key = (n, s.seed, s.light_range.to_bits());
+        let mix = LightMix {
+            points: s.light_count.min(MAX_LIGHTS),
+            spots: s.spot_count.min(MAX_LIGHTS),
+            directionals: s.directional_count.min(MAX_DIRECTIONAL_LIGHTS),
+        };
+        let key = (mix, s.seed);
         if key != self.lights_key {
             self.base_lights = self.scene.lights.clone();
-            self.base_lights.extend(if s.light_range > 0.0 {
-                let per = self.scene.light_intensity / n.max(1) as f32;
-                self.scene.random_local_lights(s.seed, n, s.light_range, per)
-            } else {
-                self.scene.random_lights(s.seed, n)
-            });
+            self.base_lights.extend(self.scene.random_light_mix(s.seed, mix));
             self.lights_key = key;
         }
         let (light_loop, range) = (self.light_loop(), LightRange::from_metres(s.light_range));

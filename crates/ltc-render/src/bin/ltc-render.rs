@@ -4,8 +4,8 @@ use anyhow::{bail, Context, Result};
 use clap::Parser;
 use ltc_render::output::{write_exr, write_json, write_png, ExrLayer, FrameRecord};
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, LightLoop, LightRange, Output, Renderer, Scene, ShadingMode,
-    ToneMap, View,
+    FrameSettings, GpuContext, GpuScene, LightLoop, LightMix, LightRange, Output, Renderer, Scene,
+    ShadingMode, ToneMap, View,
 };
 use std::path::PathBuf;
 
@@ -22,13 +22,20 @@ struct Args {
     /// Height in pixels.
     #[arg(long, default_value_t = 256)]
     height: u32,
-    /// A glTF 2.0 scene (.gltf or .glb) instead of the built-in sphere grid; its point lights
-    /// (KHR_lights_punctual) are added to the random ones.
+    /// A glTF 2.0 scene (.gltf or .glb) instead of the built-in sphere grid; its lights
+    /// (KHR_lights_punctual: point, spot, directional) are added to the random ones.
     #[arg(long)]
     scene: Option<PathBuf>,
     /// Number of random point lights.
     #[arg(long, default_value_t = 100)]
     lights: usize,
+    /// Number of random spot lights, each aimed at a random point of the scene (they share the
+    /// random lights' total intensity with the point lights).
+    #[arg(long = "spot-lights", default_value_t = 0)]
+    spot_lights: usize,
+    /// Number of random directional lights, shining down from 30 to 75 degrees of elevation.
+    #[arg(long = "directional-lights", default_value_t = 0)]
+    directional_lights: usize,
     /// Seed of the light set.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -66,8 +73,9 @@ fn main() {
 }
 
 fn run(a: Args) -> Result<()> {
-    if a.lights > 1 << 24 {
-        bail!("--lights must be at most 16777216");
+    let mix = LightMix { points: a.lights, spots: a.spot_lights, directionals: a.directional_lights };
+    if mix.total() > 1 << 24 {
+        bail!("--lights, --spot-lights and --directional-lights must add up to at most 16777216");
     }
     let scene = match &a.scene {
         Some(path) => {
@@ -91,7 +99,7 @@ fn run(a: Args) -> Result<()> {
         .lights
         .iter()
         .copied()
-        .chain(scene.random_lights(a.seed, a.lights))
+        .chain(scene.random_light_mix(a.seed, mix))
         .map(|l| range.apply(l, a.light_loop))
         .collect();
     r.set_lights(&gpu.device, &lights)?;
@@ -105,7 +113,7 @@ fn run(a: Args) -> Result<()> {
             gpu.adapter_name(),
             a.width,
             a.height,
-            a.lights,
+            lights.len(),
             c.rel_l1,
             c.rel_l1_specular,
             c.rel_l1_diffuse
