@@ -6,9 +6,10 @@ struct ClusterGrid {
     dims: vec4<u32>,
     // world to view (right-handed, the camera looks down -z)
     view: mat4x4<f32>,
-    // P00 = 1 / (tan(fov/2) aspect), P11 = 1 / tan(fov/2), near, far
+    // P00 = 1 / (tan(fov/2) aspect), P11 = 1 / tan(fov/2), near, far; for an orthographic
+    // camera P00 = 1 / (ymag aspect), P11 = 1 / ymag: NDC x = P00 x / depth, or P00 x
     proj: vec4<f32>,
-    // capacity of the index list, width, height, 0
+    // capacity of the index list, width, height, orthographic (1) or perspective (0)
     limits: vec4<u32>,
     // point lights, spot lights, directional lights, 0: the light list holds them in this
     // order; dims.w = points + spots are clustered, the directional lights are not
@@ -78,10 +79,13 @@ fn light_cluster_box(g: ClusterGrid, centre: vec3<f32>, r: f32) -> ClusterBox {
     let z1 = depth_slice(g, min(dmax, far) * 1.0001);
     var lo = vec2<f32>(-1.0);
     var hi = vec2<f32>(1.0);
-    if dmin > near {
-        // NDC bounds of the sphere's view-space box: extremes of x / depth over its corners.
-        let xs = vec4<f32>((c.x - r) / dmin, (c.x - r) / dmax, (c.x + r) / dmin, (c.x + r) / dmax) * g.proj.x;
-        let ys = vec4<f32>((c.y - r) / dmin, (c.y - r) / dmax, (c.y + r) / dmin, (c.y + r) / dmax) * g.proj.y;
+    let ortho = g.limits.w == 1u;
+    if dmin > near || ortho {
+        // NDC bounds of the sphere's view-space box: extremes of x / depth over its corners
+        // (orthographic: of x, at any depth).
+        let k = select(vec2<f32>(1.0 / dmin, 1.0 / dmax), vec2<f32>(1.0), ortho);
+        let xs = vec4<f32>((c.x - r) * k.x, (c.x - r) * k.y, (c.x + r) * k.x, (c.x + r) * k.y) * g.proj.x;
+        let ys = vec4<f32>((c.y - r) * k.x, (c.y - r) * k.y, (c.y + r) * k.x, (c.y + r) * k.y) * g.proj.y;
         lo = vec2<f32>(min(min(xs.x, xs.y), min(xs.z, xs.w)), min(min(ys.x, ys.y), min(ys.z, ys.w))) - 1e-4;
         hi = vec2<f32>(max(max(xs.x, xs.y), max(xs.z, xs.w)), max(max(ys.x, ys.y), max(ys.z, ys.w))) + 1e-4;
         if lo.x > 1.0 || lo.y > 1.0 || hi.x < -1.0 || hi.y < -1.0 {
@@ -118,6 +122,10 @@ fn froxel_box(g: ClusterGrid, x: u32, y: u32, z: u32) -> FroxelBox {
     let n = vec2<f32>(f32(g.dims.x), f32(g.dims.y));
     let ax = vec2<f32>(f32(x) / n.x * 2.0 - 1.0, f32(x + 1u) / n.x * 2.0 - 1.0) / g.proj.x;
     let ay = vec2<f32>(1.0 - f32(y + 1u) / n.y * 2.0, 1.0 - f32(y) / n.y * 2.0) / g.proj.y;
+    if g.limits.w == 1u {
+        // Orthographic: the tile's extent is the same at every depth.
+        return FroxelBox(vec3<f32>(ax.x, ay.x, d0), vec3<f32>(ax.y, ay.y, d1));
+    }
     let lo = vec3<f32>(min(ax.x * d0, ax.x * d1), min(ay.x * d0, ay.x * d1), d0);
     let hi = vec3<f32>(max(ax.y * d0, ax.y * d1), max(ay.y * d0, ay.y * d1), d1);
     return FroxelBox(lo, hi);

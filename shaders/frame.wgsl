@@ -2,11 +2,12 @@
 
 struct Frame {
     camera_pos: vec4<f32>,
-    // Camera basis: the ray through NDC (x, y) is forward + x * right + y * up.
+    // Camera basis: the ray through NDC (x, y) is forward + x * right + y * up (perspective), or
+    // forward from camera_pos + x * right + y * up (orthographic).
     forward: vec4<f32>,
     right: vec4<f32>,
     up: vec4<f32>,
-    // width, height, 0, 0
+    // width, height, orthographic (1) or perspective (0), 0
     size: vec4<u32>,
 }
 
@@ -28,11 +29,24 @@ struct Surface {
     emissive: vec3<f32>,
 }
 
-// World-space direction of the camera ray through the centre of pixel p.
-fn pixel_ray(p: vec2<u32>) -> vec3<f32> {
+fn pixel_ndc(p: vec2<u32>) -> vec2<f32> {
     let size = vec2<f32>(frame.size.xy);
-    let ndc = vec2<f32>((f32(p.x) + 0.5) / size.x * 2.0 - 1.0, 1.0 - (f32(p.y) + 0.5) / size.y * 2.0);
-    return normalize(frame.forward.xyz + ndc.x * frame.right.xyz + ndc.y * frame.up.xyz);
+    return vec2<f32>((f32(p.x) + 0.5) / size.x * 2.0 - 1.0, 1.0 - (f32(p.y) + 0.5) / size.y * 2.0);
+}
+
+// World-space direction of the camera ray through the centre of pixel p. (Branch-free: the
+// projection is data, not control flow.)
+fn pixel_ray(p: vec2<u32>) -> vec3<f32> {
+    let ndc = pixel_ndc(p);
+    let perspective = normalize(frame.forward.xyz + ndc.x * frame.right.xyz + ndc.y * frame.up.xyz);
+    return select(perspective, frame.forward.xyz, frame.size.z == 1u);
+}
+
+// Where that ray starts: the eye, or for an orthographic camera its point on the view plane.
+fn pixel_origin(p: vec2<u32>) -> vec3<f32> {
+    let ndc = pixel_ndc(p);
+    let k = select(0.0, 1.0, frame.size.z == 1u);
+    return frame.camera_pos.xyz + k * (ndc.x * frame.right.xyz + ndc.y * frame.up.xyz);
 }
 
 // The surface of a compute invocation's pixel; not covered outside the frame.
@@ -50,7 +64,7 @@ fn load_surface(p: vec2<u32>) -> Surface {
     let t = bitcast<f32>(textureLoad(gbuf_distance, p, 0).x);
     s.covered = t > 0.0;
     let ray = pixel_ray(p);
-    s.position = frame.camera_pos.xyz + ray * t;
+    s.position = pixel_origin(p) + ray * t;
     s.view = -ray;
     let nr = textureLoad(gbuf_normal_roughness, p, 0);
     let n_len2 = dot(nr.xyz, nr.xyz);

@@ -5,6 +5,8 @@
 struct Camera {
     view_proj: mat4x4<f32>,
     position: vec4<f32>,
+    // The view direction; w 1 for an orthographic camera, whose rays all run along it.
+    forward: vec4<f32>,
 }
 
 @group(0) @binding(0) var<uniform> camera: Camera;
@@ -148,6 +150,9 @@ fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     out.normal_roughness = vec4<f32>(n, roughness);
     out.base_metallic = vec4<f32>(base.rgb, metallic);
     out.emissive_occlusion = vec4<f32>(material.emissive_roughness.xyz * emissive_texel, occlusion);
-    out.distance = bitcast<u32>(length(in.world - camera.position.xyz));
+    // Along the pixel's ray: from the eye, or for an orthographic camera from the view plane.
+    let to_point = in.world - camera.position.xyz;
+    let distance = select(length(to_point), dot(to_point, camera.forward.xyz), camera.forward.w > 0.5);
+    out.distance = bitcast<u32>(max(distance, 1e-30));
     return out;
 }

@@ -15,7 +15,9 @@ struct ClusterStats {
     capacity: u32,
 }
 
-@group(0) @binding(0) var<uniform> grid: ClusterGrid;
+// Read as storage, as in lighting.wgsl (loop bounds from uniforms make lavapipe re-specialise
+// the shader at every dispatch).
+@group(0) @binding(0) var<storage, read> grid: ClusterGrid;
 @group(0) @binding(1) var<storage, read> all_lights: array<Light>;
 @group(0) @binding(2) var<storage, read_write> counts: array<atomic<u32>>;
 @group(0) @binding(3) var<storage, read_write> offsets: array<u32>;

@@ -25,13 +25,15 @@ struct Batch {
 
 @group(3) @binding(0) var<uniform> batch_lights: array<Light, BATCH_SIZE>;
 @group(3) @binding(1) var<uniform> batch: Batch;
-@group(3) @binding(2) var<uniform> grid: ClusterGrid;
+// Read as storage: lavapipe (Mesa 22.3) re-specialises a shader on uniform values that decide
+// its loops, at every dispatch, keeping each copy; the light ranges come from it.
+@group(3) @binding(2) var<storage, read> grid: ClusterGrid;
 @group(3) @binding(3) var<storage, read> all_lights: array<Light>;
 @group(3) @binding(4) var<storage, read> cluster_counts: array<u32>;
 @group(3) @binding(5) var<storage, read> cluster_offsets: array<u32>;
 @group(3) @binding(6) var<storage, read> cluster_indices: array<u32>;
-// The lights' direction array (lights.wgsl), as the batch window and whole.
-@group(3) @binding(7) var<uniform> batch_cones: array<vec4<f32>, BATCH_SIZE>;
+// The lights' direction array (lights.wgsl), whole: only spot and directional lights read it
+// (brute force at the batch's offset, with the same index for every invocation).
 @group(3) @binding(8) var<storage, read> all_cones: array<vec4<f32>>;
 
 fn pixel_index(p: vec2<u32>) -> u32 {
@@ -97,7 +99,7 @@ fn cone_at(index: u32) -> vec4<f32> {
     if LIGHT_LOOP == LOOP_CLUSTERED {
         return all_cones[index];
     }
-    return batch_cones[index];
+    return all_cones[batch.first + index];
 }
 
 // The geometry of a light of type `kind` at the point, with its cone's attenuation in the window
@@ -134,8 +136,35 @@ fn add_reached(px: ShadingPoint, s: LightSample, light: Light, kind: u32, acc: p
     shade_light(px, w, light.intensity.xyz, acc);
 }
 
-// Lights fetched together: the group's loads issue at once, its lights' geometry and tests are
-// computed before any branch, and the loop's own scalar work is shared by the group.
+// A light fetched for the loop: the record, its geometry at the point and whether it reaches it.
+struct Fetched {
+    light: Light,
+    sample: LightSample,
+    reached: bool,
+}
+
+// Entry `i` of a range of lights of type `kind`.
+fn fetch(px: ShadingPoint, i: u32, kind: u32, listed: bool) -> Fetched {
+    let index = light_index(i, listed);
+    let light = light_at(index);
+    var cone = vec4<f32>(0.0);
+    if kind != LIGHT_POINT {
+        cone = cone_at(index);
+    }
+    let sample = sample_light(px, light, cone, kind);
+    return Fetched(light, sample, reaches(sample, light, kind));
+}
+
+fn add_fetched(px: ShadingPoint, f: Fetched, kind: u32, acc: ptr<function, Sums>) {
+    if f.reached {
+        add_reached(px, f.sample, f.light, kind, acc);
+    }
+}
+
+// Lights fetched together, four at a time: the group's loads issue at once, its lights'
+// geometry and tests are computed before any branch, and the loop's own scalar work is shared
+// by the group. (Written out rather than as arrays over a counter, which a compiler may keep
+// in memory where it does not unroll the loop.)
 const LIGHT_GROUP: u32 = 4u;
 
 // The loop over one type's lights, written once; called with a constant `kind`, so each type's
@@ -143,36 +172,17 @@ const LIGHT_GROUP: u32 = 4u;
 fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, acc: ptr<function, Sums>) {
     var i = lights.first;
     for (; i + LIGHT_GROUP <= lights.end; i += LIGHT_GROUP) {
-        var group: array<Light, LIGHT_GROUP>;
-        var samples: array<LightSample, LIGHT_GROUP>;
-        var reached: array<bool, LIGHT_GROUP>;
-        for (var k = 0u; k < LIGHT_GROUP; k++) {
-            let index = light_index(i + k, listed);
-            group[k] = light_at(index);
-            var cone = vec4<f32>(0.0);
-            if kind != LIGHT_POINT {
-                cone = cone_at(index);
-            }
-            samples[k] = sample_light(px, group[k], cone, kind);
-            reached[k] = reaches(samples[k], group[k], kind);
-        }
-        for (var k = 0u; k < LIGHT_GROUP; k++) {
-            if reached[k] {
-                add_reached(px, samples[k], group[k], kind, acc);
-            }
-        }
+        let f0 = fetch(px, i, kind, listed);
+        let f1 = fetch(px, i + 1u, kind, listed);
+        let f2 = fetch(px, i + 2u, kind, listed);
+        let f3 = fetch(px, i + 3u, kind, listed);
+        add_fetched(px, f0, kind, acc);
+        add_fetched(px, f1, kind, acc);
+        add_fetched(px, f2, kind, acc);
+        add_fetched(px, f3, kind, acc);
     }
     for (; i < lights.end; i++) {
-        let index = light_index(i, listed);
-        let light = light_at(index);
-        var cone = vec4<f32>(0.0);
-        if kind != LIGHT_POINT {
-            cone = cone_at(index);
-        }
-        let sample = sample_light(px, light, cone, kind);
-        if reaches(sample, light, kind) {
-            add_reached(px, sample, light, kind, acc);
-        }
+        add_fetched(px, fetch(px, i, kind, listed), kind, acc);
     }
 }
 

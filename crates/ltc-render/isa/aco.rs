@@ -316,32 +316,41 @@ pub struct KernelCost {
     pub waves_per_simd: u64,
 }
 
-/// Bytes of light data an instruction loads: buffer loads (scalar or per lane), not the
-/// descriptor loads (`s_load_*`) from constant memory.
-fn light_bytes(instruction: &str) -> u32 {
-    let op = instruction.split_whitespace().next().unwrap_or_default();
-    let data =
-        op.starts_with("s_buffer_load") || op.starts_with("buffer_load") || op.starts_with("global_load");
-    if !data {
-        return 0;
+/// The buffer loads of a loop (scalar or per lane; not the descriptor loads, `s_load_*`), by
+/// opcode.
+fn buffer_loads<'a>(instructions: impl IntoIterator<Item = &'a String>) -> BTreeMap<&'a str, u32> {
+    let mut n = BTreeMap::new();
+    for i in instructions {
+        let op = i.split_whitespace().next().unwrap_or_default();
+        if op.starts_with("s_buffer_load") || op.starts_with("buffer_load") || op.starts_with("global_load") {
+            *n.entry(op).or_insert(0) += 1;
+        }
     }
-    let width = op.rsplit('_').next().unwrap_or_default();
-    match width {
-        "b32" | "dword" => 4,
-        "b64" | "dwordx2" => 8,
-        "b96" | "dwordx3" => 12,
-        "b128" | "dwordx4" => 16,
-        "b256" | "dwordx8" => 32,
-        "b512" | "dwordx16" => 64,
-        _ => 0,
-    }
+    n
+}
+
+/// How many lights a grouped loop fetches per iteration, from its remainder loop (one light per
+/// iteration): the largest whole ratio of a load's count in the two. A light's own loads repeat
+/// once per light; what the loop loads once per iteration (a batch offset) has ratio 1.
+fn lights_per_group<'a>(
+    grouped: impl IntoIterator<Item = &'a String>,
+    one: impl IntoIterator<Item = &'a String>,
+) -> Option<u32> {
+    let (g, o) = (buffer_loads(grouped), buffer_loads(one));
+    o.iter()
+        .filter_map(|(op, &n)| {
+            let m = g.get(op).copied().unwrap_or(0);
+            (n > 0 && m % n == 0).then_some(m / n)
+        })
+        .max()
+        .filter(|&k| k >= 1)
 }
 
 /// The costs of a kernel that loops over each light type in turn (points, spots, directional
 /// lights), one per type in program order: each type's loop is a grouped loop (several lights
 /// per iteration) followed by its remainder loop (one light per iteration), so the lights one
-/// grouped iteration fetches are the ratio of the light data the two load. `None` unless the
-/// kernel's top-level loops come in such pairs.
+/// grouped iteration fetches are the ratio of the loads the two make ([`lights_per_group`]).
+/// `None` unless the kernel's top-level loops come in such pairs.
 pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
     let all = loops(shader);
     let top: Vec<Loop> = all
@@ -349,7 +358,7 @@ pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
         .copied()
         .filter(|l| !all.iter().any(|o| o != l && o.first <= l.first && l.last <= o.last))
         .collect();
-    if top.len() < 4 || top.len() % 2 != 0 {
+    if top.len() < 4 || !top.len().is_multiple_of(2) {
         return None;
     }
     let mut inside = Counts::default();
@@ -360,12 +369,8 @@ pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
     let setup = everything.minus(&inside);
     top.chunks_exact(2)
         .map(|pair| {
-            let bytes = |l: &Loop| shader.instructions(l.first, l.last).map(|i| light_bytes(i)).sum::<u32>();
-            let (grouped, one) = (bytes(&pair[0]), bytes(&pair[1]));
-            if one == 0 || grouped % one != 0 {
-                return None;
-            }
-            let lights = grouped / one;
+            let at = |l: &Loop| shader.instructions(l.first, l.last);
+            let lights = lights_per_group(at(&pair[0]), at(&pair[1]))?;
             Some(KernelCost {
                 per_light: Counts::of(shader.instructions(pair[0].first, pair[0].last))
                     .per(f64::from(lights)),

@@ -54,14 +54,12 @@ impl GBufferData {
         // The ray and position exactly as `pixel_ray` / `load_surface` build them, in f32: a sharp
         // lobe turns a 1e-6 offset of the inputs into a 1e-3 change of radiance, so the twin
         // starts from the same inputs as the GPU.
-        let [f, r, u] = cam.ray_basis(self.width as f32 / self.height as f32);
         let ndc = (
             (x as f32 + 0.5) / self.width as f32 * 2.0 - 1.0,
             1.0 - (y as f32 + 0.5) / self.height as f32 * 2.0,
         );
-        let ray32 = (f + ndc.0 * r + ndc.1 * u).normalize();
-        let camera = cam.position;
-        let position = (camera + ray32 * self.distance[i]).as_dvec3();
+        let (origin, ray32) = cam.ndc_ray(ndc.0, ndc.1, self.width as f32 / self.height as f32);
+        let position = (origin + ray32 * self.distance[i]).as_dvec3();
         let ray = ray32.as_dvec3();
         let [nx, ny, nz, r] = self.normal_roughness[i].map(f64::from);
         let n = DVec3::new(nx, ny, nz);

@@ -229,7 +229,7 @@ mod tests {
             ]
         );
         mirrors!(ResolveUniform, RESOLVE, "Resolve", [flags, params]);
-        mirrors!(CameraUniform, GBUFFER, "Camera", [view_proj, position]);
+        mirrors!(CameraUniform, GBUFFER, "Camera", [view_proj, position, forward]);
         mirrors!(
             crate::scene::MaterialUniform,
             GBUFFER,

@@ -167,7 +167,7 @@ fn edge_cases_of_the_new_light_types_give_no_nan_in_any_mode_or_loop() {
     scene.camera.position = Vec3::new(0.0, 0.05, 6.0); // grazing over the plane
     scene.camera.target = Vec3::ZERO;
     let w = Vec3::ONE;
-    let lights = vec![
+    let lights = [
         // Apex on the plane, pointing along it and into it.
         Light::spot(Vec3::new(0.5, 0.0, 1.0), Vec3::X, w, 4.0, 0.2, 0.4),
         Light::spot(Vec3::new(-0.5, 0.0, 1.0), Vec3::NEG_Y, w, 4.0, 0.2, 0.4),

@@ -1,7 +1,7 @@
 //! An orbit camera: yaw and pitch around a target, a distance, and panning of the target.
 
 use glam::Vec3;
-use ltc_render::Camera;
+use ltc_render::{Camera, Projection};
 
 /// Orbit-camera state, convertible to a [`Camera`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,6 +16,9 @@ pub struct OrbitCamera {
     pub distance: f32,
     /// Vertical field of view, radians.
     pub fov_y: f32,
+    /// The scene camera's projection; an orthographic view's size follows the distance (zooming
+    /// scales it).
+    pub projection: Projection,
     home: (Vec3, f32, f32, f32),
 }
 
@@ -38,6 +41,7 @@ impl OrbitCamera {
             pitch,
             distance,
             fov_y: c.fov_y,
+            projection: c.projection,
             home: (c.target, yaw, pitch, distance),
         }
     }
@@ -74,12 +78,20 @@ impl OrbitCamera {
     pub fn camera(&self) -> Camera {
         let dir =
             Vec3::new(self.pitch.cos() * self.yaw.sin(), self.pitch.sin(), self.pitch.cos() * self.yaw.cos());
+        let zoom = self.distance / self.home.3;
+        let projection = match self.projection {
+            Projection::Orthographic { xmag, ymag } => {
+                Projection::Orthographic { xmag: xmag * zoom, ymag: ymag * zoom }
+            }
+            p => p,
+        };
         Camera {
             position: self.target + dir * self.distance,
             target: self.target,
             fov_y: self.fov_y,
             near: (self.distance * 0.05).clamp(self.home.3 * 0.0055, self.home.3 * 0.055),
             far: self.distance * 4.0 + self.home.3 * 2.2,
+            projection,
         }
     }
 }

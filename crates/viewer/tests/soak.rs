@@ -1,5 +1,7 @@
-//! Soak run: 1,000 headless frames at 128×128, light count and mode changing every frame;
-//! process memory stays flat (within 10 % after warm-up) and no validation error is raised.
+//! Soak run: 1,000 headless frames at 128×128, light counts of every type and the mode changing
+//! every frame; process memory stays flat (within 10 % after warm-up) and no validation error is
+//! raised. (It found lavapipe re-specialising the lighting shaders on uniform loop bounds at every
+//! dispatch, which the shaders now read from storage buffers.)
 
 use ltc_render::{wgpu, GpuContext};
 use viewer::{DisplayMode, ViewCore, ViewSettings};
@@ -33,6 +35,8 @@ fn thousand_frames_keep_memory_flat() {
     for i in 0..1000usize {
         core.settings.display = modes[i % modes.len()];
         core.settings.light_count = [0, 1, 17, 100, 250, 64][i % 6] + (i % 7);
+        core.settings.spot_count = [0, 3, 40][i % 3];
+        core.settings.directional_count = i % 2;
         core.settings.animate = true;
         core.frame(&gpu.device, &gpu.queue, (128, 128), 1.0 / 60.0).expect("frame");
         if i % 50 == 0 {

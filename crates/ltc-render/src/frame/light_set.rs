@@ -8,9 +8,6 @@ pub(crate) const LIGHT_BYTES: u64 = std::mem::size_of::<GpuLight>() as u64;
 
 /// Bytes of one brute-force batch: the uniform window one dispatch binds.
 pub(crate) const BATCH_BYTES: u64 = BATCH_SIZE as u64 * LIGHT_BYTES;
-pub(crate) const CONE_BYTES: u64 = std::mem::size_of::<GpuLightCone>() as u64;
-/// Bytes of one batch's window of the direction array.
-pub(crate) const BATCH_CONE_BYTES: u64 = BATCH_SIZE as u64 * CONE_BYTES;
 
 /// Light references the cluster lists of a new light set hold before they first grow.
 pub(crate) const INITIAL_CLUSTER_CAPACITY: u32 = 1 << 20;
@@ -87,7 +84,8 @@ impl LightSet {
         let (mut raw, mut raw_cones) = gpu_lights(lights);
         // Whole batches: each binds a full BATCH_SIZE window; the padding is never read.
         raw.resize(nbatches * batch, bytemuck::Zeroable::zeroed());
-        raw_cones.resize(nbatches * batch, bytemuck::Zeroable::zeroed());
+        // At least one entry: a storage binding cannot be empty.
+        raw_cones.resize(raw_cones.len().max(1), bytemuck::Zeroable::zeroed());
         let usage = wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("lights"),
@@ -97,7 +95,7 @@ impl LightSet {
         let cones = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("light cones"),
             contents: bytemuck::cast_slice(&raw_cones),
-            usage,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
         });
         let batch_stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         let mut batch_bytes = vec![0u8; nbatches * batch_stride as usize];

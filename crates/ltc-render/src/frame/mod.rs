@@ -17,7 +17,7 @@ mod uniforms;
 #[cfg(test)]
 pub(crate) use light_set::BatchUniform;
 pub use light_set::LightSet;
-pub(crate) use light_set::{BATCH_BYTES, BATCH_CONE_BYTES, INITIAL_CLUSTER_CAPACITY};
+pub(crate) use light_set::{BATCH_BYTES, INITIAL_CLUSTER_CAPACITY};
 pub(crate) use targets::check_size;
 pub use targets::{FrameTargets, PixelSums, SUM_BYTES_PER_PIXEL};
 pub(crate) use uniforms::Uploads;

@@ -38,7 +38,7 @@ impl FrameUniform {
             forward: v4(b[0]),
             right: v4(b[1]),
             up: v4(b[2]),
-            size: [width, height, 0, 0],
+            size: [width, height, u32::from(camera.is_orthographic()), 0],
         }
     }
 }

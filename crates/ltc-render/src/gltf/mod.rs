@@ -169,11 +169,12 @@ fn load_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<LoadedSce
     build_scene(&document, base, &buffers).map_err(err)
 }
 
-/// A glTF perspective projection.
+/// A glTF camera's projection: perspective (yfov) or orthographic (xmag, ymag).
 struct Perspective {
     yfov: f32,
     znear: f32,
     zfar: Option<f32>,
+    ortho: Option<(f32, f32)>,
 }
 
 /// What gltf 1.4.1 assumes rather than checks (it panics otherwise; the mutation test found
@@ -307,8 +308,8 @@ fn build_scene(
     Ok(LoadedScene { scene, warnings: problems.warnings })
 }
 
-/// A glTF perspective camera (looking down its −z, +y up) as a [`Camera`], with its far plane
-/// (infinite in the file when absent) from the scene's bounds.
+/// A glTF camera (looking down its −z, +y up) as a [`Camera`], with its far plane (infinite in
+/// the file when absent) from the scene's bounds.
 fn gltf_camera(bounds: Option<crate::scene::Bounds>, m: Mat4, p: &Perspective) -> Camera {
     let position = m.transform_point3(Vec3::ZERO);
     let mut forward = m.transform_vector3(-Vec3::Z).normalize_or(-Vec3::Z);
@@ -317,7 +318,12 @@ fn gltf_camera(bounds: Option<crate::scene::Bounds>, m: Mat4, p: &Perspective) -
     }
     let (center, radius) = bounds.map_or((Vec3::ZERO, 1.0), |b| (b.center(), b.radius()));
     let along = (center - position).dot(forward);
-    let near = if p.znear.is_finite() && p.znear > 0.0 { p.znear } else { radius * 0.01 };
+    // An orthographic camera may have its near plane at 0 (the clusters keep a small one).
+    let near = match p.ortho {
+        Some(_) if p.znear.is_finite() && p.znear >= 0.0 => p.znear,
+        _ if p.znear.is_finite() && p.znear > 0.0 => p.znear,
+        _ => radius * 0.01,
+    };
     let far = p
         .zfar
         .filter(|f| f.is_finite() && *f > near)
@@ -327,7 +333,11 @@ fn gltf_camera(bounds: Option<crate::scene::Bounds>, m: Mat4, p: &Perspective) -
         target: position + forward * along.max(radius * 0.1),
         fov_y: if p.yfov.is_finite() && p.yfov > 0.0 && p.yfov < 3.1 { p.yfov } else { 45f32.to_radians() },
         near,
-        far: far.max(near * 1.001),
+        far: far.max(near * 1.001).max(near + radius * 1e-3),
+        projection: match p.ortho {
+            Some((xmag, ymag)) => crate::scene::Projection::Orthographic { xmag, ymag },
+            None => crate::scene::Projection::Perspective,
+        },
     }
 }
 
@@ -351,14 +361,33 @@ impl<'a> Builder<'a> {
         }
         if let Some(camera) = node.camera() {
             match camera.projection() {
-                gltf::camera::Projection::Perspective(p) if self.camera.is_none() => {
-                    self.camera = Some((world, Perspective { yfov: p.yfov(), znear: p.znear(), zfar: p.zfar() }))
+                _ if self.camera.is_some() => {}
+                gltf::camera::Projection::Perspective(p) => {
+                    self.camera = Some((
+                        world,
+                        Perspective { yfov: p.yfov(), znear: p.znear(), zfar: p.zfar(), ortho: None },
+                    ))
                 }
-                gltf::camera::Projection::Perspective(_) => {}
-                gltf::camera::Projection::Orthographic(_) => self.problems.warn(format!(
-                    "camera {} is orthographic, which is not supported yet; the view is framed from the bounds",
-                    camera.index()
-                )),
+                gltf::camera::Projection::Orthographic(o) => {
+                    let (x, y) = (o.xmag().abs(), o.ymag().abs());
+                    let valid = x.is_finite() && y.is_finite() && x > 0.0 && y > 0.0;
+                    if !valid {
+                        self.problems.warn(format!(
+                            "camera {} is orthographic with xmag {} and ymag {}; the view is framed from the bounds",
+                            camera.index(),
+                            o.xmag(),
+                            o.ymag()
+                        ));
+                    } else {
+                        let p = Perspective {
+                            yfov: 0.0,
+                            znear: o.znear(),
+                            zfar: Some(o.zfar()),
+                            ortho: Some((x, y)),
+                        };
+                        self.camera = Some((world, p));
+                    }
+                }
             }
         }
         if let Some(light) = node.light() {

@@ -74,6 +74,7 @@ impl GBuffer {
 pub(crate) struct CameraUniform {
     pub(crate) view_proj: [[f32; 4]; 4],
     pub(crate) position: [f32; 4],
+    pub(crate) forward: [f32; 4],
 }
 
 /// The G-buffer pass: eight render pipelines (back faces culled or not × front-face winding, for
@@ -176,9 +177,11 @@ impl GBufferPass {
     /// Queues this frame's camera for a frame size.
     pub(crate) fn upload<'a>(&'a self, uploads: &mut Uploads<'a>, camera: &Camera, size: (u32, u32)) {
         let p = camera.position;
+        let f = (camera.target - camera.position).normalize_or_zero();
         let u = CameraUniform {
             view_proj: camera.view_proj(size.0 as f32 / size.1 as f32).to_cols_array_2d(),
             position: [p.x, p.y, p.z, 1.0],
+            forward: [f.x, f.y, f.z, if camera.is_orthographic() { 1.0 } else { 0.0 }],
         };
         uploads.write(&self.camera, bytemuck::bytes_of(&u));
     }

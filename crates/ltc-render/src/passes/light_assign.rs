@@ -1,4 +1,4 @@
-use super::{buffer_entry, compute_pipeline, storage_entry, uniform_entry};
+use super::{buffer_entry, compute_pipeline, storage_entry};
 use crate::frame::{LightSet, Uploads};
 use crate::{Camera, RenderError};
 
@@ -70,7 +70,7 @@ impl LightAssignPass {
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("light assignment"),
             entries: &[
-                uniform_entry(0, c),
+                storage_entry(0, c, true),
                 storage_entry(1, c, true),
                 storage_entry(2, c, false),
                 storage_entry(3, c, false),
@@ -102,7 +102,7 @@ impl LightAssignPass {
             grid: buf(
                 "cluster grid",
                 std::mem::size_of::<GridUniform>() as u64,
-                wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             ),
             counts: buf("cluster counts", SLOT_COUNT * 4, rw),
             offsets: buf("cluster offsets", SLOT_COUNT * 4, rw),
@@ -151,14 +151,19 @@ impl LightAssignPass {
         lights: &LightSet,
     ) {
         let aspect = size.0 as f32 / size.1 as f32;
-        let t = (0.5 * camera.fov_y).tan();
+        // NDC = P00 x / depth (perspective) or P00 x (orthographic), and likewise for y; an
+        // orthographic near plane at 0 gets a small positive one for the exponential slices.
+        let (t, ortho, near) = match camera.projection {
+            crate::Projection::Perspective => ((0.5 * camera.fov_y).tan(), 0, camera.near),
+            crate::Projection::Orthographic { ymag, .. } => (ymag, 1, camera.near.max(camera.far * 1e-4)),
+        };
         let capacity = lights.cluster_capacity();
         let [points, spots, directionals] = lights.type_counts();
         let grid = GridUniform {
             dims: [CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z, points + spots],
             view: glam::Mat4::look_at_rh(camera.position, camera.target, glam::Vec3::Y).to_cols_array_2d(),
-            proj: [1.0 / (t * aspect), 1.0 / t, camera.near, camera.far],
-            limits: [capacity, size.0, size.1, 0],
+            proj: [1.0 / (t * aspect), 1.0 / t, near, camera.far],
+            limits: [capacity, size.0, size.1, ortho],
             lights: [points, spots, directionals, 0],
         };
         uploads.write(&self.grid, bytemuck::bytes_of(&grid));

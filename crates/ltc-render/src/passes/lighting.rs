@@ -1,5 +1,5 @@
-use super::{buffer_entry, compute_pipeline, storage_entry, uniform_entry, LightAssignPass};
-use crate::frame::{Frame, FrameInputs, BATCH_BYTES, BATCH_CONE_BYTES};
+use super::{buffer_entry, compute_pipeline, storage_entry, LightAssignPass};
+use crate::frame::{Frame, FrameInputs, BATCH_BYTES};
 use crate::settings::{LightLoop, ShadingMode};
 use crate::{LtcGpuTables, RenderError};
 
@@ -58,12 +58,11 @@ impl LightingPass {
             entries: &[
                 dynamic_uniform(0, BATCH_BYTES),
                 dynamic_uniform(1, 16),
-                uniform_entry(2, c),
+                storage_entry(2, c, true),
                 storage_entry(3, c, true),
                 storage_entry(4, c, true),
                 storage_entry(5, c, true),
                 storage_entry(6, c, true),
-                dynamic_uniform(7, BATCH_CONE_BYTES),
                 storage_entry(8, c, true),
             ],
         });
@@ -131,7 +130,6 @@ impl LightingPass {
                 buffer_entry(4, &assign.counts),
                 buffer_entry(5, &assign.offsets),
                 buffer_entry(6, cluster_indices),
-                wgpu::BindGroupEntry { binding: 7, resource: window(cones, BATCH_CONE_BYTES) },
                 buffer_entry(8, cones),
             ],
         })
@@ -166,17 +164,12 @@ impl LightingPass {
                 for b in 0..lights.batch_count() {
                     let light_offset = (u64::from(b) * BATCH_BYTES) as u32;
                     let batch_offset = (u64::from(b) * lights.batch_stride) as u32;
-                    let cone_offset = (u64::from(b) * BATCH_CONE_BYTES) as u32;
-                    pass.set_bind_group(
-                        3,
-                        &lights.lighting_group,
-                        &[light_offset, batch_offset, cone_offset],
-                    );
+                    pass.set_bind_group(3, &lights.lighting_group, &[light_offset, batch_offset]);
                     pass.dispatch_workgroups(groups.0, groups.1, 1);
                 }
             }
             LightLoop::Clustered => {
-                pass.set_bind_group(3, &lights.lighting_group, &[0, 0, 0]);
+                pass.set_bind_group(3, &lights.lighting_group, &[0, 0]);
                 pass.dispatch_workgroups(groups.0, groups.1, 1);
             }
         }

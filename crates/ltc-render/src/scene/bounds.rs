@@ -86,6 +86,7 @@ impl Bounds {
             fov_y,
             near: (distance - r).max(0.0) * 0.5 + r * 0.02,
             far: distance + 2.0 * r,
+            projection: crate::scene::Projection::Perspective,
         }
     }
 }

@@ -223,19 +223,38 @@ pub struct Instance {
     pub material: usize,
 }
 
-/// A perspective camera.
+/// How a [`Camera`] projects.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Projection {
+    /// Perspective, with the camera's `fov_y`.
+    #[default]
+    Perspective,
+    /// Orthographic (glTF `xmag`, `ymag`): the view is 2·ymag metres high and as wide as the
+    /// frame's aspect ratio makes it (`xmag` is kept, as glTF's `aspectRatio` of a perspective
+    /// camera is, for the record).
+    Orthographic {
+        /// Half the view's width in metres, as the file gives it.
+        xmag: f32,
+        /// Half the view's height in metres.
+        ymag: f32,
+    },
+}
+
+/// A camera: perspective or orthographic.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
     /// Eye position.
     pub position: Vec3,
     /// Point looked at.
     pub target: Vec3,
-    /// Vertical field of view in radians.
+    /// Vertical field of view in radians (perspective).
     pub fov_y: f32,
     /// Near plane distance.
     pub near: f32,
     /// Far plane distance.
     pub far: f32,
+    /// Perspective or orthographic.
+    pub projection: Projection,
 }
 
 impl Camera {
@@ -248,20 +267,52 @@ impl Camera {
     /// assert!(p.x.abs() < 1e-5 && p.y.abs() < 1e-5);
     /// ```
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
-        Mat4::perspective_rh(self.fov_y, aspect, self.near, self.far)
-            * Mat4::look_at_rh(self.position, self.target, Vec3::Y)
+        let view = Mat4::look_at_rh(self.position, self.target, Vec3::Y);
+        match self.projection {
+            Projection::Perspective => Mat4::perspective_rh(self.fov_y, aspect, self.near, self.far) * view,
+            Projection::Orthographic { ymag, .. } => {
+                let (x, y) = (ymag * aspect, ymag);
+                Mat4::orthographic_rh(-x, x, -y, y, self.near, self.far) * view
+            }
+        }
     }
-}
 
-impl Camera {
-    /// (forward, right·tan(fov/2)·aspect, up·tan(fov/2)): the ray through NDC (x, y) is
-    /// `forward + x·right + y·up`, as `pixel_ray` in `frame.wgsl` builds it.
+    /// Whether the camera is orthographic.
+    pub fn is_orthographic(&self) -> bool {
+        matches!(self.projection, Projection::Orthographic { .. })
+    }
+
+    /// (forward, right, up) scaled so that NDC (x, y) maps to `forward + x·right + y·up`, the
+    /// direction of the ray through it, for a perspective camera (right and up scaled by
+    /// tan(fov/2), ×aspect for right), as `pixel_ray` in `frame.wgsl` builds it; for an
+    /// orthographic camera every ray is `forward`, from `position + x·right + y·up` (right and up
+    /// scaled to the view's half width and height).
     pub fn ray_basis(&self, aspect: f32) -> [Vec3; 3] {
         let f = (self.target - self.position).normalize();
         let r = f.cross(Vec3::Y).normalize();
         let u = r.cross(f);
-        let t = (0.5 * self.fov_y).tan();
+        let t = match self.projection {
+            Projection::Perspective => (0.5 * self.fov_y).tan(),
+            Projection::Orthographic { ymag, .. } => ymag,
+        };
         [f, r * (t * aspect), u * t]
+    }
+
+    /// The ray through NDC (x, y): origin and unit direction, as `frame.wgsl` builds it.
+    ///
+    /// ```
+    /// let c = ltc_render::Scene::sphere_grid().camera;
+    /// let (o, d) = c.ndc_ray(0.0, 0.0, 1.5);
+    /// assert_eq!(o, c.position);
+    /// assert!((d - (c.target - c.position).normalize()).length() < 1e-6);
+    /// ```
+    pub fn ndc_ray(&self, x: f32, y: f32, aspect: f32) -> (Vec3, Vec3) {
+        let [f, r, u] = self.ray_basis(aspect);
+        if self.is_orthographic() {
+            (self.position + x * r + y * u, f)
+        } else {
+            (self.position, (f + x * r + y * u).normalize())
+        }
     }
 }
 
@@ -354,6 +405,7 @@ impl Scene {
                 // Tight planes around the scene: the clusters' depth slices span near to far.
                 near: 0.5,
                 far: 30.0,
+                projection: Projection::Perspective,
             },
             lights: vec![],
             light_bounds: SPHERE_GRID_LIGHT_BOUNDS,

@@ -1,0 +1,121 @@
+//! Orthographic cameras, as glTF gives them (xmag, ymag, znear, zfar): the loader keeps them, the
+//! G-buffer, the view vector and the clusters handle them. The positions the lighting reconstructs
+//! from the G-buffer lie on the rasterised surfaces (an independent check of the rays against
+//! the projection), the GPU matches its twin, and the clustered loop equals brute force.
+
+#[allow(dead_code)]
+mod common;
+
+use common::gltf_writer::{quad, test_dir, GltfWriter};
+use common::max_rel_diff;
+use common::twin::check_twin;
+use glam::Vec3;
+use ltc_render::{
+    wgpu, FrameSettings, GpuContext, GpuScene, LightLoop, LightMix, Projection, Renderer, Scene, ShadingMode,
+};
+use serde_json::json;
+
+fn gpu() -> GpuContext {
+    GpuContext::new().unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The sphere grid seen by an orthographic camera from above and in front.
+fn ortho_grid() -> Scene {
+    let mut s = Scene::sphere_grid();
+    s.camera.projection = Projection::Orthographic { xmag: 5.0, ymag: 3.2 };
+    s.camera.near = 0.0;
+    s
+}
+
+#[test]
+fn a_gltf_orthographic_camera_loads_with_its_parameters() {
+    let mut w = GltfWriter::default();
+    let (p, n, _, i) = quad();
+    let (pos, nor, idx) = (w.floats(&p, "VEC3"), w.floats(&n, "VEC3"), w.indices(&i, 16));
+    let root = json!({
+        "scene": 0,
+        "scenes": [{ "nodes": [0, 1] }],
+        "nodes": [{ "mesh": 0 }, { "camera": 0, "translation": [0.0, 0.0, 3.0] }],
+        "meshes": [{ "primitives": [{ "attributes": { "POSITION": pos, "NORMAL": nor }, "indices": idx }] }],
+        "cameras": [{ "type": "orthographic", "orthographic": { "xmag": 1.5, "ymag": 1.0, "znear": 0.0, "zfar": 8.0 } }],
+    });
+    let path = w.write(&test_dir("ortho-camera"), "ortho", root);
+    let loaded = ltc_render::gltf::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
+    let c = loaded.scene.camera;
+    assert_eq!(c.projection, Projection::Orthographic { xmag: 1.5, ymag: 1.0 });
+    assert_eq!((c.position, c.near, c.far), (Vec3::new(0.0, 0.0, 3.0), 0.0, 8.0));
+    // The quad (x, y in [-1, 1] at z = 0) fills the view's height exactly.
+    let top = c.view_proj(1.5).project_point3(Vec3::new(0.0, 1.0, 0.0));
+    assert!((top.y - 1.0).abs() < 1e-5, "{top}");
+}
+
+#[test]
+fn reconstructed_positions_lie_on_the_surfaces_for_both_projections() {
+    let gpu = gpu();
+    for (name, scene) in [("perspective", Scene::sphere_grid()), ("orthographic", ortho_grid())] {
+        let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+        let size = (128, 80);
+        let mut r = Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb)
+            .expect("renderer");
+        r.set_lights(&gpu.device, &scene.random_lights(1, 8)).expect("lights");
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &FrameSettings::default()).expect("render");
+        let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
+        // Upward-facing pixels are the ground (y = 0) or a sphere's top (y = 0.8).
+        let (mut up, mut off) = (0, vec![]);
+        for y in 0..size.1 {
+            for x in 0..size.0 {
+                let Some(s) = g.surface(x, y, &scene.camera) else { continue };
+                if s.normal.y > 0.9999 {
+                    up += 1;
+                    let h = s.position.y;
+                    if h.abs() > 2e-3 && (h - 0.8).abs() > 2e-3 {
+                        off.push((x, y, h));
+                    }
+                }
+            }
+        }
+        assert!(up > 1000, "{name}: {up} upward pixels");
+        assert!(
+            off.is_empty(),
+            "{name}: {} reconstructed points off the surfaces, e.g. {:?}",
+            off.len(),
+            &off[..off.len().min(3)]
+        );
+        gpu.check().expect("no validation error");
+    }
+}
+
+#[test]
+fn an_orthographic_view_matches_the_twin_and_clusters_like_brute_force() {
+    let gpu = gpu();
+    let scene = ortho_grid();
+    let lights = scene.random_light_mix(4, LightMix { points: 40, spots: 20, directionals: 1 });
+    for &mode in ShadingMode::ALL {
+        check_twin(&gpu, &scene, &lights, mode, LightLoop::BruteForce, &format!("ortho-{}", mode.name()));
+    }
+    let local: Vec<_> = scene
+        .random_light_mix(9, LightMix { points: 300, spots: 100, directionals: 1 })
+        .into_iter()
+        .map(|l| l.with_range(0.8))
+        .collect();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = Renderer::new(&gpu.device, &gpu.queue, (160, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
+        .expect("renderer");
+    r.set_lights(&gpu.device, &local).expect("lights");
+    for &mode in ShadingMode::ALL {
+        let settings = |light_loop| FrameSettings { mode, light_loop, ..Default::default() };
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(LightLoop::BruteForce))
+            .expect("brute");
+        let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(LightLoop::Clustered))
+            .expect("clustered");
+        let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        let (e, i) = max_rel_diff(&culled, &brute);
+        assert!(e <= 1e-4, "{mode:?}: clustered differs from brute force by {e} at pixel {i}");
+        let stats = r.cluster_stats().expect("stats");
+        // Culling works: a light of 0.8 m reaches a small part of the clusters.
+        assert!(stats.total < 100 * 401, "{stats:?}");
+    }
+    gpu.check().expect("no validation error");
+}
