@@ -19,6 +19,9 @@ struct MaterialUniform {
     params: vec4<f32>,
     // alpha mode, has normal map, textures present (TEXTURE_* bits), 0
     flags: vec4<u32>,
+    // Per texture (base colour, metallic-roughness, normal, occlusion, emissive) the two rows of
+    // its KHR_texture_transform matrix; the first row's w is its texture coordinate set (0 or 1).
+    uv: array<vec4<f32>, 10>,
 }
 
 // false for the pipeline of untextured, opaque materials: the texture reads and the discard are
@@ -42,6 +45,7 @@ struct VertexIn {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) tangent: vec4<f32>,
+    @location(11) uv1: vec2<f32>,
     // Instance: model matrix columns, then the normal matrix (inverse transpose) columns, whose
     // first w is the sign of the model's determinant.
     @location(4) model0: vec4<f32>,
@@ -59,6 +63,7 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) tangent: vec4<f32>,
+    @location(4) uv1: vec2<f32>,
 }
 
 @vertex
@@ -72,6 +77,7 @@ fn vs_gbuffer(in: VertexIn) -> VertexOut {
     out.world = world.xyz;
     out.normal = normal_matrix * in.normal;
     out.uv = in.uv;
+    out.uv1 = in.uv1;
     // A mirroring transform flips the bitangent (glTF: bitangent = cross(normal, tangent.xyz) * w).
     out.tangent = vec4<f32>(m * in.tangent.xyz, in.tangent.w * in.normal0.w);
     return out;
@@ -105,6 +111,15 @@ fn perturbed_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, scale: f
     return select(n, normalize(p), dot(p, p) > 1e-12);
 }
 
+// The coordinate texture `slot` (0 base colour ... 4 emissive) is sampled at: its set, through
+// its transform.
+fn texture_uv(in: VertexOut, slot: u32) -> vec2<f32> {
+    let r0 = material.uv[2u * slot];
+    let r1 = material.uv[2u * slot + 1u];
+    let uv = vec3<f32>(select(in.uv, in.uv1, r0.w > 0.5), 1.0);
+    return vec2<f32>(dot(r0.xyz, uv), dot(r1.xyz, uv));
+}
+
 @fragment
 fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     // Only the textures a material has are sampled (the branches are on a uniform, so derivatives
@@ -116,19 +131,19 @@ fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     var occlusion_texel = 1.0;
     var emissive_texel = vec3<f32>(1.0);
     if (has & TEXTURE_BASE_COLOR) != 0u {
-        base_texel = textureSample(base_color_texture, base_color_sampler, in.uv);
+        base_texel = textureSample(base_color_texture, base_color_sampler, texture_uv(in, 0u));
     }
     if (has & TEXTURE_METALLIC_ROUGHNESS) != 0u {
-        mr_texel = textureSample(metallic_roughness_texture, metallic_roughness_sampler, in.uv);
+        mr_texel = textureSample(metallic_roughness_texture, metallic_roughness_sampler, texture_uv(in, 1u));
     }
     if (has & TEXTURE_NORMAL) != 0u {
-        normal_texel = textureSample(normal_texture, normal_sampler, in.uv).xyz;
+        normal_texel = textureSample(normal_texture, normal_sampler, texture_uv(in, 2u)).xyz;
     }
     if (has & TEXTURE_OCCLUSION) != 0u {
-        occlusion_texel = textureSample(occlusion_texture, occlusion_sampler, in.uv).x;
+        occlusion_texel = textureSample(occlusion_texture, occlusion_sampler, texture_uv(in, 3u)).x;
     }
     if (has & TEXTURE_EMISSIVE) != 0u {
-        emissive_texel = textureSample(emissive_texture, emissive_sampler, in.uv).xyz;
+        emissive_texel = textureSample(emissive_texture, emissive_sampler, texture_uv(in, 4u)).xyz;
     }
 
     let base = material.base_color * base_texel;

@@ -70,8 +70,8 @@ pub use lights::{
 pub use passes::{ClusterStats, GBufferPass, LightAssignPass, LightingPass, ResolvePass, BATCH_SIZE};
 pub use renderer::Renderer;
 pub use scene::{
-    AlphaMode, Bounds, Camera, GpuScene, Instance, LightMix, Material, Mesh, Projection, Scene, Vertex,
-    GRID_METALLIC, GRID_ROUGHNESS,
+    AlphaMode, Bounds, Camera, GpuScene, Instance, LightMix, Material, Mesh, Projection, Scene, TextureUvs,
+    UvTransform, Vertex, GRID_METALLIC, GRID_ROUGHNESS,
 };
 pub use settings::{FrameSettings, LightLoop, Output, ShadingMode, ToneMap, View};
 pub use tables::{LtcGpuTables, TableSizeMismatch, TableSlot};

@@ -234,7 +234,7 @@ mod tests {
             crate::scene::MaterialUniform,
             GBUFFER,
             "MaterialUniform",
-            [base_color, emissive_roughness, params, flags]
+            [base_color, emissive_roughness, params, flags, uv]
         );
     }
 

@@ -1,8 +1,11 @@
 //! glTF materials, textures and samplers to [`Material`]s and [`Texture`]s.
 
 use super::Problems;
-use crate::scene::{AlphaMode, ColorSpace, Filter, Material, Sampler, Texture, Wrap};
+use crate::scene::{
+    AlphaMode, ColorSpace, Filter, Material, Sampler, Texture, TextureUvs, UvTransform, Wrap,
+};
 use glam::Vec3;
+use gltf::json::Value;
 use gltf::texture::{MagFilter, MinFilter, WrappingMode};
 use std::collections::HashMap;
 use std::path::Path;
@@ -69,16 +72,9 @@ impl<'a> TextureCache<'a> {
     pub fn texture(
         &mut self,
         texture: gltf::Texture<'_>,
-        tex_coord: u32,
         color_space: ColorSpace,
         problems: &mut Problems,
     ) -> Option<usize> {
-        if tex_coord != 0 {
-            problems.warn(format!(
-                "texture {} uses TEXCOORD_{tex_coord}; only TEXCOORD_0 is loaded, so it is sampled with that",
-                texture.index()
-            ));
-        }
         let key = (texture.index(), color_space);
         if let Some(&done) = self.made.get(&key) {
             return done;
@@ -147,25 +143,35 @@ pub(super) fn material(
 ) -> Material {
     let pbr = m.pbr_metallic_roughness();
     let [r, g, b, a] = pbr.base_color_factor();
-    let mut tex = |info: Option<(gltf::Texture<'_>, u32)>, space, problems: &mut Problems| {
-        info.and_then(|(t, uv)| cache.texture(t, uv, space, problems))
+    // Each texture: the scene texture, and where it is sampled (its texCoord through its
+    // KHR_texture_transform, whose own texCoord overrides it).
+    let mut tex = |t: Option<(gltf::Texture<'_>, u32, Option<Value>)>, space, problems: &mut Problems| {
+        let (t, set, transform) = match t {
+            Some(t) => t,
+            None => return (None, UvTransform::default()),
+        };
+        let uv = uv_transform(set, transform.as_ref(), t.index(), problems);
+        (cache.texture(t, space, problems), uv)
     };
-    let base_color_texture =
-        tex(pbr.base_color_texture().map(|i| (i.texture(), i.tex_coord())), ColorSpace::Srgb, problems);
-    let metallic_roughness_texture = tex(
-        pbr.metallic_roughness_texture().map(|i| (i.texture(), i.tex_coord())),
+    let (base_color_texture, base_color_uv) =
+        tex(pbr.base_color_texture().map(info), ColorSpace::Srgb, problems);
+    let (metallic_roughness_texture, metallic_roughness_uv) =
+        tex(pbr.metallic_roughness_texture().map(info), ColorSpace::Linear, problems);
+    let normal = m.normal_texture();
+    let normal_scale = normal.as_ref().map_or(1.0, |n| n.scale());
+    let (normal_texture, normal_uv) = tex(
+        normal.as_ref().map(|i| (i.texture(), i.tex_coord(), i.extension_value(TRANSFORM).cloned())),
         ColorSpace::Linear,
         problems,
     );
-    let normal = m.normal_texture();
-    let normal_scale = normal.as_ref().map_or(1.0, |n| n.scale());
-    let normal_texture = tex(normal.map(|i| (i.texture(), i.tex_coord())), ColorSpace::Linear, problems);
     let occlusion = m.occlusion_texture();
     let occlusion_strength = occlusion.as_ref().map_or(1.0, |o| o.strength());
-    let occlusion_texture =
-        tex(occlusion.map(|i| (i.texture(), i.tex_coord())), ColorSpace::Linear, problems);
-    let emissive_texture =
-        tex(m.emissive_texture().map(|i| (i.texture(), i.tex_coord())), ColorSpace::Srgb, problems);
+    let (occlusion_texture, occlusion_uv) = tex(
+        occlusion.as_ref().map(|i| (i.texture(), i.tex_coord(), i.extension_value(TRANSFORM).cloned())),
+        ColorSpace::Linear,
+        problems,
+    );
+    let (emissive_texture, emissive_uv) = tex(m.emissive_texture().map(info), ColorSpace::Srgb, problems);
     let strength = m.emissive_strength().unwrap_or(1.0);
     let finite = |x: f32, default: f32| if x.is_finite() { x } else { default };
     Material {
@@ -189,7 +195,54 @@ pub(super) fn material(
             gltf::material::AlphaMode::Blend => AlphaMode::Blend,
         },
         double_sided: m.double_sided(),
+        uvs: TextureUvs {
+            base_color: base_color_uv,
+            metallic_roughness: metallic_roughness_uv,
+            normal: normal_uv,
+            occlusion: occlusion_uv,
+            emissive: emissive_uv,
+        },
     }
+}
+
+const TRANSFORM: &str = "KHR_texture_transform";
+
+/// A texture reference: the texture, its texCoord, its transform's JSON.
+fn info(i: gltf::texture::Info<'_>) -> (gltf::Texture<'_>, u32, Option<Value>) {
+    (i.texture(), i.tex_coord(), i.extension_value(TRANSFORM).cloned())
+}
+
+/// A texture's coordinate set and `KHR_texture_transform` (offset, rotation, scale, and a
+/// `texCoord` that overrides the texture's). Sets beyond TEXCOORD_1 are read as TEXCOORD_0,
+/// with a warning; malformed values keep their defaults.
+fn uv_transform(set: u32, transform: Option<&Value>, texture: usize, problems: &mut Problems) -> UvTransform {
+    let mut t = UvTransform { tex_coord: set, ..UvTransform::default() };
+    if let Some(v) = transform {
+        let pair = |key: &str| {
+            let a = v.get(key)?.as_array()?;
+            let x = |i: usize| a.get(i)?.as_f64().map(|x| x as f32).filter(|x| x.is_finite());
+            Some(glam::Vec2::new(x(0)?, x(1)?))
+        };
+        t.offset = pair("offset").unwrap_or(t.offset);
+        t.scale = pair("scale").unwrap_or(t.scale);
+        t.rotation = v
+            .get("rotation")
+            .and_then(Value::as_f64)
+            .map(|r| r as f32)
+            .filter(|r| r.is_finite())
+            .unwrap_or(0.0);
+        if let Some(c) = v.get("texCoord").and_then(Value::as_u64) {
+            t.tex_coord = c.min(u64::from(u32::MAX)) as u32;
+        }
+    }
+    if t.tex_coord > 1 {
+        problems.warn(format!(
+            "texture {texture} reads TEXCOORD_{}; only TEXCOORD_0 and TEXCOORD_1 are loaded, so it reads TEXCOORD_0",
+            t.tex_coord
+        ));
+        t.tex_coord = 0;
+    }
+    t
 }
 
 #[cfg(test)]

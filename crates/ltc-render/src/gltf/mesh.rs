@@ -78,6 +78,8 @@ fn check_accessor(
 /// What a primitive needs beyond its data: whether its material has a normal map (tangents).
 pub(super) struct PrimitiveNeeds {
     pub tangents: bool,
+    /// A texture of the material reads TEXCOORD_1.
+    pub uv1: bool,
 }
 
 /// Reads one triangle primitive; `Ok(None)` (with a warning) for points and lines.
@@ -108,6 +110,10 @@ pub(super) fn read_primitive(
     if let Some(a) = &uvs {
         check_accessor(a, "TEXCOORD_0", &[DataType::F32, DataType::U8, DataType::U16], Dimensions::Vec2)?;
     }
+    let uvs1 = prim.get(&gltf::Semantic::TexCoords(1));
+    if let Some(a) = &uvs1 {
+        check_accessor(a, "TEXCOORD_1", &[DataType::F32, DataType::U8, DataType::U16], Dimensions::Vec2)?;
+    }
     let indices = prim.indices();
     if let Some(a) = &indices {
         check_accessor(a, "indices", &[DataType::U8, DataType::U16, DataType::U32], Dimensions::Scalar)?;
@@ -131,6 +137,15 @@ pub(super) fn read_primitive(
         for (v, x) in vertices.iter_mut().zip(read.into_f32()) {
             v.uv = if x.iter().all(|c| c.is_finite()) { x } else { [0.0; 2] };
         }
+    }
+    if uvs1.is_some() {
+        let read = reader.read_tex_coords(1).ok_or_else(|| unreadable("TEXCOORD_1"))?;
+        for (v, x) in vertices.iter_mut().zip(read.into_f32()) {
+            v.uv1 = if x.iter().all(|c| c.is_finite()) { x } else { [0.0; 2] };
+        }
+    } else if needs.uv1 {
+        problems
+            .warn(format!("{label}: a texture reads TEXCOORD_1, which it does not have; it reads (0, 0)"));
     }
     let has_tangents = tangents.is_some();
     if has_tangents {

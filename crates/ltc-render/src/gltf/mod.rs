@@ -1,10 +1,12 @@
 //! glTF 2.0 scenes (`.gltf` with external or embedded buffers and images, and `.glb`) as
-//! [`Scene`]s: meshes, metallic-roughness materials with their textures, `KHR_lights_punctual`
-//! point lights and the first perspective camera.
+//! [`Scene`]s: meshes, metallic-roughness materials with their textures (TEXCOORD_0 or
+//! TEXCOORD_1, through `KHR_texture_transform`), every `KHR_lights_punctual` light (point, spot,
+//! directional) and the first camera (perspective or orthographic).
 //!
 //! A bad file gives one [`GltfError`] that names the file and the problem; what can still be
-//! drawn loads with [`LoadedScene::warnings`] (points and lines, spot and directional lights, an
-//! image that does not decode). The loader reads only the CPU side, so it runs without a GPU (and
+//! drawn loads with [`LoadedScene::warnings`], one sentence per thing not applied (points and
+//! lines, skins and morph targets, every used extension the loader does not apply, an image that
+//! does not decode). The loader reads only the CPU side, so it runs without a GPU (and
 //! under a fuzzer); [`crate::GpuScene::new`] uploads the result.
 //!
 //! ```no_run
@@ -66,8 +68,48 @@ pub struct LoadedScene {
 }
 
 /// Extensions that may be required: the loader implements them.
-pub const SUPPORTED_REQUIRED_EXTENSIONS: [&str; 2] =
-    ["KHR_lights_punctual", "KHR_materials_emissive_strength"];
+pub const SUPPORTED_REQUIRED_EXTENSIONS: [&str; 3] =
+    ["KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"];
+
+/// Extensions the loader applies; any other in `extensionsUsed` is named in a warning.
+pub const APPLIED_EXTENSIONS: [&str; 3] = SUPPORTED_REQUIRED_EXTENSIONS;
+
+/// What a used extension that is not applied changes, for its warning.
+fn unapplied_effect(name: &str) -> &'static str {
+    match name {
+        "KHR_materials_pbrSpecularGlossiness" => {
+            "specular-glossiness materials are drawn with their metallic-roughness factors (glTF's defaults where they have none)"
+        }
+        "KHR_materials_clearcoat" => "materials are drawn without their clearcoat layer",
+        "KHR_materials_transmission" | "KHR_materials_volume" => "transmissive materials are drawn opaque",
+        "KHR_materials_sheen" => "materials are drawn without sheen",
+        "KHR_materials_specular" | "KHR_materials_ior" => "materials keep the default specular (F0 = 0.04)",
+        "KHR_materials_unlit" => "unlit materials are lit",
+        "KHR_texture_basisu" | "EXT_texture_webp" | "MSFT_texture_dds" => "textures in that format are not loaded",
+        "KHR_materials_variants" => "the default variant is drawn",
+        _ => "it is ignored",
+    }
+}
+
+/// One warning per file for each feature the file uses and the loader does not apply:
+/// skins and morph targets (drawn in their bind pose / base shape), and every used extension
+/// outside [`APPLIED_EXTENSIONS`].
+fn unapplied_features(doc: &gltf::Document, problems: &mut Problems) {
+    let skins = doc.skins().count();
+    if skins > 0 {
+        problems.warn(format!("the file has {skins} skin(s); skinned meshes are drawn in their bind pose"));
+    }
+    let morphed = doc.meshes().filter(|m| m.primitives().any(|p| p.morph_targets().next().is_some())).count();
+    if morphed > 0 {
+        problems.warn(format!("{morphed} mesh(es) have morph targets; they are drawn in their base shape"));
+    }
+    for ext in doc.extensions_used().filter(|e| !APPLIED_EXTENSIONS.contains(e)) {
+        problems.warn(format!(
+            "the file uses {ext}, which this loader does not apply: {}",
+            unapplied_effect(ext)
+        ));
+    }
+}
 
 /// The most instances a node hierarchy may expand to (a guard against hostile files).
 const MAX_INSTANCES: usize = 1 << 20;
@@ -291,6 +333,7 @@ fn build_scene(
         camera: None,
         visits: 0,
     };
+    unapplied_features(doc, &mut b.problems);
     let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or("the file has no scene")?;
     let mut on_path = vec![false; doc.nodes().len()];
     for node in scene.nodes() {
@@ -455,12 +498,10 @@ impl<'a> Builder<'a> {
             let index = match self.meshes.get(&key) {
                 Some(&done) => done,
                 None => {
+                    let m: Option<&Material> = self.scene.materials.get(material);
                     let needs = mesh::PrimitiveNeeds {
-                        tangents: self
-                            .scene
-                            .materials
-                            .get(material)
-                            .is_some_and(|m: &Material| m.normal_texture.is_some()),
+                        tangents: m.is_some_and(|m| m.normal_texture.is_some()),
+                        uv1: m.is_some_and(|m| m.uvs.all().iter().any(|t| t.tex_coord == 1)),
                     };
                     let read = mesh::read_primitive(&prim, &name, self.buffers, needs, &mut self.problems)?;
                     let index = read.map(|m| {

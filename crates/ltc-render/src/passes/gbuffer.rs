@@ -110,8 +110,7 @@ impl GBufferPass {
             bind_group_layouts: &[Some(&layout), Some(&material_layout(device))],
             immediate_size: 0,
         });
-        let vertex_attrs =
-            wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Float32x4];
+        let vertex_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Float32x4, 11 => Float32x2];
         let instance_attrs = wgpu::vertex_attr_array![
             4 => Float32x4, 5 => Float32x4, 6 => Float32x4, 7 => Float32x4, 8 => Float32x4, 9 => Float32x4,
             10 => Float32x4

@@ -25,6 +25,9 @@ pub(crate) struct MaterialUniform {
     pub(crate) params: [f32; 4],
     // alpha mode (`AlphaMode::code`), has normal map, textures present (`TEXTURE_FLAGS` bits), 0
     pub(crate) flags: [u32; 4],
+    // per texture (in `TEXTURE_FLAGS` order) the two rows of its UV transform, the first with
+    // its texture coordinate set in w
+    pub(crate) uv: [[f32; 4]; 10],
 }
 
 impl MaterialUniform {
@@ -51,7 +54,18 @@ impl MaterialUniform {
             emissive_roughness: [e.x, e.y, e.z, m.roughness],
             params: [m.metallic, m.normal_scale, m.occlusion_strength, cutoff],
             flags: [mode, u32::from(m.normal_texture.is_some()), Self::texture_bits(m), 0],
+            uv: Self::uv_rows(m),
         }
+    }
+
+    fn uv_rows(m: &Material) -> [[f32; 4]; 10] {
+        let mut rows = [[0.0; 4]; 10];
+        for (k, t) in m.uvs.all().iter().enumerate() {
+            let [a, b] = t.rows();
+            rows[2 * k] = [a[0], a[1], a[2], t.tex_coord as f32];
+            rows[2 * k + 1] = [b[0], b[1], b[2], 0.0];
+        }
+        rows
     }
 }
 

@@ -18,7 +18,7 @@ pub use texture::{ColorSpace, Filter, Sampler, Texture, Wrap};
 
 use glam::{Mat4, Vec3, Vec4};
 
-/// A mesh vertex (48 bytes).
+/// A mesh vertex (56 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Vertex {
@@ -31,6 +31,8 @@ pub struct Vertex {
     /// Object-space tangent, w = ±1 the bitangent sign (glTF TANGENT); zero when the mesh has no
     /// normal map.
     pub tangent: [f32; 4],
+    /// Second texture coordinate (glTF TEXCOORD_1), for textures that name it.
+    pub uv1: [f32; 2],
 }
 
 impl Vertex {
@@ -41,7 +43,7 @@ impl Vertex {
     /// assert_eq!(v.uv, [0.0; 2]);
     /// ```
     pub fn new(position: [f32; 3], normal: [f32; 3]) -> Self {
-        Self { position, normal, uv: [0.0; 2], tangent: [0.0; 4] }
+        Self { position, normal, uv: [0.0; 2], tangent: [0.0; 4], uv1: [0.0; 2] }
     }
 }
 
@@ -70,7 +72,7 @@ impl Mesh {
                 let n = [theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin()];
                 let uv = [s as f32 / segments as f32, r as f32 / rings as f32];
                 let tangent = [-phi.sin(), 0.0, phi.cos(), 1.0];
-                m.vertices.push(Vertex { position: n, normal: n, uv, tangent });
+                m.vertices.push(Vertex { position: n, normal: n, uv, tangent, uv1: uv });
             }
         }
         let w = segments + 1;
@@ -91,6 +93,7 @@ impl Mesh {
             normal: n,
             uv: [0.5 * (x + 1.0), 0.5 * (z + 1.0)],
             tangent: [1.0, 0.0, 0.0, 1.0],
+            uv1: [0.5 * (x + 1.0), 0.5 * (z + 1.0)],
         };
         Mesh {
             vertices: vec![v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)],
@@ -147,6 +150,73 @@ pub struct Material {
     /// Both faces are drawn (back faces with the normal flipped); otherwise back faces are
     /// culled.
     pub double_sided: bool,
+    /// Which texture coordinates each texture reads, through which transform.
+    pub uvs: TextureUvs,
+}
+
+/// Where a texture is sampled: a texture coordinate set (glTF `texCoord`, 0 or 1) through a
+/// `KHR_texture_transform` (offset, rotation in radians, scale).
+///
+/// ```
+/// use glam::Vec2;
+/// let t = ltc_render::UvTransform { offset: Vec2::new(0.5, 0.0), scale: Vec2::splat(2.0), ..Default::default() };
+/// assert_eq!(t.apply(Vec2::new(0.25, 0.25)), Vec2::new(1.0, 0.5));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UvTransform {
+    /// The texture coordinate set: 0 (TEXCOORD_0) or 1 (TEXCOORD_1).
+    pub tex_coord: u32,
+    /// Offset, applied last.
+    pub offset: glam::Vec2,
+    /// Rotation in radians (counter-clockwise in UV space), applied after the scale.
+    pub rotation: f32,
+    /// Scale, applied first.
+    pub scale: glam::Vec2,
+}
+
+impl Default for UvTransform {
+    fn default() -> Self {
+        Self { tex_coord: 0, offset: glam::Vec2::ZERO, rotation: 0.0, scale: glam::Vec2::ONE }
+    }
+}
+
+impl UvTransform {
+    /// The two rows of the 3×2 matrix T·R·S of the `KHR_texture_transform` specification:
+    /// uv' = (row0 · (u, v, 1), row1 · (u, v, 1)).
+    pub fn rows(&self) -> [[f32; 3]; 2] {
+        let (sin, cos) = self.rotation.sin_cos();
+        let (s, o) = (self.scale, self.offset);
+        [[cos * s.x, sin * s.y, o.x], [-sin * s.x, cos * s.y, o.y]]
+    }
+
+    /// The transformed coordinate.
+    pub fn apply(&self, uv: glam::Vec2) -> glam::Vec2 {
+        let [a, b] = self.rows();
+        glam::Vec2::new(a[0] * uv.x + a[1] * uv.y + a[2], b[0] * uv.x + b[1] * uv.y + b[2])
+    }
+}
+
+/// The [`UvTransform`] of each of a material's textures.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TextureUvs {
+    /// Base colour texture.
+    pub base_color: UvTransform,
+    /// Metallic-roughness texture.
+    pub metallic_roughness: UvTransform,
+    /// Normal map.
+    pub normal: UvTransform,
+    /// Occlusion texture.
+    pub occlusion: UvTransform,
+    /// Emissive texture.
+    pub emissive: UvTransform,
+}
+
+impl TextureUvs {
+    /// In the order of the textures' WGSL flags: base colour, metallic-roughness, normal,
+    /// occlusion, emissive.
+    pub fn all(&self) -> [UvTransform; 5] {
+        [self.base_color, self.metallic_roughness, self.normal, self.occlusion, self.emissive]
+    }
 }
 
 impl AlphaMode {
@@ -191,6 +261,7 @@ impl Default for Material {
             emissive_texture: None,
             alpha_mode: AlphaMode::Opaque,
             double_sided: false,
+            uvs: TextureUvs::default(),
         }
     }
 }
