@@ -5,6 +5,8 @@
 //! - Table 1: BRDF, LTC and the floor kernel, brute force, at 100, 500, 1000, 5000 unbounded lights.
 //! - Culling: lights of range 0.35 m (each reaches a small part of the view), LTC brute force
 //!   against LTC and BRDF with clustered culling; the light-assignment pass is timed apart.
+//! - Light types: the lighting pass at 1000 lights (or the sweep's largest count below it) of
+//!   one type each — point, spot (aimed at the scene), directional — in every mode, brute force.
 //!
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
 //! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken), `LTC_SWEEP_SCENE=file.glb`
@@ -14,7 +16,8 @@
 
 use criterion::{criterion_group, Criterion};
 use ltc_render::{
-    wgpu, FrameSettings, GpuContext, GpuScene, Light, LightLoop, PassTimes, Renderer, Scene, ShadingMode,
+    wgpu, FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, PassTimes, Renderer, Scene,
+    ShadingMode,
 };
 use std::time::{Duration, Instant};
 
@@ -315,6 +318,7 @@ fn report() {
             refs[i].max_per_cluster
         ));
     }
+    md.push_str(&light_types(&mut s, &counts, frames, &mut timestamps, &mut csv));
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/light_sweep");
     std::fs::create_dir_all(&dir).expect("target/light_sweep");
     std::fs::write(dir.join("report.md"), &md).expect("report.md");
@@ -324,6 +328,60 @@ fn report() {
     if let Some(e) = s.gpu.take_errors().first() {
         panic!("GPU validation error: {e}");
     }
+}
+
+/// The lighting pass per light type: `n` lights of one type each, every mode, brute force.
+fn light_types(
+    s: &mut Setup,
+    counts: &[usize],
+    frames: usize,
+    timestamps: &mut bool,
+    csv: &mut String,
+) -> String {
+    let n = counts.iter().copied().filter(|&c| c <= 1000).max().unwrap_or(counts[0]);
+    let mixes = [
+        ("point", LightMix::points(n)),
+        ("spot", LightMix { spots: n, ..Default::default() }),
+        ("directional", LightMix { directionals: n, ..Default::default() }),
+    ];
+    let mut md = format!(
+        "\n## Light types: brute force, {n} lights of one type\n\n\
+         | light type | lighting BRDF (ms) | lighting LTC (ms) | lighting floor (ms) | BRDF / LTC | LTC / floor | LTC vs point lights |\n|---|---|---|---|---|---|---|\n"
+    );
+    let mut point_ltc = 0.0;
+    for (name, mix) in mixes {
+        let lights = s.scene.random_light_mix(SEED, mix);
+        s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
+        let mut t = [0.0; 3];
+        for (k, case) in TABLE1.iter().enumerate() {
+            let m = measure(s, case, frames, timestamps);
+            t[k] = m.lighting;
+            csv.push_str(&format!(
+                "types-{name},{n},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
+                case.name,
+                m.total() * 1e3,
+                m.gbuffer * 1e3,
+                m.assign * 1e3,
+                m.lighting * 1e3,
+                m.resolve * 1e3,
+                1.0 / m.total()
+            ));
+        }
+        let [b, l, f] = t;
+        if name == "point" {
+            point_ltc = l;
+        }
+        md.push_str(&format!(
+            "| {name} | {:.2} | {:.2} | {:.2} | {:.2}× | {:.2}× | {:.2}× |\n",
+            b * 1e3,
+            l * 1e3,
+            f * 1e3,
+            b / l,
+            l / f,
+            l / point_ltc
+        ));
+    }
+    md
 }
 
 /// Least-squares line y = slope·x + intercept.

@@ -24,11 +24,15 @@ fn cluster_index(g: ClusterGrid, x: u32, y: u32, z: u32) -> u32 {
     return x + g.dims.x * (y + g.dims.y * z);
 }
 
-// Each cluster has two list slots, its point lights then its spot lights: the counts, offsets
-// and cursors are indexed by cluster_slot(cluster, is_spot), so a cluster's list is its point
-// lights followed by its spot lights.
-fn cluster_slot(cluster: u32, is_spot: bool) -> u32 {
-    return 2u * cluster + select(0u, 1u, is_spot);
+// With spot lights (`two_slots`), each cluster has two list slots, its point lights then its
+// spot lights: the counts, offsets and cursors are indexed by cluster_slot(cluster, is_spot), so
+// a cluster's list is its point lights followed by its spot lights. A set of point lights only
+// has one slot per cluster.
+fn cluster_slot(cluster: u32, is_spot: bool, two_slots: bool) -> u32 {
+    if two_slots {
+        return 2u * cluster + select(0u, 1u, is_spot);
+    }
+    return cluster;
 }
 
 // Depth slice of a view depth (distance along the view axis), clamped to the grid.

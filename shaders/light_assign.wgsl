@@ -26,41 +26,48 @@ struct ClusterStats {
 @group(0) @binding(6) var<storage, read_write> stats: ClusterStats;
 @group(0) @binding(7) var<storage, read> all_cones: array<vec4<f32>>;
 
+// Whether the light set has other lights than point lights (as OTHER_LIGHT_TYPES in
+// lighting.wgsl): the pipelines for point lights only have no cone code and one list slot per
+// cluster.
+override OTHER_LIGHT_TYPES: bool = true;
+
 // Visits every cluster light `i` (a point or spot light) reaches: counts it (pass 1) or writes
 // it (pass 3), in the cluster's slot of its type. A spot light's clusters are those its cone can
 // reach: inside the box of the cone's bounding sphere, touched by that sphere and by the cone.
 fn assign_light(i: u32, fill: bool) {
-    if i >= grid.dims.w {
+    // One copy of the grid for the whole visit (read from storage once, not per froxel).
+    let g = grid;
+    if i >= g.dims.w {
         return;
     }
     let light = all_lights[i];
-    let is_spot = i >= grid.lights.x;
+    let is_spot = OTHER_LIGHT_TYPES && i >= g.lights.x;
     var centre = light.position_range.xyz;
     var r = light.position_range.w;
     var cone: SpotCone;
     if is_spot {
-        cone = spot_cone(grid, light, all_cones[i]);
+        cone = spot_cone(g, light, all_cones[i]);
         if r > 0.0 {
             centre = cone.bound.xyz;
             r = cone.bound.w;
         }
     }
-    let b = light_cluster_box(grid, centre, r);
+    let b = light_cluster_box(g, centre, r);
     if !b.valid {
         return;
     }
-    let c = (grid.view * vec4<f32>(centre, 1.0)).xyz;
+    let c = (g.view * vec4<f32>(centre, 1.0)).xyz;
     for (var z = b.lo.z; z <= b.hi.z; z++) {
         for (var y = b.lo.y; y <= b.hi.y; y++) {
             for (var x = b.lo.x; x <= b.hi.x; x++) {
-                let f = froxel_box(grid, x, y, z);
+                let f = froxel_box(g, x, y, z);
                 if r > 0.0 && !sphere_touches_froxel(f, c, r) {
                     continue;
                 }
                 if is_spot && !cone_touches_froxel(f, cone) {
                     continue;
                 }
-                let slot = cluster_slot(cluster_index(grid, x, y, z), is_spot);
+                let slot = cluster_slot(cluster_index(g, x, y, z), is_spot, OTHER_LIGHT_TYPES);
                 if !fill {
                     atomicAdd(&counts[slot], 1u);
                     continue;
@@ -89,12 +96,13 @@ fn cluster_scan(@builtin(local_invocation_id) lid: vec3<u32>) {
     // Whole clusters per thread (both slots), so `largest` is a cluster's total.
     let clusters = grid_cluster_count(grid);
     let per = (clusters + SCAN_THREADS - 1u) / SCAN_THREADS;
-    let start = 2u * lid.x * per;
-    let end = min(start + 2u * per, 2u * clusters);
+    let slots = select(1u, 2u, OTHER_LIGHT_TYPES);
+    let start = slots * lid.x * per;
+    let end = min(start + slots * per, slots * clusters);
     var sum = 0u;
     var largest = 0u;
-    for (var i = start; i < end; i += 2u) {
-        let c = atomicLoad(&counts[i]) + atomicLoad(&counts[i + 1u]);
+    for (var i = start; i < end; i += slots) {
+        let c = atomicLoad(&counts[i]) + select(0u, atomicLoad(&counts[i + 1u]), OTHER_LIGHT_TYPES);
         sum += c;
         largest = max(largest, c);
     }

@@ -4,6 +4,9 @@
 // the storage buffer that the resolve reads.
 
 override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
+// Whether the light set has spot or directional lights: a pipeline for point lights only has
+// neither loop (nor their registers), so point lights cost what they cost before the other types.
+override OTHER_LIGHT_TYPES: bool = true;
 
 // Group 2, the frame's sums, two vec4 per pixel:
 // [specular sum (rgb, 0), diffuse sum (rgb, lights in the pixel's cluster, or 0)].
@@ -56,9 +59,12 @@ fn pixel_lights(p: vec2<u32>, s: Surface) -> PixelLights {
     if LIGHT_LOOP == LOOP_CLUSTERED {
         let depth = dot(s.position - frame.camera_pos.xyz, frame.forward.xyz);
         let c = pixel_cluster(grid, p, depth);
-        let first = cluster_offsets[cluster_slot(c, false)];
-        let spots = first + cluster_counts[cluster_slot(c, false)];
-        let end = spots + cluster_counts[cluster_slot(c, true)];
+        let first = cluster_offsets[cluster_slot(c, false, OTHER_LIGHT_TYPES)];
+        let spots = first + cluster_counts[cluster_slot(c, false, OTHER_LIGHT_TYPES)];
+        var end = spots;
+        if OTHER_LIGHT_TYPES {
+            end += cluster_counts[cluster_slot(c, true, true)];
+        }
         let cap = grid.limits.x;
         // The directional lights follow the clustered ones in the light list, read directly.
         let d = grid.dims.w;
@@ -197,8 +203,10 @@ fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
     shade_lights(px, lights.points, LIGHT_POINT, true, &acc);
-    shade_lights(px, lights.spots, LIGHT_SPOT, true, &acc);
-    shade_lights(px, lights.directionals, LIGHT_DIRECTIONAL, false, &acc);
+    if OTHER_LIGHT_TYPES {
+        shade_lights(px, lights.spots, LIGHT_SPOT, true, &acc);
+        shade_lights(px, lights.directionals, LIGHT_DIRECTIONAL, false, &acc);
+    }
     // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums.
     let o = pixel_index(p);
     let looped = lights.directionals.end - lights.directionals.first + lights.spots.end - lights.points.first;

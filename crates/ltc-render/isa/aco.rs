@@ -346,8 +346,8 @@ fn lights_per_group<'a>(
         .filter(|&k| k >= 1)
 }
 
-/// The costs of a kernel that loops over each light type in turn (points, spots, directional
-/// lights), one per type in program order: each type's loop is a grouped loop (several lights
+/// The costs of a kernel that loops over one or more light types in turn (points, then spots,
+/// then directional lights), one per type in program order: each type's loop is a grouped loop (several lights
 /// per iteration) followed by its remainder loop (one light per iteration), so the lights one
 /// grouped iteration fetches are the ratio of the loads the two make ([`lights_per_group`]).
 /// `None` unless the kernel's top-level loops come in such pairs.
@@ -358,7 +358,7 @@ pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
         .copied()
         .filter(|l| !all.iter().any(|o| o != l && o.first <= l.first && l.last <= o.last))
         .collect();
-    if top.len() < 4 || !top.len().is_multiple_of(2) {
+    if top.len() < 2 || !top.len().is_multiple_of(2) {
         return None;
     }
     let mut inside = Counts::default();

@@ -43,8 +43,9 @@ pub fn out_dir() -> PathBuf {
     target.join("isa")
 }
 
-/// In the child process (RADV under the shim): builds the lighting pass, whose six kernels the
-/// driver prints between two markers, in [`ltc_render::LightingPass::KERNELS`] order.
+/// In the child process (RADV under the shim): builds the lighting pass, whose twelve kernels
+/// the driver prints between two markers, in [`ltc_render::LightingPass::KERNELS`] order (point
+/// lights only, then every type).
 pub fn child_main() -> Result<(), String> {
     let gpu = ltc_render::GpuContext::new().map_err(|e| format!("{e}"))?;
     let name = gpu.adapter_name();
@@ -156,21 +157,26 @@ pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
 /// The light types in the order every lighting kernel loops over them.
 pub const LIGHT_TYPES: [&str; 3] = ["point", "spot", "directional"];
 
-/// The six kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`], each with one
-/// row per light type.
+/// The twelve kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`] (for point
+/// lights only, then for sets with every type): one row per light type, the point lights' from
+/// the point-only kernel, the spot and directional lights' from the kernel with every type.
 pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
     let shaders: Vec<aco::Shader> =
         aco::parse_dump(dump).into_iter().filter(|s| s.stage.contains("(CS)")).collect();
     let kernels = ltc_render::LightingPass::KERNELS;
-    if shaders.len() != kernels.len() {
-        return Err(format!("{gpu}: {} compute shaders, expected {}", shaders.len(), kernels.len()));
+    if shaders.len() != 2 * kernels.len() {
+        return Err(format!("{gpu}: {} compute shaders, expected {}", shaders.len(), 2 * kernels.len()));
     }
     let mut rows = vec![];
-    for (s, (mode, light_loop)) in shaders.iter().zip(kernels) {
-        let costs = aco::typed_kernel_costs(s)
-            .filter(|c| c.len() == LIGHT_TYPES.len())
-            .ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has not one loop pair per light type"))?;
-        for (cost, light) in costs.into_iter().zip(LIGHT_TYPES) {
+    for (k, (mode, light_loop)) in kernels.into_iter().enumerate() {
+        let costs = |s: &aco::Shader, pairs: usize| {
+            aco::typed_kernel_costs(s)
+                .filter(|c| c.len() == pairs)
+                .ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has not one loop pair per light type"))
+        };
+        let points = costs(&shaders[k], 1)?;
+        let every = costs(&shaders[k + kernels.len()], LIGHT_TYPES.len())?;
+        for (light, cost) in LIGHT_TYPES.into_iter().zip([points[0], every[1], every[2]]) {
             rows.push(KernelRow { gpu: gpu.to_string(), mode, light_loop, light, cost });
         }
     }
@@ -198,9 +204,10 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
          sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
          memory latency are not modelled. Set-up: the per-pixel code outside the loop. Waves / \
-         SIMD: the driver's occupancy figure for the kernel's registers. Each kernel loops over \
-         the point, spot and directional lights in turn, each type with its own loop: a kernel's \
-         plain row is its point lights' loop, the `/spot` and `/directional` rows the others. A \
+         SIMD: the driver's occupancy figure for the kernel's registers. Each light type has its \
+         own loop: a kernel's plain row is the point lights' loop of its pipeline for point lights \
+         only, the `/spot` and `/directional` rows the loops of its pipeline for sets with every \
+         type (which also loops over the point lights, and is used only for such sets). A \
          light with a range takes the same path as one without (the range window has no branch), \
          so it has no row of its own.\n\n\
          What it predicts: where the lighting pass is bound by its arithmetic (many lights, so that \

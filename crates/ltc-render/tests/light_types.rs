@@ -214,3 +214,52 @@ fn edge_cases_of_the_new_light_types_give_no_nan_in_any_mode_or_loop() {
     assert_eq!(lit_upward, 0, "a light from below lit {lit_upward} upward-facing pixels");
     gpu.check().expect("no validation error");
 }
+
+/// Each light type placed by a glTF file (node transforms, cones, ranges) lights a scene as the
+/// CPU twin says, in every mode.
+#[test]
+fn lights_from_a_gltf_file_match_the_twin() {
+    use common::gltf_writer::{quad, test_dir, GltfWriter};
+    use serde_json::json;
+    let mut w = GltfWriter::default();
+    let (p, n, _, i) = quad();
+    let (pos, nor, idx) = (w.floats(&p, "VEC3"), w.floats(&n, "VEC3"), w.indices(&i, 16));
+    // Rotated -90 degrees about x: the node's -Z points down (-Y).
+    let down = [-std::f32::consts::FRAC_1_SQRT_2, 0.0, 0.0, std::f32::consts::FRAC_1_SQRT_2];
+    let root = json!({
+        "scene": 0,
+        "scenes": [{ "nodes": [0, 1, 2, 3, 4] }],
+        "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": { "KHR_lights_punctual": { "lights": [
+            { "type": "point", "intensity": 3.0, "color": [1.0, 0.6, 0.4], "range": 4.0 },
+            { "type": "spot", "intensity": 6.0, "spot": { "innerConeAngle": 0.2, "outerConeAngle": 0.6 } },
+            { "type": "directional", "intensity": 0.5, "color": [0.5, 0.7, 1.0] },
+        ] } },
+        // A floor (the quad turned to face up), lights above it, the camera in front.
+        "nodes": [
+            { "mesh": 0, "rotation": down, "scale": [3.0, 3.0, 3.0] },
+            { "translation": [-1.0, 1.0, 0.5], "extensions": { "KHR_lights_punctual": { "light": 0 } } },
+            { "translation": [0.8, 1.5, 0.0], "rotation": down, "extensions": { "KHR_lights_punctual": { "light": 1 } } },
+            { "rotation": [-0.3, 0.2, 0.0, 0.93], "extensions": { "KHR_lights_punctual": { "light": 2 } } },
+            { "camera": 0, "translation": [0.0, 2.5, 4.0], "rotation": [-0.2588, 0.0, 0.0, 0.9659] },
+        ],
+        "cameras": [{ "type": "perspective", "perspective": { "yfov": 0.9, "znear": 0.1, "zfar": 20.0 } }],
+        "meshes": [{ "primitives": [{ "attributes": { "POSITION": pos, "NORMAL": nor }, "indices": idx }] }],
+    });
+    let path = w.write(&test_dir("light-types"), "light-types", root);
+    let loaded = ltc_render::gltf::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
+    let scene = loaded.scene;
+    assert_eq!(scene.lights.len(), 3);
+    let gpu = gpu();
+    for &mode in ShadingMode::ALL {
+        check_twin(
+            &gpu,
+            &scene,
+            &scene.lights,
+            mode,
+            LightLoop::BruteForce,
+            &format!("gltf-lights-{}", mode.name()),
+        );
+    }
+}

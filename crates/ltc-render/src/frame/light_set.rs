@@ -144,6 +144,12 @@ impl LightSet {
         self.type_counts
     }
 
+    /// Whether the set holds spot or directional lights (the passes then use their pipelines
+    /// for every type; a set of point lights only, those without the other types' loops).
+    pub fn has_other_types(&self) -> bool {
+        self.type_counts[1] + self.type_counts[2] > 0
+    }
+
     /// Number of lights.
     pub fn len(&self) -> usize {
         self.lights.len()

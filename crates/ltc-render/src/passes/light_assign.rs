@@ -52,9 +52,10 @@ pub(crate) struct ClusterStatsRaw {
 /// cursors, statistics).
 pub struct LightAssignPass {
     layout: wgpu::BindGroupLayout,
-    count: wgpu::ComputePipeline,
-    scan: wgpu::ComputePipeline,
-    fill: wgpu::ComputePipeline,
+    /// For point lights only, and for sets with other types.
+    count: [wgpu::ComputePipeline; 2],
+    scan: [wgpu::ComputePipeline; 2],
+    fill: [wgpu::ComputePipeline; 2],
     pub(crate) grid: wgpu::Buffer,
     pub(crate) counts: wgpu::Buffer,
     pub(crate) offsets: wgpu::Buffer,
@@ -81,6 +82,9 @@ impl LightAssignPass {
             ],
         });
         let module = crate::shaders::module(device, crate::shaders::LIGHT_ASSIGN)?;
+        // For point lights only (one list slot per cluster), and for sets with other types (two
+        // slots, points then spots, and the spot lights' cone test).
+        let others = [0.0, 1.0];
         let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("light assignment"),
             bind_group_layouts: &[Some(&layout)],
@@ -96,9 +100,13 @@ impl LightAssignPass {
         };
         let rw = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC;
         Ok(Self {
-            count: compute_pipeline(device, &pl, &module, "cluster_count", &[]),
-            scan: compute_pipeline(device, &pl, &module, "cluster_scan", &[]),
-            fill: compute_pipeline(device, &pl, &module, "cluster_fill", &[]),
+            count: others.map(|o| {
+                compute_pipeline(device, &pl, &module, "cluster_count", &[("OTHER_LIGHT_TYPES", o)])
+            }),
+            scan: others
+                .map(|o| compute_pipeline(device, &pl, &module, "cluster_scan", &[("OTHER_LIGHT_TYPES", o)])),
+            fill: others
+                .map(|o| compute_pipeline(device, &pl, &module, "cluster_fill", &[("OTHER_LIGHT_TYPES", o)])),
             grid: buf(
                 "cluster grid",
                 std::mem::size_of::<GridUniform>() as u64,
@@ -179,7 +187,9 @@ impl LightAssignPass {
         lights: &LightSet,
         timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
     ) {
-        encoder.clear_buffer(&self.counts, 0, None);
+        let others = usize::from(lights.has_other_types());
+        // One list slot per cluster for point lights only, two with other types.
+        encoder.clear_buffer(&self.counts, 0, Some(CLUSTER_COUNT * 4 * (1 + others as u64)));
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("light assignment"),
             timestamp_writes: timestamps,
@@ -187,11 +197,11 @@ impl LightAssignPass {
         pass.set_bind_group(0, &lights.assign_group, &[]);
         let [points, spots, _] = lights.type_counts();
         let groups = (points + spots).div_ceil(64).max(1);
-        pass.set_pipeline(&self.count);
+        pass.set_pipeline(&self.count[others]);
         pass.dispatch_workgroups(groups, 1, 1);
-        pass.set_pipeline(&self.scan);
+        pass.set_pipeline(&self.scan[others]);
         pass.dispatch_workgroups(1, 1, 1);
-        pass.set_pipeline(&self.fill);
+        pass.set_pipeline(&self.fill[others]);
         pass.dispatch_workgroups(groups, 1, 1);
         drop(pass);
         encoder.copy_buffer_to_buffer(&self.stats, 0, &self.stats_readback, 0, self.stats.size());

@@ -9,14 +9,16 @@ pub const BATCH_SIZE: u32 = 1024;
 
 /// The lighting pass: one compute entry point (`lighting` in `lighting.wgsl`) with the light
 /// loop written once, built as one pipeline per [`ShadingMode`] × [`LightLoop`] through the
-/// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`.
+/// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`, each twice: for light sets
+/// of point lights only, and with the spot and directional loops (`OTHER_LIGHT_TYPES`).
 ///
 /// Bind groups: 0 frame + G-buffer ([`FrameInputs`]), 1 LTC tables, 2 the sums
 /// ([`crate::FrameTargets`]), 3 the light list ([`crate::LightSet`]).
 pub struct LightingPass {
     sums_layout: wgpu::BindGroupLayout,
     lights_layout: wgpu::BindGroupLayout,
-    /// One per [`LightingPass::KERNELS`] entry, in its order.
+    /// One per [`LightingPass::KERNELS`] entry, in its order, for point lights only; then the
+    /// same for light sets with other types.
     pipelines: Vec<wgpu::ComputePipeline>,
 }
 
@@ -76,20 +78,29 @@ impl LightingPass {
             ],
             immediate_size: 0,
         });
-        let pipelines = Self::KERNELS
+        let pipelines = [false, true]
             .iter()
-            .map(|(mode, light_loop)| {
-                let constants =
-                    [("SHADING_MODE", f64::from(mode.code())), ("LIGHT_LOOP", f64::from(light_loop.code()))];
+            .flat_map(|&others| Self::KERNELS.iter().map(move |k| (others, k)))
+            .map(|(others, (mode, light_loop))| {
+                let constants = [
+                    ("SHADING_MODE", f64::from(mode.code())),
+                    ("LIGHT_LOOP", f64::from(light_loop.code())),
+                    ("OTHER_LIGHT_TYPES", f64::from(u8::from(others))),
+                ];
                 compute_pipeline(device, &layout, &module, "lighting", &constants)
             })
             .collect();
         Ok(Self { sums_layout, lights_layout, pipelines })
     }
 
-    fn pipeline(&self, mode: ShadingMode, light_loop: LightLoop) -> &wgpu::ComputePipeline {
+    fn pipeline(
+        &self,
+        mode: ShadingMode,
+        light_loop: LightLoop,
+        other_types: bool,
+    ) -> &wgpu::ComputePipeline {
         let i = Self::KERNELS.iter().position(|k| *k == (mode, light_loop)).unwrap_or(0);
-        &self.pipelines[i]
+        &self.pipelines[i + usize::from(other_types) * Self::KERNELS.len()]
     }
 
     /// Group 2 over a frame's sums.
@@ -153,7 +164,7 @@ impl LightingPass {
             label: Some("lighting"),
             timestamp_writes: timestamps,
         });
-        pass.set_pipeline(self.pipeline(mode, light_loop));
+        pass.set_pipeline(self.pipeline(mode, light_loop, lights.has_other_types()));
         pass.set_bind_group(0, &targets.frame_group, &[]);
         pass.set_bind_group(crate::TableSlot::RENDERER.group, &frame.tables.bind_group, &[]);
         pass.set_bind_group(2, &targets.sums_group, &[]);
