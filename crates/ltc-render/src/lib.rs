@@ -1,9 +1,10 @@
 //! # ltc-render
 //!
-//! A wgpu renderer that shades many point lights with Linearly Transformed Cosines
-//! (Heitz et al. 2016, as the source chapter applies them to point lights, Eq. 27), and, in the
-//! same pipeline, with the exact microfacet BRDF (Eq. 28), so both can be compared pixel for
-//! pixel and timed side by side.
+//! A wgpu renderer that shades many lights — point, spot and directional, every type of
+//! KHR_lights_punctual ([`Light`]) — with Linearly Transformed Cosines (Heitz et al. 2016, as
+//! the source chapter applies them to point lights, Eq. 27), and, in the same pipeline, with the
+//! exact microfacet BRDF (Eq. 28), so both can be compared pixel for pixel and timed side by
+//! side. Renderers with their own light loop import the LTC functions as WGSL ([`composable`]).
 //!
 //! A frame is four passes ([`passes`]), each a struct that owns its pipelines:
 //! 1. [`GBufferPass`] (fragment): normal, roughness, base colour, metallic, emissive, distance.
@@ -17,7 +18,7 @@
 //! The method and its equations are written up in the repository's `docs/method.md`.
 //!
 //! Scenes are the built-in [`Scene::sphere_grid`] or glTF 2.0 files through [`gltf::load`]
-//! (meshes, metallic-roughness materials and textures, point lights, cameras), uploaded once by
+//! (meshes, metallic-roughness materials and textures, lights, cameras), uploaded once by
 //! [`GpuScene::new`].
 //!
 //! [`Renderer`] ties them together for one view; library users with their own device call
