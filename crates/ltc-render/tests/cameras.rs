@@ -6,8 +6,8 @@
 #[allow(dead_code)]
 mod common;
 
+use common::assert_clustered_equals_brute_force;
 use common::gltf_writer::{quad, test_dir, GltfWriter};
-use common::max_rel_diff;
 use common::twin::check_twin;
 use glam::Vec3;
 use ltc_render::{
@@ -104,16 +104,8 @@ fn an_orthographic_view_matches_the_twin_and_clusters_like_brute_force() {
         .expect("renderer");
     r.set_lights(&gpu.device, &local).expect("lights");
     for &mode in ShadingMode::ALL {
-        let settings = |light_loop| FrameSettings { mode, light_loop, ..Default::default() };
-        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(LightLoop::BruteForce))
-            .expect("brute");
-        let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(LightLoop::Clustered))
-            .expect("clustered");
-        let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-        let (e, i) = max_rel_diff(&culled, &brute);
-        assert!(e <= 1e-4, "{mode:?}: clustered differs from brute force by {e} at pixel {i}");
-        let stats = r.cluster_stats().expect("stats");
+        let stats =
+            assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, "orthographic");
         // Culling works: a light of 0.8 m reaches a small part of the clusters.
         assert!(stats.total < 100 * 401, "{stats:?}");
     }

@@ -5,7 +5,7 @@ use glam::Vec3;
 #[allow(dead_code)]
 mod common;
 
-use common::max_rel_diff;
+use common::{assert_clustered_equals_brute_force, max_rel_diff};
 use ltc_render::{
     FrameSettings, GpuContext, GpuScene, Light, LightLoop, Renderer, Scene, ShadingMode, View,
     DEFAULT_IRRADIANCE_CUTOFF,
@@ -57,17 +57,7 @@ fn clustered_equals_brute_force_with_the_same_window() {
             .expect("renderer");
         r.set_lights(&gpu.device, &lights).expect("lights");
         for &mode in ShadingMode::ALL {
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::BruteForce))
-                .expect("brute");
-            let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::Clustered))
-                .expect("clustered");
-            let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-            let stats = r.cluster_stats().expect("stats");
-            assert!(!stats.overflowed && stats.total > 0);
-            assert!(brute.iter().any(|p| p[0] > 0.0), "{name} {mode:?}: black reference");
-            let (e, i) = max_rel_diff(&culled, &brute);
-            assert!(e <= 1e-4, "{name} {mode:?}: clustered differs from brute force by {e} at pixel {i}");
+            assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, name);
         }
     }
     gpu.check().expect("no validation error");

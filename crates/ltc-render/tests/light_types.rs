@@ -6,7 +6,7 @@
 #[allow(dead_code)]
 mod common;
 
-use common::max_rel_diff;
+use common::assert_clustered_equals_brute_force;
 use common::twin::check_twin;
 use glam::Vec3;
 use ltc_render::{
@@ -124,15 +124,7 @@ fn clustered_spot_lights_equal_brute_force_and_are_culled_by_their_cone() {
             .expect("renderer");
         r.set_lights(&gpu.device, &lights).expect("lights");
         for &mode in ShadingMode::ALL {
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::BruteForce))
-                .expect("brute");
-            let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::Clustered))
-                .expect("clustered");
-            let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-            assert!(brute.iter().any(|p| p[0] > 0.0), "{name} {mode:?}: black reference");
-            let (e, i) = max_rel_diff(&culled, &brute);
-            assert!(e <= 1e-4, "{name} {mode:?}: clustered differs from brute force by {e} at pixel {i}");
+            assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, name);
         }
         // The cone test culls: the same lights as points of the same range reach more clusters.
         let spots_total = r.cluster_stats().expect("stats").total;

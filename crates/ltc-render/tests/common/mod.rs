@@ -18,3 +18,37 @@ pub fn max_rel_diff(a: &[[f32; 4]], b: &[[f32; 4]]) -> (f64, usize) {
     }
     worst
 }
+
+/// Renders `mode` with the brute-force and the clustered loop and asserts the two images are
+/// equal within 1e-4 per pixel (relative; the clustered loop only skips lights that add nothing)
+/// and the reference is not black. Returns the clustered frame's statistics.
+#[allow(dead_code)] // for the culling, light-type and camera tests
+pub fn assert_clustered_equals_brute_force(
+    gpu: &ltc_render::GpuContext,
+    r: &mut ltc_render::Renderer,
+    gs: &ltc_render::GpuScene,
+    camera: &ltc_render::Camera,
+    mode: ltc_render::ShadingMode,
+    name: &str,
+) -> ltc_render::ClusterStats {
+    use ltc_render::{FrameSettings, LightLoop};
+    let mut image = |light_loop| {
+        r.render(
+            &gpu.device,
+            &gpu.queue,
+            gs,
+            camera,
+            &FrameSettings { mode, light_loop, ..Default::default() },
+        )
+        .expect("render");
+        r.read_radiance(&gpu.device, &gpu.queue).expect("radiance")
+    };
+    let brute = image(LightLoop::BruteForce);
+    let culled = image(LightLoop::Clustered);
+    let stats = r.cluster_stats().expect("stats");
+    assert!(!stats.overflowed && stats.total > 0, "{name} {mode:?}: {stats:?}");
+    assert!(brute.iter().any(|p| p[0] > 0.0), "{name} {mode:?}: black reference");
+    let (e, i) = max_rel_diff(&culled, &brute);
+    assert!(e <= 1e-4, "{name} {mode:?}: clustered differs from brute force by {e} at pixel {i}");
+    stats
+}
