@@ -1,6 +1,7 @@
-// The lighting pass: per pixel, the loop over the lights, written once. The pipeline-overridable
-// LIGHT_LOOP picks where the lights come from (every light of a batch, or the pixel's cluster)
-// and SHADING_MODE (shading.wgsl) what each light adds. The two per-pixel sums are added into
+// The lighting pass: per pixel, the loop over the lights, written once and run once per light
+// type (point, spot, directional). The pipeline-overridable LIGHT_LOOP picks where the lights
+// come from (every light of a batch, or the pixel's cluster and every directional light) and
+// SHADING_MODE (shading.wgsl) what each light adds. The two per-pixel sums are added into
 // the storage buffer that the resolve reads.
 
 override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
@@ -37,7 +38,7 @@ struct Batch {
 @group(3) @binding(6) var<storage, read> cluster_indices: array<u32>;
 // The lights' direction array (lights.wgsl), whole: only spot and directional lights read it
 // (brute force at the batch's offset, with the same index for every invocation).
-@group(3) @binding(8) var<storage, read> all_cones: array<vec4<f32>>;
+@group(3) @binding(7) var<storage, read> all_cones: array<vec4<f32>>;
 
 fn pixel_index(p: vec2<u32>) -> u32 {
     return 2u * (p.x + p.y * frame.size.x);

@@ -10,9 +10,7 @@ use common::assert_clustered_equals_brute_force;
 use common::gltf_writer::{quad, test_dir, GltfWriter};
 use common::twin::check_twin;
 use glam::Vec3;
-use ltc_render::{
-    wgpu, FrameSettings, GpuContext, GpuScene, LightLoop, LightMix, Projection, Renderer, Scene, ShadingMode,
-};
+use ltc_render::{FrameSettings, GpuContext, GpuScene, LightLoop, LightMix, Projection, Scene, ShadingMode};
 use serde_json::json;
 
 fn gpu() -> GpuContext {
@@ -56,8 +54,7 @@ fn reconstructed_positions_lie_on_the_surfaces_for_both_projections() {
     for (name, scene) in [("perspective", Scene::sphere_grid()), ("orthographic", ortho_grid())] {
         let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
         let size = (128, 80);
-        let mut r = Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb)
-            .expect("renderer");
+        let mut r = common::renderer(&gpu, size);
         r.set_lights(&gpu.device, &scene.random_lights(1, 8)).expect("lights");
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &FrameSettings::default()).expect("render");
         let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
@@ -100,8 +97,7 @@ fn an_orthographic_view_matches_the_twin_and_clusters_like_brute_force() {
         .map(|l| l.with_range(0.8))
         .collect();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = Renderer::new(&gpu.device, &gpu.queue, (160, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
-        .expect("renderer");
+    let mut r = common::renderer(&gpu, (160, 96));
     r.set_lights(&gpu.device, &local).expect("lights");
     for &mode in ShadingMode::ALL {
         let stats =

@@ -7,7 +7,7 @@ mod common;
 
 use common::{assert_clustered_equals_brute_force, max_rel_diff};
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, Light, LightLoop, Renderer, Scene, ShadingMode, View,
+    FrameSettings, GpuContext, GpuScene, Light, LightLoop, Scene, ShadingMode, View,
     DEFAULT_IRRADIANCE_CUTOFF,
 };
 
@@ -53,8 +53,7 @@ fn clustered_equals_brute_force_with_the_same_window() {
         scene.camera.position = eye;
         let lights = hard_lights(&scene);
         let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-        let mut r = Renderer::new(&gpu.device, &gpu.queue, (160, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
-            .expect("renderer");
+        let mut r = common::renderer(&gpu, (160, 96));
         r.set_lights(&gpu.device, &lights).expect("lights");
         for &mode in ShadingMode::ALL {
             assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, name);
@@ -68,8 +67,7 @@ fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = Renderer::new(&gpu.device, &gpu.queue, (96, 64), wgpu::TextureFormat::Rgba8UnormSrgb)
-        .expect("renderer");
+    let mut r = common::renderer(&gpu, (96, 64));
     r.set_lights(&gpu.device, &scene.random_local_lights(3, 2000, 0.6, 0.3)).expect("lights");
     r.set_cluster_capacity(&gpu.device, 64).expect("shrink for the test");
     assert_eq!(r.light_set().cluster_capacity(), 64);
@@ -92,8 +90,7 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = Renderer::new(&gpu.device, &gpu.queue, (64, 48), wgpu::TextureFormat::Rgba8UnormSrgb)
-        .expect("renderer");
+    let mut r = common::renderer(&gpu, (64, 48));
     r.set_lights(&gpu.device, &scene.random_local_lights(4, 65_536, 0.2, 0.05)).expect("65,536 lights");
     let s = settings(ShadingMode::Ltc, LightLoop::Clustered);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");

@@ -4,8 +4,8 @@
 #[allow(dead_code)]
 mod common;
 
-use common::max_rel_diff;
 use common::twin::check_twin;
+use common::{max_rel_diff, renderer};
 use glam::{Mat4, Vec3};
 use ltc_render::{
     FrameSettings, GpuContext, GpuScene, Instance, Light, LightLoop, Material, Mesh, RenderError, Renderer,
@@ -17,10 +17,6 @@ fn gpu() -> GpuContext {
         Ok(g) => g,
         Err(e) => panic!("{e}"),
     }
-}
-
-fn renderer(gpu: &GpuContext, size: (u32, u32)) -> Renderer {
-    Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer")
 }
 
 fn settings(mode: ShadingMode) -> FrameSettings {

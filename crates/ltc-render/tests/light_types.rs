@@ -10,8 +10,7 @@ use common::assert_clustered_equals_brute_force;
 use common::twin::check_twin;
 use glam::Vec3;
 use ltc_render::{
-    wgpu, FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, Renderer, Scene,
-    ShadingMode, View,
+    FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, Scene, ShadingMode, View,
 };
 
 fn gpu() -> GpuContext {
@@ -62,8 +61,7 @@ fn ltc_is_within_five_percent_of_the_brdf_with_spot_and_directional_lights() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = Renderer::new(&gpu.device, &gpu.queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb)
-        .expect("renderer");
+    let mut r = common::renderer(&gpu, (256, 256));
     let sets = [
         ("spot lights only", scene.random_light_mix(1, LightMix { spots: 100, ..Default::default() })),
         (
@@ -120,8 +118,7 @@ fn clustered_spot_lights_equal_brute_force_and_are_culled_by_their_cone() {
         let mut lights = hard_spots(&scene);
         lights.push(Light::directional(Vec3::new(0.3, -1.0, 0.2), Vec3::ONE, 0.5));
         let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-        let mut r = Renderer::new(&gpu.device, &gpu.queue, (160, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
-            .expect("renderer");
+        let mut r = common::renderer(&gpu, (160, 96));
         r.set_lights(&gpu.device, &lights).expect("lights");
         for &mode in ShadingMode::ALL {
             assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, name);
@@ -174,8 +171,7 @@ fn edge_cases_of_the_new_light_types_give_no_nan_in_any_mode_or_loop() {
         Light::point(Vec3::new(0.0, 1.0, 1.0), w, 2.0),
     ];
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = Renderer::new(&gpu.device, &gpu.queue, (128, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
-        .expect("renderer");
+    let mut r = common::renderer(&gpu, (128, 96));
     for &light_loop in LightLoop::ALL {
         let drawn: Vec<Light> = lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
         r.set_lights(&gpu.device, &drawn).expect("lights");

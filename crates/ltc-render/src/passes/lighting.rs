@@ -65,7 +65,7 @@ impl LightingPass {
                 storage_entry(4, c, true),
                 storage_entry(5, c, true),
                 storage_entry(6, c, true),
-                storage_entry(8, c, true),
+                storage_entry(7, c, true),
             ],
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -141,7 +141,7 @@ impl LightingPass {
                 buffer_entry(4, &assign.counts),
                 buffer_entry(5, &assign.offsets),
                 buffer_entry(6, cluster_indices),
-                buffer_entry(8, cones),
+                buffer_entry(7, cones),
             ],
         })
     }

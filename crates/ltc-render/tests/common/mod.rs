@@ -52,3 +52,10 @@ pub fn assert_clustered_equals_brute_force(
     assert!(e <= 1e-4, "{name} {mode:?}: clustered differs from brute force by {e} at pixel {i}");
     stats
 }
+
+/// A renderer of `size` on the test's device, drawing to an sRGB display target.
+#[allow(dead_code)] // not every test crate makes its own
+pub fn renderer(gpu: &ltc_render::GpuContext, size: (u32, u32)) -> ltc_render::Renderer {
+    ltc_render::Renderer::new(&gpu.device, &gpu.queue, size, ltc_render::wgpu::TextureFormat::Rgba8UnormSrgb)
+        .expect("renderer")
+}
