@@ -456,7 +456,9 @@ impl<'a> Builder<'a> {
         // KHR_lights_punctual: a light sits at its node's origin and points along its -Z.
         let position = world.transform_point3(Vec3::ZERO);
         let direction = world.transform_vector3(Vec3::NEG_Z);
-        if !direction.is_finite() || direction.length_squared() < 1e-20 {
+        // A point light has no direction, so only the other types need one.
+        let aimed = !matches!(light.kind(), gltf::khr_lights_punctual::Kind::Point);
+        if aimed && (!direction.is_finite() || direction.length_squared() < 1e-20) {
             self.problems.warn(format!("{name}'s node transform has no direction; the light is not drawn"));
             return;
         }
