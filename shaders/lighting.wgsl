@@ -162,6 +162,7 @@ fn fetch(px: ShadingPoint, i: u32, kind: u32, listed: bool) -> Fetched {
     return Fetched(light, sample, reaches(sample, light, kind));
 }
 
+
 fn add_fetched(px: ShadingPoint, f: Fetched, kind: u32, acc: ptr<function, Sums>) {
     if f.reached {
         add_reached(px, f.sample, f.light, kind, acc);
@@ -175,10 +176,24 @@ fn add_fetched(px: ShadingPoint, f: Fetched, kind: u32, acc: ptr<function, Sums>
 const LIGHT_GROUP: u32 = 4u;
 
 // The loop over one type's lights, written once; called with a constant `kind`, so each type's
-// loop compiles to its own code.
+// loop compiles to its own code. The lights that do not fill a group come first, as a group of
+// three without a loop: their records are loaded and their geometry computed whether or not the
+// range holds them (an index past the range reads another light, or a clamped one, which is
+// not added), so those loads come before the loop and the loop reuses their buffer's
+// descriptor instead of reloading it every iteration.
 fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, acc: ptr<function, Sums>) {
-    var i = lights.first;
-    for (; i + LIGHT_GROUP <= lights.end; i += LIGHT_GROUP) {
+    let first = lights.first;
+    let rest = (lights.end - min(first, lights.end)) % LIGHT_GROUP;
+    var f0 = fetch(px, first, kind, listed);
+    var f1 = fetch(px, first + 1u, kind, listed);
+    var f2 = fetch(px, first + 2u, kind, listed);
+    f0.reached = f0.reached && rest > 0u;
+    f1.reached = f1.reached && rest > 1u;
+    f2.reached = f2.reached && rest > 2u;
+    add_fetched(px, f0, kind, acc);
+    add_fetched(px, f1, kind, acc);
+    add_fetched(px, f2, kind, acc);
+    for (var i = first + rest; i < lights.end; i += LIGHT_GROUP) {
         let f0 = fetch(px, i, kind, listed);
         let f1 = fetch(px, i + 1u, kind, listed);
         let f2 = fetch(px, i + 2u, kind, listed);
@@ -187,9 +202,6 @@ fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, a
         add_fetched(px, f1, kind, acc);
         add_fetched(px, f2, kind, acc);
         add_fetched(px, f3, kind, acc);
-    }
-    for (; i < lights.end; i++) {
-        add_fetched(px, fetch(px, i, kind, listed), kind, acc);
     }
 }
 

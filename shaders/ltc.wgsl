@@ -118,9 +118,14 @@ fn ltc_pixel(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, roughness: f32) -> LtcPix
 }
 
 // R (p_light - p): the vector to a light at p_light in the pixel's local frame, unnormalized;
-// its z is n.L, its length the distance.
+// its z is n.L, its length the distance. R p_light - R p, each row a chain of three fused
+// multiply-adds from -(R p), so the subtraction costs nothing.
 fn ltc_light_local(px: LtcPixel, light_position: vec3<f32>) -> vec3<f32> {
-    return vec3<f32>(dot(px.tangent, light_position), dot(px.bitangent, light_position), dot(px.n, light_position)) - px.p_local;
+    let q = light_position;
+    let column_x = vec3<f32>(px.tangent.x, px.bitangent.x, px.n.x);
+    let column_y = vec3<f32>(px.tangent.y, px.bitangent.y, px.n.y);
+    let column_z = vec3<f32>(px.tangent.z, px.bitangent.z, px.n.z);
+    return fma(column_x, vec3<f32>(q.x), fma(column_y, vec3<f32>(q.y), fma(column_z, vec3<f32>(q.z), -px.p_local)));
 }
 
 // A direction (unit, from the point towards a directional light) in the pixel's local frame.
@@ -142,7 +147,11 @@ fn ltc_light_weights(px: LtcPixel, l: vec3<f32>, k: f32) -> vec2<f32> {
     let dx = px.diff.x * l.x + px.diff.y * l.z;
     let dz = max(px.diff.z * l.x + px.diff.w * l.z, 0.0);
     let wd = dx * dx + y2 + dz * dz;
-    return vec2<f32>(k * sz / (ws * ws), k * dz / (wd * wd));
+    // One reciprocal for both lobes: 1 / (ws wd) times wd is 1 / ws, times ws is 1 / wd.
+    let r = 1.0 / (ws * wd);
+    let inv_ws = r * wd;
+    let inv_wd = r * ws;
+    return vec2<f32>(k * sz * inv_ws * inv_ws, k * dz * inv_wd * inv_wd);
 }
 
 // A directional light shining along `direction` (unit): its weights (specular, diffuse) for

@@ -279,10 +279,12 @@ impl Shader {
 /// How many lights one iteration of a loop fetches. A light the whole wave shares (the
 /// brute-force loop) is one 256-bit scalar buffer load (a 512-bit one holds two); lights that
 /// differ per lane (the clustered loop) are each reached through one 32-bit index load from the
-/// cluster list. Loops that fetch neither count as one light per iteration.
+/// cluster list. A loop that fetches neither (a directional light's loop reads only parts of
+/// its records) counts its [`counter_step`]; one without a counter, one light per iteration.
 pub fn lights_per_iteration<'a>(instructions: impl IntoIterator<Item = &'a String>) -> u32 {
+    let instructions: Vec<&String> = instructions.into_iter().collect();
     let (mut scalar, mut indices) = (0, 0);
-    for i in instructions {
+    for i in &instructions {
         let op = i.split_whitespace().next().unwrap_or_default();
         scalar += match op {
             "s_buffer_load_b256" | "s_buffer_load_dwordx8" => 1,
@@ -296,9 +298,42 @@ pub fn lights_per_iteration<'a>(instructions: impl IntoIterator<Item = &'a Strin
     }
     if scalar > 0 {
         scalar
+    } else if indices > 0 {
+        indices
     } else {
-        indices.max(1)
+        counter_step(instructions).unwrap_or(1)
     }
+}
+
+/// The step of a loop's counter: the constant that the loop adds to a scalar register its exit
+/// test compares (`s_cmp_* sN, …` and `s_add_u32 sN, sN, 4` or `s_addk_i32 sN, 0x4`).
+pub fn counter_step<'a>(instructions: impl IntoIterator<Item = &'a String>) -> Option<u32> {
+    let instructions: Vec<&String> = instructions.into_iter().collect();
+    let operands = |i: &str| -> Vec<String> {
+        i.split_once(char::is_whitespace)
+            .map(|(_, rest)| rest.split(',').map(|o| o.trim().to_string()).collect())
+            .unwrap_or_default()
+    };
+    let immediate = |o: &str| match o.strip_prefix("0x") {
+        Some(hex) => u32::from_str_radix(hex, 16).ok(),
+        None => o.parse().ok(),
+    };
+    let compared: Vec<String> = instructions
+        .iter()
+        .filter(|i| i.starts_with("s_cmp_"))
+        .flat_map(|i| operands(i))
+        .filter(|o| o.starts_with('s') && !o.contains('['))
+        .collect();
+    instructions.iter().rev().find_map(|i| {
+        let op = i.split_whitespace().next()?;
+        let o = operands(i);
+        let (register, step) = match (op, o.as_slice()) {
+            ("s_add_u32" | "s_add_i32", [d, a, k]) if d == a => (d, immediate(k)?),
+            ("s_addk_i32", [d, k]) => (d, immediate(k)?),
+            _ => return None,
+        };
+        compared.contains(register).then_some(step)
+    })
 }
 
 /// The per-light figures of a lighting kernel.
@@ -316,41 +351,10 @@ pub struct KernelCost {
     pub waves_per_simd: u64,
 }
 
-/// The buffer loads of a loop (scalar or per lane; not the descriptor loads, `s_load_*`), by
-/// opcode.
-fn buffer_loads<'a>(instructions: impl IntoIterator<Item = &'a String>) -> BTreeMap<&'a str, u32> {
-    let mut n = BTreeMap::new();
-    for i in instructions {
-        let op = i.split_whitespace().next().unwrap_or_default();
-        if op.starts_with("s_buffer_load") || op.starts_with("buffer_load") || op.starts_with("global_load") {
-            *n.entry(op).or_insert(0) += 1;
-        }
-    }
-    n
-}
-
-/// How many lights a grouped loop fetches per iteration, from its remainder loop (one light per
-/// iteration): the largest whole ratio of a load's count in the two. A light's own loads repeat
-/// once per light; what the loop loads once per iteration (a batch offset) has ratio 1.
-fn lights_per_group<'a>(
-    grouped: impl IntoIterator<Item = &'a String>,
-    one: impl IntoIterator<Item = &'a String>,
-) -> Option<u32> {
-    let (g, o) = (buffer_loads(grouped), buffer_loads(one));
-    o.iter()
-        .filter_map(|(op, &n)| {
-            let m = g.get(op).copied().unwrap_or(0);
-            (n > 0 && m % n == 0).then_some(m / n)
-        })
-        .max()
-        .filter(|&k| k >= 1)
-}
-
 /// The costs of a kernel that loops over one or more light types in turn (points, then spots,
-/// then directional lights), one per type in program order: each type's loop is a grouped loop (several lights
-/// per iteration) followed by its remainder loop (one light per iteration), so the lights one
-/// grouped iteration fetches are the ratio of the loads the two make ([`lights_per_group`]).
-/// `None` unless the kernel's top-level loops come in such pairs.
+/// then directional lights), one per type in program order: each type has one top-level loop,
+/// which fetches [`lights_per_iteration`] lights per iteration (the lights that do not fill a
+/// group are shaded before it, outside any loop, and count as set-up). `None` without a loop.
 pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
     let all = loops(shader);
     let top: Vec<Loop> = all
@@ -358,7 +362,7 @@ pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
         .copied()
         .filter(|l| !all.iter().any(|o| o != l && o.first <= l.first && l.last <= o.last))
         .collect();
-    if top.len() < 2 || !top.len().is_multiple_of(2) {
+    if top.is_empty() {
         return None;
     }
     let mut inside = Counts::default();
@@ -367,20 +371,20 @@ pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
     }
     let everything = Counts::of(shader.instructions(0, shader.blocks.len().saturating_sub(1)));
     let setup = everything.minus(&inside);
-    top.chunks_exact(2)
-        .map(|pair| {
-            let at = |l: &Loop| shader.instructions(l.first, l.last);
-            let lights = lights_per_group(at(&pair[0]), at(&pair[1]))?;
-            Some(KernelCost {
-                per_light: Counts::of(shader.instructions(pair[0].first, pair[0].last))
-                    .per(f64::from(lights)),
-                lights_per_iteration: lights,
-                setup,
-                vgprs: shader.stats.get("VGPRs").copied().unwrap_or(0),
-                waves_per_simd: shader.stats.get("Subgroups per SIMD").copied().unwrap_or(0),
+    Some(
+        top.iter()
+            .map(|l| {
+                let lights = lights_per_iteration(shader.instructions(l.first, l.last));
+                KernelCost {
+                    per_light: Counts::of(shader.instructions(l.first, l.last)).per(f64::from(lights)),
+                    lights_per_iteration: lights,
+                    setup,
+                    vgprs: shader.stats.get("VGPRs").copied().unwrap_or(0),
+                    waves_per_simd: shader.stats.get("Subgroups per SIMD").copied().unwrap_or(0),
+                }
             })
-        })
-        .collect()
+            .collect(),
+    )
 }
 
 /// The cost of a lighting kernel with one light loop, or `None` when it has no loop.

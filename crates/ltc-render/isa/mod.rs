@@ -169,10 +169,10 @@ pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
     }
     let mut rows = vec![];
     for (k, (mode, light_loop)) in kernels.into_iter().enumerate() {
-        let costs = |s: &aco::Shader, pairs: usize| {
+        let costs = |s: &aco::Shader, types: usize| {
             aco::typed_kernel_costs(s)
-                .filter(|c| c.len() == pairs)
-                .ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has not one loop pair per light type"))
+                .filter(|c| c.len() == types)
+                .ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has not one loop per light type"))
         };
         let points = costs(&shaders[k], 1)?;
         let every = costs(&shaders[k + kernels.len()], LIGHT_TYPES.len())?;

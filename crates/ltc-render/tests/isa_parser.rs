@@ -86,53 +86,77 @@ fn an_unrolled_loop_is_divided_by_the_lights_it_fetches() {
     assert_eq!(loops(&parse_dump(&body(2))[0]).len(), 1);
 }
 
-/// A kernel that loops over three light types in turn, each with a loop of four lights per
-/// iteration and a remainder loop of one: one cost per type, in program order, each grouped
-/// loop divided by the light data it loads over what its remainder loop loads.
+/// A kernel that loops over three light types in turn, each with one loop of four lights per
+/// iteration after up to three lights shaded without a loop: one cost per type, in program
+/// order, each loop divided by the lights it fetches (its loads, or its counter's step where
+/// no load marks a light).
 #[test]
-fn a_kernel_with_a_loop_pair_per_light_type_gives_one_cost_per_type() {
+fn a_kernel_with_a_loop_per_light_type_gives_one_cost_per_type() {
     use aco::typed_kernel_costs;
     // (light load, VALU per light) of the three types: scalar 32-byte loads, per-lane 16-byte
-    // loads through a 4-byte index, scalar loads again.
+    // loads through a 4-byte index, and two scalar 16-byte loads (no load marks a light).
     let types: [(&[&str], usize); 3] = [
         (&["s_buffer_load_b256 s[16:23], s[12:15], 0x0"], 3),
         (&["buffer_load_b32 v9, v8, s[4:7], 0 offen", "buffer_load_b128 v[10:13], v9, s[8:11], 0 offen"], 5),
-        (&["s_buffer_load_b256 s[24:31], s[12:15], 0x20"], 2),
+        (&["s_buffer_load_b128 s[24:27], s[12:15], 0x10", "s_buffer_load_b128 s[28:31], s[20:23], s9"], 2),
     ];
     let mut s = String::from(
         "ACO shader stage: SW (CS), HW (COMPUTE_SHADER)\ndisasm:\nBB0:\n\ts_load_b128 s[12:15], s[2:3], 0x0\n\tv_mov_b32 v0, 0\n",
     );
     let mut block = 1;
-    for (loads, valu) in types {
-        for lights in [4, 1] {
-            let header = block;
-            s.push_str(&format!("BB{header}:\n\ts_load_b128 s[12:15], s[2:3], 0x0\n"));
-            for _ in 0..lights {
-                for l in loads {
-                    s.push_str(&format!("\t{l}\n"));
-                }
-                s.push_str("\ts_waitcnt lgkmcnt(0)\n");
-                for _ in 0..valu {
-                    s.push_str("\tv_fma_f32 v1, v2, v3, v1\n");
-                }
-            }
-            s.push_str(&format!(
-                "\ts_add_u32 s0, s0, {lights}\n\ts_cmp_ge_u32 s0, s1\n\ts_cbranch_scc0 BB{header}\n"
-            ));
-            block += 1;
+    let light = |s: &mut String, loads: &[&str], valu: usize| {
+        for l in loads {
+            s.push_str(&format!("\t{l}\n"));
         }
+        s.push_str("\ts_waitcnt lgkmcnt(0)\n");
+        for _ in 0..valu {
+            s.push_str("\tv_fma_f32 v1, v2, v3, v1\n");
+        }
+    };
+    for (loads, valu) in types {
+        // The lights before the loop: set-up.
+        s.push_str(&format!("BB{block}:\n"));
+        for _ in 0..3 {
+            light(&mut s, loads, valu);
+        }
+        block += 1;
+        let header = block;
+        s.push_str(&format!("BB{header}:\n\ts_cmp_ge_u32 s0, s1\n\ts_cbranch_scc1 BB{}\n", header + 1));
+        for _ in 0..4 {
+            light(&mut s, loads, valu);
+        }
+        s.push_str(&format!("\ts_add_u32 s0, s0, 4\n\ts_branch BB{header}\n"));
+        block += 1;
     }
     s.push_str(&format!("BB{block}:\n\ts_endpgm\n\n*** SHADER STATS ***\nVGPRs: 8\n********************\n"));
     let shader = &parse_dump(&s)[0];
-    assert_eq!(loops(shader).len(), 6);
-    let costs = typed_kernel_costs(shader).expect("three loop pairs");
+    assert_eq!(loops(shader).len(), 3);
+    let costs = typed_kernel_costs(shader).expect("three loops");
     assert_eq!(costs.len(), 3);
     for (c, (_, valu)) in costs.iter().zip(types) {
         assert_eq!(c.lights_per_iteration, 4);
         assert_eq!(c.per_light.valu, valu as f64);
     }
-    // The set-up is what no loop holds: the first block's two instructions and the end.
-    assert_eq!(costs[0].setup.valu, 1.0);
-    // A kernel with one loop has no typed costs.
-    assert!(typed_kernel_costs(&parse_dump(SAMPLE)[0]).is_none());
+    // The set-up is what no loop holds: the first block's instruction and the lights before
+    // each loop.
+    let before: usize = types.iter().map(|(_, valu)| 3 * valu).sum();
+    assert_eq!(costs[0].setup.valu, (1 + before) as f64);
+    // A kernel without a loop has no typed costs.
+    let flat =
+        "ACO shader stage: SW (CS), HW (COMPUTE_SHADER)\ndisasm:\nBB0:\n\tv_mov_b32 v0, 0\n\ts_endpgm\n";
+    assert!(typed_kernel_costs(&parse_dump(flat)[0]).is_none());
+}
+
+#[test]
+fn a_loop_counter_step_is_read_from_the_exit_test_register() {
+    use aco::counter_step;
+    let lines = |text: &str| text.lines().map(str::to_string).collect::<Vec<_>>();
+    let grouped =
+        lines("s_cmp_ge_u32 s14, s12\ns_add_u32 s1, s0, s14\ns_add_u32 s14, s14, 4\ns_branch BB135");
+    assert_eq!(counter_step(&grouped), Some(4));
+    let hex = lines("s_cmp_lt_u32 s3, s1\ns_addk_i32 s3, 0x10\ns_branch BB2");
+    assert_eq!(counter_step(&hex), Some(16));
+    // An add to a register the exit test does not compare is not the counter.
+    let other = lines("s_cmp_ge_u32 s14, s12\ns_add_u32 s5, s5, 32\ns_branch BB1");
+    assert_eq!(counter_step(&other), None);
 }
