@@ -3,6 +3,9 @@
 // come from (every light of a batch, or the pixel's cluster and every directional light) and
 // SHADING_MODE (shading.wgsl) what each light adds. The two per-pixel sums are added into
 // the storage buffer that the resolve reads.
+//
+// Composed with the def LIGHT_LANES (CPU adapters, shaders.rs), the brute-force loop fetches its
+// lights one per SIMD lane and broadcasts them (the lane fetch below).
 
 override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
 // Whether the light set has spot or directional lights: a pipeline for point lights only has
@@ -182,6 +185,14 @@ const LIGHT_GROUP: u32 = 4u;
 // not added), so those loads come before the loop and the loop reuses their buffer's
 // descriptor instead of reloading it every iteration.
 fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, acc: ptr<function, Sums>) {
+#ifdef LIGHT_LANES
+    if lanes_fetch() {
+        for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
+            shade_lane_group(px, i, lights.end, kind, acc);
+        }
+        return;
+    }
+#endif
     let first = lights.first;
     let rest = (lights.end - min(first, lights.end)) % LIGHT_GROUP;
     var f0 = fetch(px, first, kind, listed);
@@ -205,13 +216,84 @@ fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, a
     }
 }
 
+// The lane fetch (LIGHT_LANES). Where the SIMD lanes of a subgroup are the vector lanes of a
+// CPU (lavapipe), a light that every invocation reads at the same index is loaded once per lane
+// all the same. There the brute-force loop loads LANE_COUNT lights at once, light i + k in lane
+// k, and hands each to every lane with subgroupBroadcast: one load per light for the subgroup.
+// Every lane takes part, also one whose pixel is not covered (it fetches, it adds nothing), so
+// the broadcasts run in uniform control flow.
+#ifdef LIGHT_LANES
+const LANE_COUNT: u32 = 8u;
+
+// This invocation's lane, whether its pixel is shaded, and whether the lane fetch is on (brute
+// force, and a subgroup of LANE_COUNT lanes).
+var<private> lane_index: u32;
+var<private> lane_shades: bool;
+var<private> lanes_on: bool;
+
+fn lanes_fetch() -> bool {
+    return lanes_on;
+}
+
+// One light handed to every lane: added where it is in the range and reaches the point.
+fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, in_range: bool, kind: u32, acc: ptr<function, Sums>) {
+    let sample = sample_light(px, light, cone, kind);
+    add_fetched(px, Fetched(light, sample, in_range && lane_shades && reaches(sample, light, kind)), kind, acc);
+}
+
+// Lights i .. i + LANE_COUNT of a range ending at `end`, one loaded per lane, each broadcast
+// (subgroupBroadcast takes a constant lane, so the eight are written out).
+fn shade_lane_group(px: ShadingPoint, i: u32, end: u32, kind: u32, acc: ptr<function, Sums>) {
+    let index = min(i + lane_index, BATCH_SIZE - 1u);
+    let m = light_at(index);
+    var c = vec4<f32>(0.0);
+    if kind != LIGHT_POINT {
+        c = cone_at(index);
+    }
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), i < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), i + 1u < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), i + 2u < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 3u), subgroupBroadcast(m.intensity, 3u)), subgroupBroadcast(c, 3u), i + 3u < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 4u), subgroupBroadcast(m.intensity, 4u)), subgroupBroadcast(c, 4u), i + 4u < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 5u), subgroupBroadcast(m.intensity, 5u)), subgroupBroadcast(c, 5u), i + 5u < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 6u), subgroupBroadcast(m.intensity, 6u)), subgroupBroadcast(c, 6u), i + 6u < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 7u), subgroupBroadcast(m.intensity, 7u)), subgroupBroadcast(c, 7u), i + 7u < end, kind, acc);
+}
+
+// An 8 x 8 tile of pixels per workgroup, as without the lane fetch, in one dimension (the
+// subgroup builtins need a one-dimensional workgroup).
+@compute @workgroup_size(64, 1, 1)
+fn lighting(
+    @builtin(workgroup_id) group: vec3<u32>,
+    @builtin(local_invocation_index) local: u32,
+    @builtin(subgroup_invocation_id) lane: u32,
+    @builtin(subgroup_size) lanes: u32,
+) {
+    lane_index = lane;
+    lanes_on = LIGHT_LOOP == LOOP_BRUTE_FORCE && lanes == LANE_COUNT;
+    light_pixel(group.xy * 8u + vec2<u32>(local % 8u, local / 8u));
+}
+#else
+fn lanes_fetch() -> bool {
+    return false;
+}
+
 @compute @workgroup_size(8, 8, 1)
 fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
-    let p = gid.xy;
+    light_pixel(gid.xy);
+}
+#endif
+
+// One pixel: its lights of every type, added into the frame's sums.
+fn light_pixel(p: vec2<u32>) {
     let s = pixel_surface(p);
-    if !s.covered {
+    // Under the lane fetch a lane whose pixel is not covered still fetches for the others.
+    if !s.covered && !lanes_fetch() {
         return;
     }
+#ifdef LIGHT_LANES
+    lane_shades = s.covered;
+#endif
     let lights = pixel_lights(p, s);
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
@@ -220,6 +302,11 @@ fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
         shade_lights(px, lights.spots, LIGHT_SPOT, true, &acc);
         shade_lights(px, lights.directionals, LIGHT_DIRECTIONAL, false, &acc);
     }
+#ifdef LIGHT_LANES
+    if !s.covered {
+        return;
+    }
+#endif
     // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums.
     let o = pixel_index(p);
     let looped = lights.directionals.end - lights.directionals.first + lights.spots.end - lights.points.first;

@@ -90,7 +90,8 @@ impl GpuContext {
     /// Creates the device on a given adapter (for windowed use, an adapter compatible with the
     /// window's surface).
     pub async fn from_adapter(adapter: wgpu::Adapter) -> Result<Self, RenderError> {
-        let features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
+        // Timestamps for the pass times; subgroups for the lane fetch (crate::LightFetch).
+        let features = adapter.features() & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::SUBGROUP);
         let desc = wgpu::DeviceDescriptor {
             label: Some("ltc-render device"),
             required_features: features,

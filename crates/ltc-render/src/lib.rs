@@ -68,7 +68,9 @@ pub use lights::{
     random_lights, range_window, spot_attenuation, spot_scale_offset, GpuLight, GpuLightCone, Light,
     LightKind, LightRange, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
 };
-pub use passes::{ClusterStats, GBufferPass, LightAssignPass, LightingPass, ResolvePass, BATCH_SIZE};
+pub use passes::{
+    ClusterStats, GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass, BATCH_SIZE,
+};
 pub use renderer::Renderer;
 pub use scene::{
     AlphaMode, Bounds, Camera, GpuScene, Instance, LightMix, Material, Mesh, Projection, Scene, TextureUvs,

@@ -4,7 +4,9 @@ use crate::frame::{
     check_size, Frame, FrameInputs, FrameTargets, FrameUniform, LightSet, PixelSums, Uploads,
     INITIAL_CLUSTER_CAPACITY,
 };
-use crate::passes::{ClusterStats, GBuffer, GBufferPass, LightAssignPass, LightingPass, ResolvePass};
+use crate::passes::{
+    ClusterStats, GBuffer, GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass,
+};
 use crate::scene::{Camera, GpuScene};
 use crate::settings::{FrameSettings, LightLoop};
 use crate::timing::{GpuTimer, PassTimes};
@@ -72,19 +74,40 @@ fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
 }
 
 impl Renderer {
-    /// Builds the passes for a frame size and a display format.
+    /// Builds the passes for a frame size and a display format, with the light fetch that
+    /// suits the device ([`LightFetch::for_device`]).
     pub fn new(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         size: (u32, u32),
         display_format: wgpu::TextureFormat,
     ) -> Result<Self, RenderError> {
+        Self::with_light_fetch(device, queue, size, display_format, LightFetch::for_device(device))
+    }
+
+    /// [`Renderer::new`] with a given light fetch for the brute-force loop (both give the same
+    /// image; [`LightFetch::Lanes`] needs a device with `wgpu::Features::SUBGROUP`).
+    ///
+    /// ```no_run
+    /// # fn f(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<(), ltc_render::RenderError> {
+    /// use ltc_render::{LightFetch, Renderer};
+    /// let r = Renderer::with_light_fetch(device, queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb, LightFetch::Uniform)?;
+    /// assert_eq!(r.light_fetch(), LightFetch::Uniform);
+    /// # Ok(()) }
+    /// ```
+    pub fn with_light_fetch(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        size: (u32, u32),
+        display_format: wgpu::TextureFormat,
+        fetch: LightFetch,
+    ) -> Result<Self, RenderError> {
         check_device(device)?;
         check_size(device, size)?;
         // What a downlevel device refuses (formats, storage in fragment shaders, compute) shows as
         // validation errors; they become one error instead of a panic or a broken renderer.
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let renderer = Self::create(device, queue, size, display_format);
+        let renderer = Self::create(device, queue, size, display_format, fetch);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Unsupported { reason: innermost_cause(&e) });
         }
@@ -96,12 +119,13 @@ impl Renderer {
         queue: &wgpu::Queue,
         size: (u32, u32),
         display_format: wgpu::TextureFormat,
+        fetch: LightFetch,
     ) -> Result<Self, RenderError> {
         let tables = LtcGpuTables::embedded(device);
         let inputs = FrameInputs::new(device);
         let gbuffer_pass = GBufferPass::new(device)?;
         let assign_pass = LightAssignPass::new(device)?;
-        let lighting_pass = LightingPass::new(device, &inputs, &tables)?;
+        let lighting_pass = LightingPass::with_fetch(device, &inputs, &tables, fetch)?;
         let resolve_pass = ResolvePass::new(device, &inputs, &tables, display_format)?;
         let targets =
             FrameTargets::new(device, size, display_format, &inputs, &lighting_pass, &resolve_pass)?;
@@ -118,6 +142,11 @@ impl Renderer {
             lights,
             last_cluster_stats: None,
         })
+    }
+
+    /// The light fetch of the brute-force loop.
+    pub fn light_fetch(&self) -> LightFetch {
+        self.lighting_pass.fetch()
     }
 
     /// Frame size in pixels.

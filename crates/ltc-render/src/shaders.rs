@@ -116,10 +116,29 @@ pub fn files_of(entry: &str) -> Result<Vec<&'static str>, UnknownShader> {
 
 /// A file as it enters a module: the naga_oil directive dropped, the shader defs of the
 /// tables' slot replaced by the renderer's own slot.
-fn preprocess(text: &str) -> String {
+fn preprocess(text: &str, defs: &[&str]) -> String {
     let mut out = String::with_capacity(text.len());
+    // Lines between `#ifdef NAME` and `#else` / `#endif` (naga_oil's syntax, not nested) are
+    // kept when NAME is among `defs`, those after `#else` when it is not.
+    let mut keep = true;
     for line in text.lines() {
-        if line.trim_start().starts_with("#define_import_path") {
+        let directive = line.trim_start();
+        if directive.starts_with("#define_import_path") {
+            continue;
+        }
+        if let Some(name) = directive.strip_prefix("#ifdef ") {
+            keep = defs.contains(&name.trim());
+            continue;
+        }
+        if directive.starts_with("#else") {
+            keep = !keep;
+            continue;
+        }
+        if directive.starts_with("#endif") {
+            keep = true;
+            continue;
+        }
+        if !keep {
             continue;
         }
         let mut line = line.to_string();
@@ -141,13 +160,30 @@ fn preprocess(text: &str) -> String {
 /// # Ok::<(), ltc_render::shaders::UnknownShader>(())
 /// ```
 pub fn compose(entry: &str) -> Result<String, UnknownShader> {
+    compose_with(entry, &[])
+}
+
+/// [`compose`] with shader defs: the `#ifdef NAME` blocks of the files are kept for the names
+/// in `defs` ([`LIGHT_LANES`] is the one the crate's shaders use).
+///
+/// ```
+/// use ltc_render::shaders::{compose, compose_with, LIGHTING, LIGHT_LANES};
+/// assert!(!compose(LIGHTING)?.contains("subgroupBroadcast"));
+/// assert!(compose_with(LIGHTING, &[LIGHT_LANES])?.contains("subgroupBroadcast"));
+/// # Ok::<(), ltc_render::shaders::UnknownShader>(())
+/// ```
+pub fn compose_with(entry: &str, defs: &[&str]) -> Result<String, UnknownShader> {
     let mut s = constants();
     for name in files_of(entry)? {
         s.push_str(&format!("// ---- {name} ----\n"));
-        s.push_str(&preprocess(source(name)?.0));
+        s.push_str(&preprocess(source(name)?.0, defs));
     }
     Ok(s)
 }
+
+/// The shader def of the lighting pass's lane fetch ([`crate::LightFetch::Lanes`]): brute-force
+/// lights loaded one per SIMD lane and broadcast with subgroup operations.
+pub const LIGHT_LANES: &str = "LIGHT_LANES";
 
 /// The checks wgpu adds to the crate's own shaders: bounds checks on every access, but no
 /// iteration counter in every loop (`force_loop_bounding`). Each loop of these shaders ends by
@@ -159,9 +195,17 @@ pub const RUNTIME_CHECKS: wgpu::ShaderRuntimeChecks =
     wgpu::ShaderRuntimeChecks { force_loop_bounding: false, ..wgpu::ShaderRuntimeChecks::checked() };
 
 pub(crate) fn module(device: &wgpu::Device, entry: &str) -> Result<wgpu::ShaderModule, UnknownShader> {
+    module_with(device, entry, &[])
+}
+
+pub(crate) fn module_with(
+    device: &wgpu::Device,
+    entry: &str,
+    defs: &[&str],
+) -> Result<wgpu::ShaderModule, UnknownShader> {
     let desc = wgpu::ShaderModuleDescriptor {
         label: Some(entry),
-        source: wgpu::ShaderSource::Wgsl(compose(entry)?.into()),
+        source: wgpu::ShaderSource::Wgsl(compose_with(entry, defs)?.into()),
     };
     // SAFETY: the modules are the crate's own WGSL (never user input), every loop in them is
     // bounded (see RUNTIME_CHECKS), and bounds checks stay on.

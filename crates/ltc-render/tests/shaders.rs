@@ -2,7 +2,10 @@
 //! needs, each pass's composed module with its entry points, and each specialisation of the
 //! lighting pass's overridable constants.
 
-use ltc_render::shaders::{compose, constants, files_of, GBUFFER, LIGHTING, LIGHT_ASSIGN, MODULES, RESOLVE};
+use ltc_render::shaders::{
+    compose, compose_with, constants, files_of, GBUFFER, LIGHTING, LIGHT_ASSIGN, LIGHT_LANES, MODULES,
+    RESOLVE,
+};
 use ltc_render::{LightLoop, ShadingMode};
 
 /// Each pass's entry file and the entry points its pipelines use.
@@ -14,14 +17,19 @@ const PASSES: [(&str, &[&str]); 4] = [
 ];
 
 fn validate(name: &str, src: &str) -> (naga::Module, naga::valid::ModuleInfo) {
+    validate_with(name, src, naga::valid::Capabilities::default())
+}
+
+fn validate_with(
+    name: &str,
+    src: &str,
+    capabilities: naga::valid::Capabilities,
+) -> (naga::Module, naga::valid::ModuleInfo) {
     let module =
         naga::front::wgsl::parse_str(src).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
-    let info = naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::default(),
-    )
-    .validate(&module)
-    .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
+    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
     (module, info)
 }
 
@@ -42,21 +50,41 @@ fn every_pass_module_has_its_entry_points() {
     }
 }
 
+/// Every specialisation, for both light fetches: the uniform one with naga's default
+/// capabilities (no subgroup operations), the lane fetch with the subgroup capabilities.
 #[test]
 fn every_lighting_specialisation_validates() {
-    let (module, info) = validate(LIGHTING, &compose(LIGHTING).expect("composes"));
-    for &light_loop in LightLoop::ALL {
-        for &mode in ShadingMode::ALL {
-            let constants: naga::back::PipelineConstants = [
-                ("SHADING_MODE".to_string(), f64::from(mode.code())),
-                ("LIGHT_LOOP".to_string(), f64::from(light_loop.code())),
-            ]
-            .into_iter()
-            .collect();
-            naga::back::pipeline_constants::process_overrides(&module, &info, None, &constants)
-                .unwrap_or_else(|e| panic!("{mode} / {light_loop}: {e:?}"));
+    let subgroups = naga::valid::Capabilities::SUBGROUP;
+    for (defs, capabilities) in
+        [(&[][..], naga::valid::Capabilities::default()), (&[LIGHT_LANES][..], subgroups)]
+    {
+        let (module, info) =
+            validate_with(LIGHTING, &compose_with(LIGHTING, defs).expect("composes"), capabilities);
+        for &light_loop in LightLoop::ALL {
+            for &mode in ShadingMode::ALL {
+                for others in [false, true] {
+                    let constants: naga::back::PipelineConstants = [
+                        ("SHADING_MODE".to_string(), f64::from(mode.code())),
+                        ("LIGHT_LOOP".to_string(), f64::from(light_loop.code())),
+                        ("OTHER_LIGHT_TYPES".to_string(), f64::from(u8::from(others))),
+                    ]
+                    .into_iter()
+                    .collect();
+                    naga::back::pipeline_constants::process_overrides(&module, &info, None, &constants)
+                        .unwrap_or_else(|e| panic!("{defs:?} {mode} / {light_loop}: {e:?}"));
+                }
+            }
         }
     }
+    // Without the subgroup capability the lane fetch does not validate: it is only built for
+    // devices that have it.
+    let lanes = compose_with(LIGHTING, &[LIGHT_LANES]).expect("composes");
+    let module = naga::front::wgsl::parse_str(&lanes).expect("parses");
+    let mut plain = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::default(),
+    );
+    assert!(plain.validate(&module).is_err());
 }
 
 #[test]

@@ -7,6 +7,51 @@ use crate::{LtcGpuTables, RenderError};
 /// binding. Bounded batches also keep every dispatch short.
 pub const BATCH_SIZE: u32 = 1024;
 
+/// How the brute-force loop fetches its lights: which suits the adapter.
+///
+/// ```
+/// use ltc_render::LightFetch;
+/// // A discrete GPU, or a device without subgroup operations, loads each light once per wave.
+/// assert_eq!(LightFetch::for_adapter(wgpu::DeviceType::DiscreteGpu, true, (32, 64)), LightFetch::Uniform);
+/// // Lavapipe on a 256-bit CPU: eight lanes per subgroup.
+/// assert_eq!(LightFetch::for_adapter(wgpu::DeviceType::Cpu, true, (8, 8)), LightFetch::Lanes);
+/// assert_eq!(LightFetch::for_adapter(wgpu::DeviceType::Cpu, false, (8, 8)), LightFetch::Uniform);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightFetch {
+    /// Every invocation loads the same light at the same index: on a GPU one scalar load per
+    /// wave, four lights per group.
+    Uniform,
+    /// Eight lights per group, one loaded per SIMD lane and handed to every lane with
+    /// `subgroupBroadcast`: for CPU adapters (lavapipe), whose uniform loads are one load per
+    /// vector lane. Needs `wgpu::Features::SUBGROUP` and subgroups of exactly eight lanes.
+    Lanes,
+}
+
+impl LightFetch {
+    /// Lanes per subgroup that [`LightFetch::Lanes`] needs (`LANE_COUNT` in `lighting.wgsl`).
+    pub const LANES: u32 = 8;
+
+    /// The fetch for an adapter of this type, with or without `wgpu::Features::SUBGROUP`, and
+    /// with these (smallest, largest) subgroup sizes: [`LightFetch::Lanes`] on a CPU whose
+    /// subgroups are always [`LightFetch::LANES`] wide, [`LightFetch::Uniform`] otherwise.
+    pub fn for_adapter(device_type: wgpu::DeviceType, subgroups: bool, subgroup_sizes: (u32, u32)) -> Self {
+        let fixed_eight = subgroup_sizes == (Self::LANES, Self::LANES);
+        if device_type == wgpu::DeviceType::Cpu && subgroups && fixed_eight {
+            LightFetch::Lanes
+        } else {
+            LightFetch::Uniform
+        }
+    }
+
+    /// The fetch for a device: [`LightFetch::for_adapter`] with its adapter and features.
+    pub fn for_device(device: &wgpu::Device) -> Self {
+        let info = device.adapter_info();
+        let subgroups = device.features().contains(wgpu::Features::SUBGROUP);
+        Self::for_adapter(info.device_type, subgroups, (info.subgroup_min_size, info.subgroup_max_size))
+    }
+}
+
 /// The lighting pass: one compute entry point (`lighting` in `lighting.wgsl`) with the light
 /// loop written once, built as one pipeline per [`ShadingMode`] × [`LightLoop`] through the
 /// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`, each twice: for light sets
@@ -20,6 +65,7 @@ pub struct LightingPass {
     /// One per [`LightingPass::KERNELS`] entry, in its order, for point lights only; then the
     /// same for light sets with other types.
     pipelines: Vec<wgpu::ComputePipeline>,
+    fetch: LightFetch,
 }
 
 impl LightingPass {
@@ -33,13 +79,34 @@ impl LightingPass {
         (ShadingMode::Floor, LightLoop::Clustered),
     ];
 
-    /// Builds the six pipelines.
+    /// Builds the pipelines, with the light fetch that suits the device
+    /// ([`LightFetch::for_device`]).
     pub fn new(
         device: &wgpu::Device,
         inputs: &FrameInputs,
         tables: &LtcGpuTables,
     ) -> Result<Self, RenderError> {
-        let module = crate::shaders::module(device, crate::shaders::LIGHTING)?;
+        Self::with_fetch(device, inputs, tables, LightFetch::for_device(device))
+    }
+
+    /// Builds the pipelines with a given light fetch; [`LightFetch::Lanes`] is refused on a
+    /// device without `wgpu::Features::SUBGROUP`.
+    pub fn with_fetch(
+        device: &wgpu::Device,
+        inputs: &FrameInputs,
+        tables: &LtcGpuTables,
+        fetch: LightFetch,
+    ) -> Result<Self, RenderError> {
+        let defs: &[&str] = match fetch {
+            LightFetch::Uniform => &[],
+            LightFetch::Lanes if device.features().contains(wgpu::Features::SUBGROUP) => &[crate::shaders::LIGHT_LANES],
+            LightFetch::Lanes => {
+                return Err(RenderError::Unsupported {
+                    reason: "the lane fetch needs subgroup operations (wgpu::Features::SUBGROUP), which this device was not created with".into(),
+                })
+            }
+        };
+        let module = crate::shaders::module_with(device, crate::shaders::LIGHTING, defs)?;
         let c = wgpu::ShaderStages::COMPUTE;
         let sums_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lighting sums"),
@@ -90,7 +157,12 @@ impl LightingPass {
                 compute_pipeline(device, &layout, &module, "lighting", &constants)
             })
             .collect();
-        Ok(Self { sums_layout, lights_layout, pipelines })
+        Ok(Self { sums_layout, lights_layout, pipelines, fetch })
+    }
+
+    /// The light fetch its pipelines were built with.
+    pub fn fetch(&self) -> LightFetch {
+        self.fetch
     }
 
     fn pipeline(

@@ -22,7 +22,7 @@ pub use gbuffer::{
     NORMAL_ROUGHNESS_FORMAT,
 };
 pub use light_assign::{ClusterStats, LightAssignPass, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
-pub use lighting::{LightingPass, BATCH_SIZE};
+pub use lighting::{LightFetch, LightingPass, BATCH_SIZE};
 pub use resolve::{ResolvePass, RADIANCE_FORMAT, RADIANCE_FORMAT_FALLBACK};
 // The structs that mirror WGSL structs, for the layout test in `shaders.rs`.
 #[cfg(test)]
