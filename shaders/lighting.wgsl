@@ -165,7 +165,6 @@ fn fetch(px: ShadingPoint, i: u32, kind: u32, listed: bool) -> Fetched {
     return Fetched(light, sample, reaches(sample, light, kind));
 }
 
-
 fn add_fetched(px: ShadingPoint, f: Fetched, kind: u32, acc: ptr<function, Sums>) {
     if f.reached {
         add_reached(px, f.sample, f.light, kind, acc);

@@ -371,31 +371,23 @@ pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
     }
     let everything = Counts::of(shader.instructions(0, shader.blocks.len().saturating_sub(1)));
     let setup = everything.minus(&inside);
-    Some(
-        top.iter()
-            .map(|l| {
-                let lights = lights_per_iteration(shader.instructions(l.first, l.last));
-                KernelCost {
-                    per_light: Counts::of(shader.instructions(l.first, l.last)).per(f64::from(lights)),
-                    lights_per_iteration: lights,
-                    setup,
-                    vgprs: shader.stats.get("VGPRs").copied().unwrap_or(0),
-                    waves_per_simd: shader.stats.get("Subgroups per SIMD").copied().unwrap_or(0),
-                }
-            })
-            .collect(),
-    )
+    Some(top.iter().map(|&l| loop_cost(shader, l, setup)).collect())
 }
 
 /// The cost of a lighting kernel with one light loop, or `None` when it has no loop.
 pub fn kernel_cost(shader: &Shader) -> Option<KernelCost> {
     let l = shader.light_loop()?;
+    Some(loop_cost(shader, l, shader.outside(l)))
+}
+
+/// The per-light cost of one loop of a shader, with the kernel's set-up and registers.
+fn loop_cost(shader: &Shader, l: Loop, setup: Counts) -> KernelCost {
     let lights = lights_per_iteration(shader.instructions(l.first, l.last));
-    Some(KernelCost {
+    KernelCost {
         per_light: Counts::of(shader.instructions(l.first, l.last)).per(f64::from(lights)),
         lights_per_iteration: lights,
-        setup: shader.outside(l),
+        setup,
         vgprs: shader.stats.get("VGPRs").copied().unwrap_or(0),
         waves_per_simd: shader.stats.get("Subgroups per SIMD").copied().unwrap_or(0),
-    })
+    }
 }

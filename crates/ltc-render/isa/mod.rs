@@ -203,7 +203,9 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          of a light that reaches the shading point, divided by the lights one iteration fetches. \
          VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
          sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
-         memory latency are not modelled. Set-up: the per-pixel code outside the loop. Waves / \
+         memory latency are not modelled. Set-up: the per-pixel code outside the loops, with the \
+         up to three lights of each type that do not fill a group (shaded before its loop). \
+         The kernels are those a GPU runs (the wave-uniform light fetch). Waves / \
          SIMD: the driver's occupancy figure for the kernel's registers. Each light type has its \
          own loop: a kernel's plain row is the point lights' loop of its pipeline for point lights \
          only, the `/spot` and `/directional` rows the loops of its pipeline for sets with every \

@@ -168,8 +168,8 @@ pub fn compose(entry: &str) -> Result<String, UnknownShader> {
 ///
 /// ```
 /// use ltc_render::shaders::{compose, compose_with, LIGHTING, LIGHT_LANES};
-/// assert!(!compose(LIGHTING)?.contains("subgroupBroadcast"));
-/// assert!(compose_with(LIGHTING, &[LIGHT_LANES])?.contains("subgroupBroadcast"));
+/// assert!(!compose(LIGHTING)?.contains("subgroupBroadcast("));
+/// assert!(compose_with(LIGHTING, &[LIGHT_LANES])?.contains("subgroupBroadcast("));
 /// # Ok::<(), ltc_render::shaders::UnknownShader>(())
 /// ```
 pub fn compose_with(entry: &str, defs: &[&str]) -> Result<String, UnknownShader> {
