@@ -246,9 +246,13 @@ fn report() {
     } else {
         "wall time around a blocking poll (this adapter has no timestamp queries)"
     };
+    let fetch = match s.renderer.light_fetch() {
+        ltc_render::LightFetch::Uniform => "uniform (every invocation loads the same light)",
+        ltc_render::LightFetch::Lanes => "lanes (one light per subgroup lane, broadcast)",
+    };
     let ms = |x: f64| x * 1e3;
     let mut md = format!(
-        "# Light-count sweep\n\nAdapter: {adapter}. Resolution: {}×{}. Scene: built-in sphere grid (7×4 spheres, ground plane), \
+        "# Light-count sweep\n\nAdapter: {adapter}. Light fetch: {fetch}. Resolution: {}×{}. Scene: built-in sphere grid (7×4 spheres, ground plane), \
          seeded random lights (seed {SEED}). Date: {}. Timing: {timing}, median of {frames} frames.\n\n\
          ## Table 1: brute force, unbounded lights\n\n",
         s.size.0,
