@@ -153,16 +153,25 @@ struct Fetched {
     reached: bool,
 }
 
-// Entry `i` of a range of lights of type `kind`.
-fn fetch(px: ShadingPoint, i: u32, kind: u32, listed: bool) -> Fetched {
-    let index = light_index(i, listed);
-    let light = light_at(index);
+// The cone of light-list entry `index` for a light of type `kind` (a point light has none).
+fn cone_of(index: u32, kind: u32) -> vec4<f32> {
     var cone = vec4<f32>(0.0);
     if kind != LIGHT_POINT {
         cone = cone_at(index);
     }
+    return cone;
+}
+
+// A light's record and cone, with its geometry at the point and whether it reaches it.
+fn sampled(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> Fetched {
     let sample = sample_light(px, light, cone, kind);
     return Fetched(light, sample, reaches(sample, light, kind));
+}
+
+// Entry `i` of a range of lights of type `kind`.
+fn fetch(px: ShadingPoint, i: u32, kind: u32, listed: bool) -> Fetched {
+    let index = light_index(i, listed);
+    return sampled(px, light_at(index), cone_of(index, kind), kind);
 }
 
 fn add_fetched(px: ShadingPoint, f: Fetched, kind: u32, acc: ptr<function, Sums>) {
@@ -222,8 +231,6 @@ fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, a
 // Every lane takes part, also one whose pixel is not covered (it fetches, it adds nothing), so
 // the broadcasts run in uniform control flow.
 #ifdef LIGHT_LANES
-const LANE_COUNT: u32 = 8u;
-
 // This invocation's lane, whether its pixel is shaded, and whether the lane fetch is on (brute
 // force, and a subgroup of LANE_COUNT lanes).
 var<private> lane_index: u32;
@@ -236,8 +243,9 @@ fn lanes_fetch() -> bool {
 
 // One light handed to every lane: added where it is in the range and reaches the point.
 fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, in_range: bool, kind: u32, acc: ptr<function, Sums>) {
-    let sample = sample_light(px, light, cone, kind);
-    add_fetched(px, Fetched(light, sample, in_range && lane_shades && reaches(sample, light, kind)), kind, acc);
+    var f = sampled(px, light, cone, kind);
+    f.reached = f.reached && in_range && lane_shades;
+    add_fetched(px, f, kind, acc);
 }
 
 // Lights i .. i + LANE_COUNT of a range ending at `end`, one loaded per lane, each broadcast
@@ -245,10 +253,7 @@ fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, in_range: boo
 fn shade_lane_group(px: ShadingPoint, i: u32, end: u32, kind: u32, acc: ptr<function, Sums>) {
     let index = min(i + lane_index, BATCH_SIZE - 1u);
     let m = light_at(index);
-    var c = vec4<f32>(0.0);
-    if kind != LIGHT_POINT {
-        c = cone_at(index);
-    }
+    let c = cone_of(index, kind);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), i < end, kind, acc);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), i + 1u < end, kind, acc);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), i + 2u < end, kind, acc);

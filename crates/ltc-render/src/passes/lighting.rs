@@ -29,7 +29,7 @@ pub enum LightFetch {
 }
 
 impl LightFetch {
-    /// Lanes per subgroup that [`LightFetch::Lanes`] needs (`LANE_COUNT` in `lighting.wgsl`).
+    /// Lanes per subgroup that [`LightFetch::Lanes`] needs (the shaders' `LANE_COUNT`).
     pub const LANES: u32 = 8;
 
     /// The fetch for an adapter of this type, with or without `wgpu::Features::SUBGROUP`, and
