@@ -125,10 +125,11 @@ fn sample_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> L
     return s;
 }
 
-// Whether a light reaches the point: in front of its horizon (the LTC lobe leaks below it),
+// Whether a light reaches the point: in front of its horizon (the LTC lobe leaks below it; a
+// light within LTC_HORIZON_MIN of the tangent plane is not shaded, so no term is inf or NaN),
 // within its range window, and for a spot light inside its outer cone.
 fn reaches(s: LightSample, light: Light, kind: u32) -> bool {
-    let lit = s.n_dot_l > 0.0 && !out_of_range(s.d2, light.intensity.w);
+    let lit = s.n_dot_l > LTC_HORIZON_MIN && !out_of_range(s.d2, light.intensity.w);
     if kind == LIGHT_SPOT {
         return lit && s.window > 0.0;
     }

@@ -22,6 +22,12 @@ struct LtcTables {
 
 const LTC_PI: f32 = 3.14159265358979;
 
+// The least height above the tangent plane at which a light is shaded: n.L in metres for a
+// light at a position, the cosine for a direction. A light nearer the plane adds nothing
+// measurable, and the bound keeps |L| >= 1e-6 m, so that (w.w)^2 in ltc_light_weights stays a
+// normal f32 (>= ~1e-30) and no weight is inf or NaN, however near the light is.
+const LTC_HORIZON_MIN: f32 = 1e-6;
+
 // An interpolated LTC: M^-1 rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]].
 struct LtcSample {
     m: vec4<f32>,
@@ -137,16 +143,20 @@ fn ltc_direction_local(px: LtcPixel, direction: vec3<f32>) -> vec3<f32> {
 // w = M^-1 l, k max(0, w.z) / (w.w)^2 per lobe. For a point light l is ltc_light_local's
 // vector and k = |l| x attenuation (E = I/d^2 folded in: I d max(0, w.z)/(w.w)^2 equals
 // (I/d^2) max(0, w_u.z)/(w_u.w_u)^2 for w_u = w/d); for a directional light l is
-// ltc_direction_local's vector and k = 1 (colour x illuminance in lux as its intensity). The caller tests the horizon (l.z > 0) first:
+// ltc_direction_local's vector and k = 1 (colour x illuminance in lux as its intensity). The caller tests the horizon (l.z > LTC_HORIZON_MIN) first:
 // the lobes leak below it. The determinants, 1/pi and magnitudes are applied by ltc_resolve.
 fn ltc_light_weights(px: LtcPixel, l: vec3<f32>, k: f32) -> vec2<f32> {
+    // w.w is |M^-1 l|^2 whatever the sign of w.z (never 0 for l != 0: M^-1 is invertible);
+    // only the cosine max(0, w.z) is clamped.
     let y2 = l.y * l.y;
     let sx = px.spec.x * l.x + px.spec.y * l.z;
-    let sz = max(px.spec.z * l.x + px.spec.w * l.z, 0.0);
-    let ws = sx * sx + y2 + sz * sz;
+    let szw = px.spec.z * l.x + px.spec.w * l.z;
+    let ws = sx * sx + y2 + szw * szw;
+    let sz = max(szw, 0.0);
     let dx = px.diff.x * l.x + px.diff.y * l.z;
-    let dz = max(px.diff.z * l.x + px.diff.w * l.z, 0.0);
-    let wd = dx * dx + y2 + dz * dz;
+    let dzw = px.diff.z * l.x + px.diff.w * l.z;
+    let wd = dx * dx + y2 + dzw * dzw;
+    let dz = max(dzw, 0.0);
     // One reciprocal for both lobes: 1 / (ws wd) times wd is 1 / ws, times ws is 1 / wd.
     let r = 1.0 / (ws * wd);
     let inv_ws = r * wd;
@@ -158,7 +168,7 @@ fn ltc_light_weights(px: LtcPixel, l: vec3<f32>, k: f32) -> vec2<f32> {
 // its colour x illuminance in lux, zero below the horizon.
 fn ltc_directional_light(px: LtcPixel, direction: vec3<f32>) -> vec2<f32> {
     let l = ltc_direction_local(px, -direction);
-    if l.z <= 0.0 {
+    if l.z <= LTC_HORIZON_MIN {
         return vec2<f32>(0.0);
     }
     return ltc_light_weights(px, l, 1.0);
@@ -168,7 +178,7 @@ fn ltc_directional_light(px: LtcPixel, direction: vec3<f32>) -> vec2<f32> {
 // intensity in candela, zero below the horizon. Sum them over the lights, then resolve.
 fn ltc_point_light(px: LtcPixel, light_position: vec3<f32>) -> vec2<f32> {
     let l = ltc_light_local(px, light_position);
-    if l.z <= 0.0 {
+    if l.z <= LTC_HORIZON_MIN {
         return vec2<f32>(0.0);
     }
     return ltc_light_weights(px, l, length(l));

@@ -7,7 +7,8 @@
 struct Resolve {
     // mode, view, tone map, 0
     flags: vec4<u32>,
-    // exposure (a linear scale), light count shown white by the light-count view, 0, 0
+    // exposure (a linear scale), light count shown white by the light-count view, the largest
+    // radiance the radiance target holds (saturated there: an f32's or a half float's), 0
     params: vec4<f32>,
 }
 
@@ -27,6 +28,11 @@ fn vs_fullscreen(@builtin(vertex_index) i: u32) -> VertexOut {
 struct Targets {
     @location(0) radiance: vec4<f32>,
     @location(1) display: vec4<f32>,
+}
+
+// A sum as a finite number: +inf becomes the largest finite f32.
+fn saturated(sum: vec3<f32>) -> vec3<f32> {
+    return min(sum, vec3<f32>(3.4028235e38));
 }
 
 // Specular and diffuse radiance of a pixel from its sums.
@@ -57,13 +63,17 @@ fn fs_resolve(in: VertexOut) -> Targets {
         return Targets(vec4<f32>(heat, 1.0), vec4<f32>(heat, 1.0));
     }
     if s.covered {
-        let lobes = resolve_lobes(s, sums[o].xyz, sums[o + 1u].xyz, resolve.flags.x);
+        // The sums are >= 0 and never NaN, but may be inf (lights beyond what f32 holds): they
+        // saturate before a factor that may be 0 (inf x 0 is NaN), and so does the radiance.
+        let lobes = resolve_lobes(s, saturated(sums[o].xyz), saturated(sums[o + 1u].xyz), resolve.flags.x);
         switch resolve.flags.y {
             case VIEW_SPECULAR: { radiance = lobes[0]; }
             case VIEW_DIFFUSE: { radiance = lobes[1]; }
             case VIEW_FULL, default: { radiance = lobes[0] + lobes[1] + s.emissive; }
         }
+        radiance = min(radiance, vec3<f32>(resolve.params.z));
     }
-    let display = tonemap(radiance * resolve.params.x, resolve.flags.z);
+    // Every tone map maps 65504 to its white (and x^2 there is finite).
+    let display = tonemap(min(radiance * resolve.params.x, vec3<f32>(65504.0)), resolve.flags.z);
     return Targets(vec4<f32>(radiance, 1.0), vec4<f32>(display, 1.0));
 }

@@ -59,10 +59,14 @@ fn brdf_pixel(s: Surface) -> BrdfPixel {
     );
 }
 
+// The least squared distance (m^2) the exact BRDF shades a light at: 1/d^2 stays finite for
+// a light at or next to the shading point (a point light of 1 um radius).
+const BRDF_MIN_D2: f32 = 1e-12;
+
 // A light as the exact BRDF sees it: the unit direction l and n.l.
 fn brdf_light_sample(px: BrdfPixel, light_position: vec3<f32>) -> LightSample {
     let l_raw = light_position - px.position;
-    let d2 = dot(l_raw, l_raw);
+    let d2 = max(dot(l_raw, l_raw), BRDF_MIN_D2);
     let inv_d = inverseSqrt(d2);
     let l = l_raw * inv_d;
     return LightSample(l, d2, dot(px.n, l), inv_d, 0.0);

@@ -23,6 +23,23 @@ pub enum RenderError {
     /// A specular and a diffuse table of different sizes.
     #[error(transparent)]
     Tables(#[from] crate::TableSizeMismatch),
+    /// A light outside the domain the renderer shades ([`crate::Light::validate`]).
+    #[error("light {index} ({kind}): {source}")]
+    InvalidLight {
+        /// Its index in the list given.
+        index: usize,
+        /// Its type's name (`point`, `spot`, `directional`).
+        kind: &'static str,
+        /// The quantity and its value.
+        #[source]
+        source: crate::lights::InvalidLight,
+    },
+    /// A camera the renderer cannot draw from ([`crate::Camera::validate`]).
+    #[error("the camera cannot be drawn from: {0}")]
+    InvalidCamera(String),
+    /// Output settings out of their domain ([`crate::Output::validate`]).
+    #[error("the output settings are not valid: {0}")]
+    InvalidSettings(String),
     /// The light list does not fit what the device can bind.
     #[error(
         "{count} lights need {bytes} bytes of light storage, over this device's limit of {limit} bytes \

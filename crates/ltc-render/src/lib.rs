@@ -65,7 +65,7 @@ pub use error::{ReadbackError, RenderError};
 pub use frame::{FrameTargets, LightSet, PixelSums};
 pub use gpu::GpuContext;
 pub use lights::{
-    random_lights, range_window, spot_attenuation, spot_scale_offset, GpuLight, GpuLightCone, Light,
+    random_lights, range_window, spot_attenuation, spot_scale_offset, GpuLight, GpuLightCone, InvalidLight, Light,
     LightKind, LightRange, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
 };
 pub use passes::{

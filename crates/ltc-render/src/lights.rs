@@ -126,6 +126,73 @@ impl Light {
     }
 }
 
+/// A light value outside the domain the renderer shades: which quantity, its value, and what
+/// is expected.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("its {quantity} is {value} ({expected} expected)")]
+pub struct InvalidLight {
+    /// The quantity, e.g. `intensity` or `colour × intensity`.
+    pub quantity: &'static str,
+    /// Its value as given.
+    pub value: String,
+    /// The domain, in words.
+    pub expected: &'static str,
+}
+
+impl Light {
+    /// Checks that the light is one the renderer can shade without an infinite or NaN pixel:
+    /// every number finite; a position within ±[`crate::scene::MAX_COORDINATE`]; colour and
+    /// intensity ≥ 0 and their product finite in every channel;
+    /// range ≥ 0; a spot or directional light with a non-zero direction; spot cone angles
+    /// within 0 ≤ inner ≤ outer ≤ π/2. [`crate::Renderer::set_lights`] and
+    /// [`crate::Renderer::update_lights`] refuse a light that fails it.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use ltc_render::Light;
+    /// assert!(Light::point(Vec3::ZERO, Vec3::ONE, 10.0).validate().is_ok());
+    /// let e = Light::point(Vec3::ZERO, Vec3::splat(1e38), 10.0).validate().unwrap_err();
+    /// assert_eq!(e.to_string(), "its colour × intensity is inf (finite expected)");
+    /// ```
+    pub fn validate(&self) -> Result<(), InvalidLight> {
+        let bad = |quantity, value: String, expected| Err(InvalidLight { quantity, value, expected });
+        let vector = |v: Vec3| format!("[{}, {}, {}]", v.x, v.y, v.z);
+        if !(self.intensity.is_finite() && self.intensity >= 0.0) {
+            return bad("intensity", self.intensity.to_string(), "a finite number ≥ 0");
+        }
+        if !(self.color.is_finite() && self.color.min_element() >= 0.0) {
+            return bad("colour", vector(self.color), "finite channels ≥ 0");
+        }
+        let product = self.color * self.intensity;
+        if !product.is_finite() {
+            return bad("colour × intensity", product.max_element().to_string(), "finite");
+        }
+        if !(self.range.is_finite() && self.range >= 0.0) {
+            return bad("range", self.range.to_string(), "a finite number ≥ 0 (0: unbounded)");
+        }
+        let max = crate::scene::MAX_COORDINATE;
+        if !self.is_directional() && !(self.position.abs().max_element() <= max) {
+            return bad("position", vector(self.position), "coordinates within ±1e12 m");
+        }
+        if self.kind != LightKind::Point
+            && !(self.direction.is_finite() && self.direction.length_squared() > 0.0)
+        {
+            return bad("direction", vector(self.direction), "finite and non-zero");
+        }
+        if let LightKind::Spot { inner_cone_angle: inner, outer_cone_angle: outer } = self.kind {
+            let half_pi = std::f32::consts::FRAC_PI_2;
+            if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer && outer <= half_pi) {
+                return bad(
+                    "cone (inner, outer)",
+                    format!("({inner}, {outer})"),
+                    "0 ≤ inner ≤ outer ≤ π/2 radians",
+                );
+            }
+        }
+        Ok(())
+    }
+}
+
 /// The KHR_lights_punctual angular attenuation of a spot light (the specification's
 /// implementation note): with s = 1 / max(0.001, cos inner − cos outer) and o = −cos outer · s,
 /// clamp(cos θ · s + o, 0, 1)², θ the angle between the light's direction and the direction from
@@ -184,7 +251,8 @@ impl Light {
         if self.range > 0.0 {
             return self.range;
         }
-        (self.color.max_element() * self.intensity / cutoff.max(f32::MIN_POSITIVE)).max(0.0).sqrt()
+        // Finite for every valid light (colour × intensity finite, a cut-off near 0 aside).
+        (self.color.max_element() * self.intensity / cutoff.max(f32::MIN_POSITIVE)).max(0.0).sqrt().min(f32::MAX)
     }
 
     /// The same light with [`Light::effective_range`] as its range.
@@ -371,7 +439,9 @@ impl From<&Light> for GpuLight {
         let i = l.color * l.intensity;
         let bounded = l.range > 0.0 && !l.is_directional();
         let range = if bounded { l.range } else { 0.0 };
-        let inv_range2 = if bounded { 1.0 / (l.range * l.range) } else { 0.0 };
+        // Finite for every range: a range whose square underflows gets f32::MAX (the light reaches
+        // no point), one whose square overflows 0 (unbounded, as it is at any distance an f32 holds).
+        let inv_range2 = if bounded { (1.0 / (l.range * l.range)).min(f32::MAX) } else { 0.0 };
         Self {
             position_range: [l.position.x, l.position.y, l.position.z, range],
             intensity: [i.x, i.y, i.z, inv_range2],

@@ -64,6 +64,14 @@ fn innermost_cause(e: &wgpu::Error) -> String {
         .to_string()
 }
 
+/// Every light of a list within the domain the renderer shades.
+fn validate_lights(lights: &[Light]) -> Result<(), RenderError> {
+    for (index, light) in lights.iter().enumerate() {
+        light.validate().map_err(|source| RenderError::InvalidLight { index, kind: light.kind.name(), source })?;
+    }
+    Ok(())
+}
+
 fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
     let need = crate::frame::BATCH_BYTES;
     let have = device.limits().max_uniform_buffer_binding_size;
@@ -194,7 +202,10 @@ impl Renderer {
 
     /// Replaces the light list. Lists longer than a batch are drawn in several dispatches; a list
     /// beyond what the device can bind is refused with [`RenderError::TooManyLights`].
+    /// A light outside the domain the renderer shades is refused with
+    /// [`RenderError::InvalidLight`], naming it and the value ([`Light::validate`]).
     pub fn set_lights(&mut self, device: &wgpu::Device, lights: &[Light]) -> Result<(), RenderError> {
+        validate_lights(lights)?;
         let capacity = self.lights.cluster_capacity();
         self.lights = LightSet::new(device, &self.lighting_pass, &self.assign_pass, lights, capacity)?;
         Ok(())
@@ -208,6 +219,7 @@ impl Renderer {
         queue: &wgpu::Queue,
         lights: &[Light],
     ) -> Result<(), RenderError> {
+        validate_lights(lights)?;
         if lights.is_empty() || !self.lights.write(queue, lights) {
             return self.set_lights(device, lights);
         }
@@ -309,6 +321,8 @@ impl Renderer {
         camera: &Camera,
         settings: &FrameSettings,
     ) -> Result<(), RenderError> {
+        camera.validate().map_err(RenderError::InvalidCamera)?;
+        settings.output.validate().map_err(RenderError::InvalidSettings)?;
         for _ in 0..3 {
             let mut encoder =
                 device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });

@@ -177,6 +177,25 @@ impl Default for Output {
     }
 }
 
+impl Output {
+    /// Checks that the exposure is finite and ≥ 0 and the light-count scale finite and > 0
+    /// ([`crate::Renderer::render`] refuses other values).
+    ///
+    /// ```
+    /// let o = ltc_render::Output { exposure: f32::NAN, ..Default::default() };
+    /// assert!(o.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.exposure.is_finite() && self.exposure >= 0.0) {
+            return Err(format!("the exposure {} must be a finite number ≥ 0", self.exposure));
+        }
+        if !(self.heat_scale.is_finite() && self.heat_scale > 0.0) {
+            return Err(format!("the light-count scale {} must be a finite number > 0", self.heat_scale));
+        }
+        Ok(())
+    }
+}
+
 /// Everything that decides what one frame computes and shows.
 ///
 /// ```

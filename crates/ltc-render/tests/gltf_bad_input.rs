@@ -364,3 +364,151 @@ fn seeded_mutations_never_panic() {
     }
     assert!(loaded > 0, "some mutations are still valid files");
 }
+
+/// A quad lit by `lights` (KHR_lights_punctual JSON), each at its own node (`nodes`: the light
+/// nodes' JSON, without the extension, in the lights' order).
+fn lit_quad(name: &str, lights: Value, nodes: Vec<Value>) -> PathBuf {
+    quad_file(name, 16, |root, _| {
+        root["extensionsUsed"] = json!(["KHR_lights_punctual"]);
+        root["extensions"] = json!({ "KHR_lights_punctual": { "lights": lights } });
+        let mut all = vec![json!({ "mesh": 0 })];
+        for (i, mut n) in nodes.into_iter().enumerate() {
+            n["extensions"] = json!({ "KHR_lights_punctual": { "light": i } });
+            all.push(n);
+        }
+        root["scenes"] = json!([{ "nodes": (0..all.len()).collect::<Vec<_>>() }]);
+        root["nodes"] = Value::Array(all);
+    })
+}
+
+/// Renders a loaded scene at 64 × 48 in every mode and returns whether every radiance value is
+/// finite, and whether any is lit.
+fn render_finite(scene: &ltc_render::Scene) -> (bool, bool) {
+    let gpu = ltc_render::GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let gs = ltc_render::GpuScene::new(&gpu.device, &gpu.queue, scene);
+    let mut r = common::renderer(&gpu, (64, 48));
+    r.set_lights(&gpu.device, &scene.lights).expect("the loaded lights are valid");
+    let (mut finite, mut lit) = (true, false);
+    for mode in [ltc_render::ShadingMode::Ltc, ltc_render::ShadingMode::Brdf] {
+        let settings = ltc_render::FrameSettings { mode, ..Default::default() };
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
+        let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        finite &= px.iter().all(|p| p.iter().all(|c| c.is_finite()));
+        lit |= px.iter().any(|p| p[0] > 0.0);
+    }
+    gpu.check().expect("no validation error");
+    (finite, lit)
+}
+
+#[test]
+fn a_light_whose_colour_times_intensity_overflows_is_dropped_with_a_warning() {
+    let path = lit_quad(
+        "light-overflow",
+        json!([
+            { "type": "point", "name": "Too bright", "color": [1e38, 1e38, 1e38], "intensity": 10.0 },
+            { "type": "point", "name": "Fine", "intensity": 10.0 },
+        ]),
+        vec![json!({ "translation": [0.0, 0.0, 1.0] }), json!({ "translation": [0.5, 0.0, 1.0] })],
+    );
+    let loaded = load(&path).expect("loads");
+    assert_eq!(loaded.scene.lights.len(), 1, "{:?}", loaded.scene.lights);
+    assert!(
+        loaded.warnings.iter().any(|w| w.contains("'Too bright'")
+            && w.contains("colour × intensity is inf")
+            && w.contains("not drawn")),
+        "{:?}",
+        loaded.warnings
+    );
+    assert_eq!(render_finite(&loaded.scene), (true, true));
+}
+
+#[test]
+fn out_of_domain_light_values_get_a_warning_each_and_their_correction() {
+    let path = lit_quad(
+        "light-domains",
+        json!([
+            { "type": "point", "name": "Zero range", "intensity": 10.0, "range": 0.0 },
+            { "type": "point", "name": "Negative range", "intensity": 10.0, "range": -3.0 },
+            { "type": "spot", "name": "Wide cone", "intensity": 10.0, "spot": { "outerConeAngle": 3.0 } },
+            { "type": "spot", "name": "Negative cone", "intensity": 10.0, "spot": { "innerConeAngle": -0.5, "outerConeAngle": 0.5 } },
+        ]),
+        vec![json!({ "translation": [0.0, 0.0, 1.0] }); 4],
+    );
+    let loaded = load(&path).expect("loads");
+    let l = &loaded.scene.lights;
+    assert_eq!(l.len(), 4);
+    assert_eq!((l[0].range, l[1].range), (0.0, 0.0), "drawn unbounded");
+    let half_pi = std::f32::consts::FRAC_PI_2;
+    assert_eq!(l[2].kind, ltc_render::LightKind::Spot { inner_cone_angle: 0.0, outer_cone_angle: half_pi });
+    assert_eq!(l[3].kind, ltc_render::LightKind::Spot { inner_cone_angle: 0.0, outer_cone_angle: 0.5 });
+    let says = |name: &str, what: &str| {
+        loaded.warnings.iter().filter(|w| w.contains(name) && w.contains(what)).count() == 1
+    };
+    assert!(says("'Zero range' has range 0", "drawn unbounded"), "{:?}", loaded.warnings);
+    assert!(says("'Negative range' has range -3", "drawn unbounded"), "{:?}", loaded.warnings);
+    assert!(says("'Wide cone' has cone angles inner 0 and outer 3", "clamped"), "{:?}", loaded.warnings);
+    assert!(says("'Negative cone' has cone angles inner -0.5", "clamped"), "{:?}", loaded.warnings);
+    assert_eq!(loaded.warnings.len(), 4, "{:?}", loaded.warnings);
+}
+
+#[test]
+fn a_light_node_whose_translation_overflows_drops_that_light_not_the_file() {
+    // 1e39 does not fit an f32: the JSON number reads as infinity.
+    let path = lit_quad(
+        "light-translation-overflow",
+        json!([{ "type": "point", "intensity": 10.0 }, { "type": "point", "intensity": 10.0 }]),
+        vec![json!({ "name": "Far away", "translation": [1e39, 0.0, 1.0] }), json!({ "translation": [0.0, 0.0, 1.0] })],
+    );
+    let loaded = load(&path).expect("the rest of the scene loads");
+    assert_eq!(loaded.scene.lights.len(), 1);
+    assert_eq!(loaded.scene.instances.len(), 1, "the quad is drawn");
+    assert!(
+        loaded.warnings.iter().any(|w| w.contains("node 1 ('Far away')") && w.contains("not finite")),
+        "{:?}",
+        loaded.warnings
+    );
+    assert_eq!(render_finite(&loaded.scene), (true, true));
+}
+
+#[test]
+fn out_of_domain_cameras_get_a_warning_and_still_show_the_scene() {
+    let cases = [
+        (json!({ "yfov": 0.8, "znear": 10.0, "zfar": 1.0 }), "has zfar 1 with znear 10"),
+        (json!({ "yfov": 0.0, "znear": 0.1 }), "has yfov 0"),
+        (json!({ "yfov": -1.0, "znear": 0.1, "zfar": 100.0 }), "has yfov -1"),
+        (json!({ "yfov": 0.8, "znear": 0.0, "zfar": 100.0 }), "has znear 0"),
+        (json!({ "yfov": 0.8, "znear": 0.1, "aspectRatio": -2.0 }), "has aspectRatio -2"),
+    ];
+    for (i, (perspective, says)) in cases.into_iter().enumerate() {
+        let path = quad_file(&format!("camera-domain-{i}"), 16, |root, _| {
+            root["cameras"] = json!([{ "type": "perspective", "name": "Cam", "perspective": perspective }]);
+            root["nodes"] = json!([{ "mesh": 0 }, { "camera": 0, "translation": [0.0, 0.0, 3.0] }]);
+            root["scenes"] = json!([{ "nodes": [0, 1] }]);
+        });
+        let loaded = load(&path).expect("loads");
+        assert!(
+            loaded.warnings.iter().any(|w| w.contains(&format!("camera 'Cam' {says}"))),
+            "case {i}: {:?}",
+            loaded.warnings
+        );
+        let c = loaded.scene.camera;
+        c.validate().unwrap_or_else(|e| panic!("case {i}: the corrected camera {c:?} is invalid: {e}"));
+        let mut scene = loaded.scene;
+        scene.lights = vec![ltc_render::Light::point(glam::Vec3::new(0.0, 0.0, 1.0), glam::Vec3::ONE, 5.0)];
+        assert_eq!(render_finite(&scene), (true, true), "case {i}: the quad is seen");
+    }
+}
+
+#[test]
+fn an_emission_beyond_the_gbuffer_is_clamped_with_a_warning() {
+    let path = quad_file("emissive-overflow", 16, |root, _| {
+        root["extensionsUsed"] = json!(["KHR_materials_emissive_strength"]);
+        root["materials"] = json!([{ "emissiveFactor": [1.0, 1.0, 1.0],
+            "extensions": { "KHR_materials_emissive_strength": { "emissiveStrength": 1e38 } } }]);
+        root["meshes"][0]["primitives"][0]["material"] = json!(0);
+    });
+    let loaded = load(&path).expect("loads");
+    assert!(loaded.warnings.iter().any(|w| w.contains("material 0") && w.contains("65504")), "{:?}", loaded.warnings);
+    assert_eq!(loaded.scene.materials[0].emissive, glam::Vec3::splat(ltc_render::scene::MAX_EMISSIVE));
+    assert!(render_finite(&loaded.scene).0);
+}

@@ -77,6 +77,17 @@ fn run(a: Args) -> Result<()> {
     if mix.total() > 1 << 24 {
         bail!("--lights, --spot-lights and --directional-lights must add up to at most 16777216");
     }
+    if !(a.exposure.is_finite() && a.exposure >= 0.0) {
+        bail!("--exposure must be a finite number ≥ 0 (got {})", a.exposure);
+    }
+    if !(a.light_range >= 0.0 && a.light_range.is_finite()) {
+        bail!("--light-range must be a finite number ≥ 0");
+    }
+    // The output folder exists before any work is done (created where it is missing).
+    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
+    }
     let scene = match &a.scene {
         Some(path) => {
             let loaded = ltc_render::gltf::load(path)?;
@@ -91,9 +102,6 @@ fn run(a: Args) -> Result<()> {
     let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
-    if !(a.light_range >= 0.0 && a.light_range.is_finite()) {
-        bail!("--light-range must be a finite number ≥ 0");
-    }
     let range = LightRange::from_metres(a.light_range);
     let lights: Vec<_> = scene
         .lights

@@ -174,12 +174,24 @@ pub(super) fn material(
     let (emissive_texture, emissive_uv) = tex(m.emissive_texture().map(info), ColorSpace::Srgb, problems);
     let strength = m.emissive_strength().unwrap_or(1.0);
     let finite = |x: f32, default: f32| if x.is_finite() { x } else { default };
+    let factor = Vec3::from(m.emissive_factor());
+    let factor = if factor.is_finite() { factor.max(Vec3::ZERO) } else { Vec3::ZERO };
+    let mut emissive = factor * finite(strength, 1.0).max(0.0);
+    if !(emissive.max_element() <= crate::scene::MAX_EMISSIVE) {
+        problems.warn(format!(
+            "{}: its emissive factor × strength ({}) is beyond what the G-buffer holds; drawn with {} nits",
+            m.index().map_or("the default material".to_string(), |i| format!("material {i}")),
+            emissive.max_element(),
+            crate::scene::MAX_EMISSIVE
+        ));
+        emissive = emissive.min(Vec3::splat(crate::scene::MAX_EMISSIVE));
+    }
     Material {
         base_color: Vec3::new(finite(r, 1.0), finite(g, 1.0), finite(b, 1.0)).clamp(Vec3::ZERO, Vec3::ONE),
         alpha: finite(a, 1.0).clamp(0.0, 1.0),
         metallic: finite(pbr.metallic_factor(), 1.0).clamp(0.0, 1.0),
         roughness: finite(pbr.roughness_factor(), 1.0).clamp(0.0, 1.0),
-        emissive: Vec3::from(m.emissive_factor()).max(Vec3::ZERO) * finite(strength, 1.0).max(0.0),
+        emissive,
         base_color_texture,
         metallic_roughness_texture,
         normal_texture,

@@ -335,20 +335,119 @@ fn build_scene(
     };
     unapplied_features(doc, &mut b.problems);
     let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or("the file has no scene")?;
-    let mut on_path = vec![false; doc.nodes().len()];
-    for node in scene.nodes() {
-        b.node(&node, Mat4::IDENTITY, &mut on_path)?;
-    }
+    b.walk(scene.nodes(), doc.nodes().len())?;
     let Builder { textures, mut problems, mut scene, camera, .. } = b;
     scene.textures = textures.textures;
+    drop_far_instances(&mut scene, &mut problems);
     if scene.instances.is_empty() {
         problems.warn("the scene has no triangles to draw".into());
     }
     let bounds = scene.frame_from_bounds();
     if let Some((m, p)) = camera {
-        scene.camera = gltf_camera(bounds, m, &p);
+        let camera = gltf_camera(bounds, m, &p);
+        match camera.validate() {
+            Ok(()) => scene.camera = camera,
+            Err(e) => problems.warn(format!("the file's camera is not used ({e}); the view is framed from the bounds")),
+        }
     }
     Ok(LoadedScene { scene, warnings: problems.warnings })
+}
+
+/// Drops, with one warning, the mesh instances whose world bounds reach beyond
+/// [`crate::scene::MAX_COORDINATE`] (the renderer's domain): the rest of the scene is framed
+/// and drawn without them.
+fn drop_far_instances(scene: &mut Scene, problems: &mut Problems) {
+    let max = crate::scene::MAX_COORDINATE;
+    let mesh_bounds: Vec<Option<crate::scene::Bounds>> = scene
+        .meshes
+        .iter()
+        .map(|m| crate::scene::Bounds::of_points(m.vertices.iter().map(|v| v.position.into())))
+        .collect();
+    let before = scene.instances.len();
+    scene.instances.retain(|i| {
+        mesh_bounds.get(i.mesh).copied().flatten().is_none_or(|b| {
+            let w = b.transformed(i.transform);
+            w.min.abs().max(w.max.abs()).max_element() <= max
+        })
+    });
+    let dropped = before - scene.instances.len();
+    if dropped > 0 {
+        problems.warn(format!(
+            "{dropped} mesh instance(s) reach beyond ±{max:e} m (what the renderer shades); they are not drawn"
+        ));
+    }
+}
+
+/// A glTF camera's projection, with every value the specification bounds checked: each one
+/// outside its domain gets one warning that names the camera and the value, and this
+/// correction (which is also what the framing does for a value that is absent):
+/// - `yfov` ≤ 0, ≥ 3.1 or not finite: 45°;
+/// - `znear` ≤ 0 (perspective), < 0 (orthographic) or not finite: 1 % of the scene's radius;
+/// - `zfar` ≤ `znear` or not finite: both planes from the scene's bounds (a near plane beyond
+///   the far one would otherwise clip every surface: a black frame);
+/// - `aspectRatio` ≤ 0 or not finite: ignored (every camera takes the frame's aspect);
+/// - `xmag` or `ymag` zero or not finite: the view is framed from the bounds instead.
+fn camera_of(camera: &gltf::Camera<'_>, problems: &mut Problems) -> Option<Perspective> {
+    let name = camera.name().map_or(format!("camera {}", camera.index()), |n| format!("camera '{n}'"));
+    match camera.projection() {
+        gltf::camera::Projection::Perspective(p) => {
+            let mut yfov = p.yfov();
+            if !(yfov.is_finite() && yfov > 0.0 && yfov < 3.1) {
+                problems.warn(format!("{name} has yfov {yfov} (0 < yfov < π expected); drawn with 45°"));
+                yfov = 45f32.to_radians();
+            }
+            if let Some(aspect) = p.aspect_ratio().filter(|a| !(a.is_finite() && *a > 0.0)) {
+                problems.warn(format!(
+                    "{name} has aspectRatio {aspect} (> 0 expected); the frame's aspect is used"
+                ));
+            }
+            let (znear, zfar) = checked_planes(&name, p.znear(), p.zfar(), false, problems);
+            Some(Perspective { yfov, znear, zfar, ortho: None })
+        }
+        gltf::camera::Projection::Orthographic(o) => {
+            let (x, y) = (o.xmag().abs(), o.ymag().abs());
+            if !(x.is_finite() && y.is_finite() && x > 0.0 && y > 0.0) {
+                problems.warn(format!(
+                    "{name} is orthographic with xmag {} and ymag {}; the view is framed from the bounds",
+                    o.xmag(),
+                    o.ymag()
+                ));
+                return None;
+            }
+            let (znear, zfar) = checked_planes(&name, o.znear(), Some(o.zfar()), true, problems);
+            Some(Perspective { yfov: 0.0, znear, zfar, ortho: Some((x, y)) })
+        }
+    }
+}
+
+/// A camera's clip planes with the specification's domain checked (see [`camera_of`]); a
+/// plane replaced by the framing comes back as NaN (near) or `None` (far).
+fn checked_planes(
+    name: &str,
+    znear: f32,
+    zfar: Option<f32>,
+    orthographic: bool,
+    problems: &mut Problems,
+) -> (f32, Option<f32>) {
+    let near_ok = znear.is_finite() && (znear > 0.0 || (orthographic && znear == 0.0));
+    let mut near = znear;
+    if !near_ok {
+        let bound = if orthographic { "≥ 0" } else { "> 0" };
+        problems.warn(format!(
+            "{name} has znear {znear} ({bound} expected); the near plane is placed from the scene's bounds"
+        ));
+        near = f32::NAN;
+    }
+    match zfar {
+        Some(far) if !(far.is_finite() && (!near_ok || far > znear)) => {
+            problems.warn(format!(
+                "{name} has zfar {far} with znear {znear} (znear < zfar expected); both planes are placed \
+                 from the scene's bounds"
+            ));
+            (f32::NAN, None)
+        }
+        _ => (near, zfar),
+    }
 }
 
 /// A glTF camera (looking down its −z, +y up) as a [`Camera`], with its far plane (infinite in
@@ -384,8 +483,53 @@ fn gltf_camera(bounds: Option<crate::scene::Bounds>, m: Mat4, p: &Perspective) -
     }
 }
 
+/// One node on the traversal's path from a scene root: its world transform and the children
+/// still to visit. The path is a heap stack, so its depth is not the call stack's (glTF puts no
+/// limit on depth); its memory grows with the depth, never with the width.
+struct PathNode<'a> {
+    index: usize,
+    world: Mat4,
+    children: gltf::scene::iter::Children<'a>,
+}
+
 impl<'a> Builder<'a> {
-    fn node(&mut self, node: &gltf::Node<'a>, parent: Mat4, on_path: &mut [bool]) -> Result<(), String> {
+    /// Visits the scene's node hierarchy depth first, each node before its children and these
+    /// in order, without recursion: a 100,000-deep chain needs no more call stack than one node.
+    /// A cycle is an error; a node whose world transform is not finite is skipped with its
+    /// subtree, with a warning.
+    fn walk(&mut self, roots: gltf::scene::iter::Nodes<'a>, node_count: usize) -> Result<(), String> {
+        let mut on_path = vec![false; node_count];
+        for root in roots {
+            let mut path: Vec<PathNode<'a>> = vec![];
+            let mut next = Some((root, Mat4::IDENTITY));
+            loop {
+                if let Some((node, parent)) = next.take() {
+                    if let Some(entered) = self.enter(&node, parent, &on_path)? {
+                        on_path[entered.index] = true;
+                        path.push(entered);
+                    }
+                }
+                let Some(top) = path.last_mut() else { break };
+                match top.children.next() {
+                    Some(child) => next = Some((child, top.world)),
+                    None => {
+                        on_path[top.index] = false;
+                        path.pop();
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Draws what a node holds (mesh, camera, light) under its parent's transform; returns it
+    /// as a path entry whose children are to be visited, or `None` where its subtree is skipped.
+    fn enter(
+        &mut self,
+        node: &gltf::Node<'a>,
+        parent: Mat4,
+        on_path: &[bool],
+    ) -> Result<Option<PathNode<'a>>, String> {
         let i = node.index();
         self.visits += 1;
         if self.visits > MAX_INSTANCES {
@@ -397,88 +541,76 @@ impl<'a> Builder<'a> {
         let local = Mat4::from_cols_array_2d(&node.transform().matrix());
         let world = parent * local;
         if !world.is_finite() {
-            return Err(format!("node {i} has a transform that is not finite"));
+            self.problems.warn(format!(
+                "node {i}{}: its world transform is not finite (a value overflows f32); the node and \
+                 its descendants are not drawn",
+                node.name().map_or(String::new(), |n| format!(" ('{n}')"))
+            ));
+            return Ok(None);
         }
         if let Some(mesh) = node.mesh() {
             self.mesh(&mesh, world)?;
         }
         if let Some(camera) = node.camera() {
-            match camera.projection() {
-                _ if self.camera.is_some() => {}
-                gltf::camera::Projection::Perspective(p) => {
-                    self.camera = Some((
-                        world,
-                        Perspective { yfov: p.yfov(), znear: p.znear(), zfar: p.zfar(), ortho: None },
-                    ))
-                }
-                gltf::camera::Projection::Orthographic(o) => {
-                    let (x, y) = (o.xmag().abs(), o.ymag().abs());
-                    let valid = x.is_finite() && y.is_finite() && x > 0.0 && y > 0.0;
-                    if !valid {
-                        self.problems.warn(format!(
-                            "camera {} is orthographic with xmag {} and ymag {}; the view is framed from the bounds",
-                            camera.index(),
-                            o.xmag(),
-                            o.ymag()
-                        ));
-                    } else {
-                        let p = Perspective {
-                            yfov: 0.0,
-                            znear: o.znear(),
-                            zfar: Some(o.zfar()),
-                            ortho: Some((x, y)),
-                        };
-                        self.camera = Some((world, p));
-                    }
-                }
+            if self.camera.is_none() {
+                self.camera = camera_of(&camera, &mut self.problems).map(|p| (world, p));
             }
         }
         if let Some(light) = node.light() {
             self.light(&light, world);
         }
-        on_path[i] = true;
-        for child in node.children() {
-            self.node(&child, world, on_path)?;
-        }
-        on_path[i] = false;
-        Ok(())
+        Ok(Some(PathNode { index: i, world, children: node.children() }))
     }
 
+    /// A KHR_lights_punctual light under its node's world transform. Values the specification
+    /// bounds are corrected with one warning each: a range ≤ 0 is dropped (the light is
+    /// unbounded, as without one); cone angles outside 0 ≤ inner ≤ outer ≤ π/2 are clamped into
+    /// it (a non-finite outer angle becomes π/4, a non-finite inner 0). A light that would still
+    /// not shade to finite values ([`Light::validate`]: a negative or non-finite intensity, a
+    /// colour × intensity that overflows f32, a node with no direction for a spot or
+    /// directional light) is not drawn, with a warning naming it and the value.
     fn light(&mut self, light: &gltf::khr_lights_punctual::Light<'_>, world: Mat4) {
         let name = light.name().map_or(format!("light {}", light.index()), |n| format!("light '{n}'"));
-        let intensity = light.intensity();
-        if !intensity.is_finite() || intensity < 0.0 {
-            self.problems.warn(format!("{name} has an invalid intensity and is not drawn"));
-            return;
+        let color = Vec3::from(light.color());
+        let mut range = light.range().unwrap_or(0.0);
+        if light.range().is_some() && !(range.is_finite() && range > 0.0) {
+            self.problems.warn(format!("{name} has range {range} (> 0 expected); it is drawn unbounded"));
+            range = 0.0;
         }
-        let color = Vec3::from(light.color()).max(Vec3::ZERO);
-        let range = light.range().filter(|r| r.is_finite() && *r > 0.0).unwrap_or(0.0);
         // KHR_lights_punctual: a light sits at its node's origin and points along its -Z.
         let position = world.transform_point3(Vec3::ZERO);
         let direction = world.transform_vector3(Vec3::NEG_Z);
-        // A point light has no direction, so only the other types need one.
-        let aimed = !matches!(light.kind(), gltf::khr_lights_punctual::Kind::Point);
-        if aimed && (!direction.is_finite() || direction.length_squared() < 1e-20) {
-            self.problems.warn(format!("{name}'s node transform has no direction; the light is not drawn"));
-            return;
-        }
         let light = match light.kind() {
-            gltf::khr_lights_punctual::Kind::Point => Light::point(position, color, intensity),
+            gltf::khr_lights_punctual::Kind::Point => Light::point(position, color, light.intensity()),
             gltf::khr_lights_punctual::Kind::Spot { inner_cone_angle, outer_cone_angle } => {
                 let (inner, outer) = (inner_cone_angle, outer_cone_angle);
-                if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer) {
+                let half_pi = std::f32::consts::FRAC_PI_2;
+                if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer && outer <= half_pi) {
                     self.problems.warn(format!(
-                        "{name} has cone angles inner {inner} and outer {outer} (0 <= inner <= outer expected); \
-                         drawn with them clamped"
+                        "{name} has cone angles inner {inner} and outer {outer} \
+                         (0 <= inner <= outer <= π/2 expected); drawn with them clamped"
                     ));
                 }
                 let outer = if outer.is_finite() { outer } else { std::f32::consts::FRAC_PI_4 };
                 let inner = if inner.is_finite() { inner } else { 0.0 };
-                Light::spot(position, direction, color, intensity, inner, outer)
+                // Light::spot clamps the angles into 0 <= inner <= outer <= π/2.
+                Light::spot(position, direction, color, light.intensity(), inner, outer)
             }
-            gltf::khr_lights_punctual::Kind::Directional => Light::directional(direction, color, intensity),
+            gltf::khr_lights_punctual::Kind::Directional => {
+                Light::directional(direction, color, light.intensity())
+            }
         };
-        self.scene.lights.push(light.with_range(range));
+        // Light::spot and ::directional normalise a zero direction to a default; the node has none.
+        let aimed = light.kind != crate::LightKind::Point;
+        if aimed && !(direction.is_finite() && direction.length_squared() > 1e-20) {
+            self.problems.warn(format!("{name}'s node transform has no direction; the light is not drawn"));
+            return;
+        }
+        let light = light.with_range(range);
+        match light.validate() {
+            Ok(()) => self.scene.lights.push(light),
+            Err(e) => self.problems.warn(format!("{name}: {e}; the light is not drawn")),
+        }
     }
 
     fn material(&mut self, m: &gltf::Material<'_>) -> usize {

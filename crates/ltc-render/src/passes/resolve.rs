@@ -26,7 +26,7 @@ pub(crate) fn radiance_format(device: &wgpu::Device) -> wgpu::TextureFormat {
 pub(crate) struct ResolveUniform {
     /// Shading mode, view, tone map, 0.
     pub(crate) flags: [u32; 4],
-    /// Exposure, heat scale, 0, 0.
+    /// Exposure, heat scale, the largest radiance the target holds, 0.
     pub(crate) params: [f32; 4],
 }
 
@@ -98,6 +98,16 @@ impl ResolvePass {
         self.display_format
     }
 
+    /// The largest radiance the radiance target holds: the resolve saturates there, so no
+    /// pixel is inf (f32::MAX, or 65504 for the half-float fallback).
+    pub fn max_radiance(&self) -> f32 {
+        if self.radiance_format == RADIANCE_FORMAT {
+            f32::MAX
+        } else {
+            65504.0
+        }
+    }
+
     /// The radiance target's format on this device.
     pub fn radiance_format(&self) -> wgpu::TextureFormat {
         self.radiance_format
@@ -119,7 +129,14 @@ impl ResolvePass {
     pub(crate) fn upload<'a>(&'a self, uploads: &mut Uploads<'a>, mode: ShadingMode, output: &Output) {
         let u = ResolveUniform {
             flags: [mode.code(), output.view.code(), output.tone_map.code(), 0],
-            params: [output.exposure, output.heat_scale.max(1e-6), 0.0, 0.0],
+            params: [
+                // Renderer::render refuses these (Output::validate); a caller that records
+                // frames itself gets exposure 0 and the default scale instead of a NaN frame.
+                if output.exposure.is_finite() { output.exposure.max(0.0) } else { 0.0 },
+                if output.heat_scale.is_finite() { output.heat_scale.max(1e-6) } else { 64.0 },
+                self.max_radiance(),
+                0.0,
+            ],
         };
         uploads.write(&self.uniform, bytemuck::bytes_of(&u));
     }

@@ -294,6 +294,16 @@ pub struct Instance {
     pub material: usize,
 }
 
+/// The brightest emission a material is drawn with, in nits: the G-buffer keeps emission in
+/// half floats, whose largest finite value this is (the G-buffer pass clamps to it).
+pub const MAX_EMISSIVE: f32 = 65504.0;
+
+/// The largest world coordinate, in metres, of what the renderer shades: lights and surfaces
+/// within ±1e12 m of the origin. Beyond it squared distances and the LTC's |M⁻¹ L|² leave what
+/// an f32 holds; the glTF loader drops what lies beyond, with a warning, and
+/// [`crate::Light::validate`] refuses a light there.
+pub const MAX_COORDINATE: f32 = 1e12;
+
 /// How a [`Camera`] projects.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Projection {
@@ -345,6 +355,54 @@ impl Camera {
                 let (x, y) = (ymag * aspect, ymag);
                 Mat4::orthographic_rh(-x, x, -y, y, self.near, self.far) * view
             }
+        }
+    }
+
+    /// Checks that the camera can be drawn from: finite position and target apart, not looking
+    /// straight up or down (its up is +y), a field of view in (0, π), 0 < near < far (near may
+    /// be 0 for an orthographic camera), and a finite `ymag` > 0. [`crate::Renderer::render`]
+    /// refuses a camera that fails it; the glTF loader corrects a file's camera with a warning.
+    ///
+    /// ```
+    /// let mut c = ltc_render::Scene::sphere_grid().camera;
+    /// assert!(c.validate().is_ok());
+    /// c.far = c.near * 0.5;
+    /// assert!(c.validate().unwrap_err().contains("near plane"));
+    /// ```
+    pub fn validate(&self) -> Result<(), String> {
+        let v = |p: Vec3| format!("[{}, {}, {}]", p.x, p.y, p.z);
+        let within = |p: Vec3| p.abs().max_element() <= MAX_COORDINATE;
+        if !(within(self.position) && within(self.target)) {
+            return Err(format!(
+                "position {} and target {} must be finite, within ±1e12 m",
+                v(self.position),
+                v(self.target)
+            ));
+        }
+        let f = (self.target - self.position).normalize_or_zero();
+        if f == Vec3::ZERO || f.y.abs() > 0.99999 {
+            return Err(format!(
+                "the view from {} to {} has no direction, or looks straight along the y axis (its up)",
+                v(self.position),
+                v(self.target)
+            ));
+        }
+        let orthographic = self.is_orthographic();
+        let near_ok = self.near > 0.0 || (orthographic && self.near == 0.0);
+        if !(self.near.is_finite() && self.far.is_finite() && near_ok && self.far > self.near) {
+            return Err(format!(
+                "the near plane {} and far plane {} must be finite with 0 < near < far",
+                self.near, self.far
+            ));
+        }
+        match self.projection {
+            Projection::Perspective if !(self.fov_y > 0.0 && self.fov_y < std::f32::consts::PI) => {
+                Err(format!("the field of view {} rad must lie in (0, π)", self.fov_y))
+            }
+            Projection::Orthographic { ymag, .. } if !(ymag.is_finite() && ymag > 0.0) => {
+                Err(format!("the orthographic ymag {ymag} must be finite and > 0"))
+            }
+            _ => Ok(()),
         }
     }
 
