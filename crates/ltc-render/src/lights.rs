@@ -88,7 +88,8 @@ impl Light {
     }
 
     /// A spot light without a range, pointing along `direction` (normalised here), with its
-    /// cone angles in radians (clamped to 0 ≤ inner ≤ outer ≤ π/2).
+    /// cone angles in radians (clamped to 0 ≤ inner ≤ outer ≤ π/2; a NaN angle is kept, and
+    /// [`Light::validate`] refuses it).
     pub fn spot(
         position: Vec3,
         direction: Vec3,
@@ -97,8 +98,10 @@ impl Light {
         inner: f32,
         outer: f32,
     ) -> Self {
+        // A NaN angle stays NaN (clamp passes it through), for validate to name.
         let outer = outer.clamp(0.0, std::f32::consts::FRAC_PI_2);
-        let kind = LightKind::Spot { inner_cone_angle: inner.clamp(0.0, outer), outer_cone_angle: outer };
+        let inner = if outer.is_nan() { inner } else { inner.clamp(0.0, outer) };
+        let kind = LightKind::Spot { inner_cone_angle: inner, outer_cone_angle: outer };
         Self { kind, position, direction: direction.normalize_or(Vec3::NEG_Z), color, intensity, range: 0.0 }
     }
 

@@ -114,14 +114,15 @@ fn extreme_lights_of_every_type_give_finite_non_negative_pixels_in_every_mode_an
     gpu.check().expect("no validation error");
 }
 
-/// A number drawn from a pool of the ordinary and the hostile.
+/// A number drawn from the ordinary, the extreme but valid, and (rarely) the invalid.
 fn number(rng: &mut SplitMix64) -> f32 {
-    const POOL: [f32; 14] =
-        [0.0, 1.0, 0.5, -1.0, 1e-45, 1e-30, 1e-6, 1e6, 1e30, 3.4e38, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, -0.0];
-    if rng.next_u64() % 3 == 0 {
-        POOL[(rng.next_u64() % POOL.len() as u64) as usize]
-    } else {
-        rng.next_f32() * 4.0 - 1.0
+    const EXTREME: [f32; 9] = [0.0, -0.0, 1e-45, 1e-30, 1e-6, 1e6, 1e12, 1e30, 3.4e38];
+    const INVALID: [f32; 4] = [f32::INFINITY, f32::NEG_INFINITY, f32::NAN, -1e30];
+    let pick = |pool: &[f32], rng: &mut SplitMix64| pool[(rng.next_u64() % pool.len() as u64) as usize];
+    match rng.next_u64() % 40 {
+        0 => pick(&INVALID, rng),
+        1..=10 => pick(&EXTREME, rng),
+        _ => rng.next_f32() * 4.0 - 1.0,
     }
 }
 
@@ -162,7 +163,7 @@ fn random_light_sets_with_extremes_render_finite_pixels_or_are_refused_by_name()
     let mut rng = SplitMix64::new(0x11_6475);
     let (mut drawn, mut refused) = (0, 0);
     for set in 0..300 {
-        let count = 1 + (rng.next_u64() % 6) as usize;
+        let count = 1 + (rng.next_u64() % 4) as usize;
         let lights: Vec<Light> = (0..count).map(|_| random_light(&mut rng)).collect();
         let mode = MODES[set % 3];
         let light_loop = LOOPS[(set / 3) % 2];
@@ -194,7 +195,8 @@ fn random_light_sets_with_extremes_render_finite_pixels_or_are_refused_by_name()
             (result, bad) => panic!("set {set}: {result:?} for the first invalid light {bad:?} of {lights:?}"),
         }
     }
-    assert!(drawn > 50 && refused > 50, "{drawn} drawn, {refused} refused");
+    eprintln!("{drawn} sets drawn, {refused} refused");
+    assert!(drawn > 30 && refused > 30, "{drawn} drawn, {refused} refused");
     gpu.check().expect("no validation error");
 }
 

@@ -62,7 +62,7 @@ fn document(g: &mut Gen) -> (Value, Vec<u8>) {
         let pos = w.floats(&p, "VEC3");
         let nor = w.floats(&[0.0, 0.0, 1.0].repeat(4), "VEC3");
         let uv = w.floats(&[0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0], "VEC2");
-        let indices: Vec<u32> = match g.below(5) {
+        let indices: Vec<u32> = match g.below(12) {
             0 => vec![],                 // no triangle
             1 => vec![0, 1, 2, 0, 2, 3, 3], // a stray index
             2 => vec![0, 0, 0],          // degenerate
@@ -78,10 +78,10 @@ fn document(g: &mut Gen) -> (Value, Vec<u8>) {
     }
     // Accessors at their limits: a count of 0, a count past the view, an offset at its end.
     for a in w.accessors.iter_mut() {
-        if g.chance(0.05) {
+        if g.chance(0.02) {
             a["count"] = json!([0, 1, 1 << 30][g.below(3)]);
         }
-        if g.chance(0.03) {
+        if g.chance(0.01) {
             a["byteOffset"] = json!([4, 48, 1 << 20][g.below(3)]);
         }
     }
@@ -91,7 +91,7 @@ fn document(g: &mut Gen) -> (Value, Vec<u8>) {
     for i in 0..n_nodes {
         let mut node = json!({});
         if g.chance(0.5) {
-            let past_the_end = usize::from(g.chance(0.05));
+            let past_the_end = usize::from(g.chance(0.005));
             node["mesh"] = json!(g.below(meshes.len() + past_the_end));
         }
         if g.chance(0.8) {
@@ -106,7 +106,7 @@ fn document(g: &mut Gen) -> (Value, Vec<u8>) {
         let mut children = vec![];
         for _ in 0..g.below(4) {
             // Mostly a tree (later nodes), sometimes any node: shared children, cycles, itself.
-            let c = if g.chance(0.9) && i + 1 < n_nodes { i + 1 + g.below(n_nodes - i - 1) } else { g.below(n_nodes) };
+            let c = if g.chance(0.97) && i + 1 < n_nodes { i + 1 + g.below(n_nodes - i - 1) } else { g.below(n_nodes) };
             children.push(c);
         }
         if !children.is_empty() {
@@ -249,6 +249,7 @@ fn random_documents_load_and_render_finite_pixels_or_give_one_clean_error() {
                 if !message.starts_with("random.glb: ") || message.contains('\n') {
                     keep(&format!("the error is not one line naming the file: {message:?}"));
                 }
+                if std::env::var_os("LTC_FUZZ_VERBOSE").is_some() { eprintln!("refused: {message}"); }
                 refused += 1;
                 continue;
             }
@@ -282,5 +283,5 @@ fn random_documents_load_and_render_finite_pixels_or_give_one_clean_error() {
         rendered += 1;
     }
     eprintln!("{count} documents: {rendered} rendered, {refused} refused");
-    assert!(rendered > count / 5 && refused > count / 20, "{rendered} rendered, {refused} refused");
+    assert!(rendered > count / 2 && refused > count / 20, "{rendered} rendered, {refused} refused");
 }

@@ -241,9 +241,27 @@ impl mikktspace::Geometry for MikkGeometry<'_> {
 
 /// Tangents by MikkTSpace (the glTF-specified method when TANGENT is missing), per triangle
 /// corner.
+/// Without tangents (zero: the shader keeps the vertex normal) where positions or texture
+/// coordinates exceed 1e12, whose products overflow f32 inside MikkTSpace (mikktspace 0.3.0
+/// then indexes out of bounds, found by the structural fuzzer).
+/// Degenerate triangles (zero area: they draw nothing) are left out first: with only such
+/// triangles mikktspace 0.3.0 indexes out of bounds too.
 fn mikktspace_tangents(mesh: &Mesh) -> Mesh {
     let mut m = unindexed(mesh);
-    if !mikktspace::generate_tangents(&mut MikkGeometry(&mut m)) {
+    let tame = |x: &[f32]| x.iter().all(|c| c.abs() <= 1e12);
+    let computable = m.vertices.iter().all(|v| tame(&v.position) && tame(&v.uv));
+    m.vertices = m
+        .vertices
+        .chunks_exact(3)
+        .filter(|t| {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|v| glam::Vec3::from(v.position));
+            (b - a).cross(c - a).length_squared() > 0.0
+        })
+        .flatten()
+        .copied()
+        .collect();
+    m.indices = (0..m.vertices.len() as u32).collect();
+    if !computable || m.vertices.is_empty() || !mikktspace::generate_tangents(&mut MikkGeometry(&mut m)) {
         for v in &mut m.vertices {
             v.tangent = [0.0; 4]; // the shader then keeps the vertex normal
         }

@@ -342,6 +342,9 @@ fn build_scene(
     if scene.instances.is_empty() {
         problems.warn("the scene has no triangles to draw".into());
     }
+    if scene.bounds().is_some_and(|b| 0.5 * b.size().length() < crate::scene::Bounds::MIN_RADIUS) {
+        problems.warn("the scene is smaller than a micrometre; it is framed as a sphere of 1 µm radius".into());
+    }
     let bounds = scene.frame_from_bounds();
     if let Some((m, p)) = camera {
         let camera = gltf_camera(bounds, m, &p);
@@ -353,11 +356,15 @@ fn build_scene(
     Ok(LoadedScene { scene, warnings: problems.warnings })
 }
 
+/// How far from the origin a file's surfaces may reach, in metres: a hundredth of the
+/// renderer's domain ([`crate::scene::MAX_COORDINATE`]), so that the camera framed from the
+/// bounds and the random-light box around them stay inside it.
+pub const MAX_SCENE_EXTENT: f32 = crate::scene::MAX_COORDINATE / 100.0;
+
 /// Drops, with one warning, the mesh instances whose world bounds reach beyond
-/// [`crate::scene::MAX_COORDINATE`] (the renderer's domain): the rest of the scene is framed
-/// and drawn without them.
+/// [`MAX_SCENE_EXTENT`]: the rest of the scene is framed and drawn without them.
 fn drop_far_instances(scene: &mut Scene, problems: &mut Problems) {
-    let max = crate::scene::MAX_COORDINATE;
+    let max = MAX_SCENE_EXTENT;
     let mesh_bounds: Vec<Option<crate::scene::Bounds>> = scene
         .meshes
         .iter()

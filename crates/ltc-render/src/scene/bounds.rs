@@ -60,11 +60,15 @@ impl Bounds {
     }
 
     /// Radius of the bounding sphere (half the diagonal), at least 1e-6 of the largest coordinate
-    /// so that a flat or point-like scene still gets a camera.
+    /// and at least [`Bounds::MIN_RADIUS`], so that a flat, point-like or sub-micrometre scene
+    /// still gets a camera whose distances an f32 holds.
     pub fn radius(&self) -> f32 {
         let scale = self.min.abs().max(self.max.abs()).max_element();
-        (0.5 * self.size().length()).max(scale * 1e-6).max(f32::MIN_POSITIVE)
+        (0.5 * self.size().length()).max(scale * 1e-6).max(Self::MIN_RADIUS)
     }
+
+    /// The smallest radius a scene is framed with: one micrometre.
+    pub const MIN_RADIUS: f32 = 1e-6;
 
     /// A camera that sees the whole bounding sphere at a vertical field of view, from the front
     /// (+z) and above, with near and far planes around the sphere (tight, since the clusters'

@@ -575,7 +575,8 @@ impl Scene {
         let b = self.bounds()?;
         self.camera = b.framing_camera(45f32.to_radians());
         let grow = b.size() * 0.1 + Vec3::splat(b.radius() * 0.02);
-        self.light_bounds = (b.min - grow, b.max + grow);
+        let max = Vec3::splat(MAX_COORDINATE);
+        self.light_bounds = ((b.min - grow).max(-max), (b.max + grow).min(max));
         self.light_intensity = SPHERE_GRID_LIGHT_INTENSITY * (b.radius() / SPHERE_GRID_RADIUS).powi(2);
         Some(b)
     }
