@@ -2,12 +2,18 @@
 //! alone (parse, checks, 1.04 M triangles into meshes), then load + upload to the GPU, then
 //! load + upload + the first rendered frame (256×256, 100 lights, LTC), all in one run.
 //!
+//! The `hierarchy` group loads node hierarchies as hostile files build them: a chain of 100,000
+//! nested nodes and a tree of 1,000,000 nodes (one root, the rest its children).
+//!
 //! `cargo bench -p ltc-render --bench gltf_load`. Under `cargo test` each case runs once.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ltc_render::{gltf, wgpu, FrameSettings, GpuContext, GpuScene, Renderer};
 use std::path::Path;
 use std::time::Duration;
+
+#[path = "../tests/common/hierarchy.rs"]
+mod hierarchy;
 
 fn spheres() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -45,5 +51,19 @@ fn bench(c: &mut Criterion) {
     gpu.check().unwrap_or_else(|e| panic!("{e}"));
 }
 
-criterion_group!(benches, bench);
+fn bench_hierarchy(c: &mut Criterion) {
+    let mut g = c.benchmark_group("hierarchy");
+    g.sample_size(10).measurement_time(Duration::from_secs(10)).warm_up_time(Duration::from_secs(1));
+    for (name, json) in [
+        ("chain of 100,000 nodes", hierarchy::chain(100_000)),
+        ("tree of 1,000,000 nodes", hierarchy::wide(1_000_000)),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| gltf::load_slice(json.as_bytes(), None, name).unwrap_or_else(|e| panic!("{e}")))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, bench_hierarchy);
 criterion_main!(benches);

@@ -65,8 +65,8 @@ pub use error::{ReadbackError, RenderError};
 pub use frame::{FrameTargets, LightSet, PixelSums};
 pub use gpu::GpuContext;
 pub use lights::{
-    random_lights, range_window, spot_attenuation, spot_scale_offset, GpuLight, GpuLightCone, InvalidLight, Light,
-    LightKind, LightRange, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
+    random_lights, range_window, spot_attenuation, spot_scale_offset, GpuLight, GpuLightCone, InvalidLight,
+    Light, LightKind, LightRange, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
 };
 pub use passes::{
     ClusterStats, GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass, BATCH_SIZE,

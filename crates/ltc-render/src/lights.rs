@@ -184,7 +184,8 @@ impl Light {
         }
         if let LightKind::Spot { inner_cone_angle: inner, outer_cone_angle: outer } = self.kind {
             let half_pi = std::f32::consts::FRAC_PI_2;
-            if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer && outer <= half_pi) {
+            if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer && outer <= half_pi)
+            {
                 return bad(
                     "cone (inner, outer)",
                     format!("({inner}, {outer})"),
@@ -255,7 +256,10 @@ impl Light {
             return self.range;
         }
         // Finite for every valid light (colour × intensity finite, a cut-off near 0 aside).
-        (self.color.max_element() * self.intensity / cutoff.max(f32::MIN_POSITIVE)).max(0.0).sqrt().min(f32::MAX)
+        (self.color.max_element() * self.intensity / cutoff.max(f32::MIN_POSITIVE))
+            .max(0.0)
+            .sqrt()
+            .min(f32::MAX)
     }
 
     /// The same light with [`Light::effective_range`] as its range.

@@ -67,7 +67,11 @@ fn innermost_cause(e: &wgpu::Error) -> String {
 /// Every light of a list within the domain the renderer shades.
 fn validate_lights(lights: &[Light]) -> Result<(), RenderError> {
     for (index, light) in lights.iter().enumerate() {
-        light.validate().map_err(|source| RenderError::InvalidLight { index, kind: light.kind.name(), source })?;
+        light.validate().map_err(|source| RenderError::InvalidLight {
+            index,
+            kind: light.kind.name(),
+            source,
+        })?;
     }
     Ok(())
 }

@@ -52,7 +52,7 @@ fn non_finite_numbers_are_refused_with_one_sentence() {
         ("--exposure", "inf", "--exposure must be a finite number"),
         ("--light-range", "-1", "--light-range must be a finite number"),
     ] {
-        let out = ltc_render().args(SMALL).args([flag, value]).output().expect("runs");
+        let out = ltc_render().args(SMALL).arg(format!("{flag}={value}")).output().expect("runs");
         assert_eq!(out.status.code(), Some(1), "{flag} {value}");
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert!(stderr.contains(says) && stderr.lines().count() == 1, "{flag} {value}: {stderr}");
@@ -72,8 +72,14 @@ fn a_20000_deep_node_chain_renders() {
     );
     let path = dir.join("chain.gltf");
     std::fs::write(&path, json).expect("write");
-    let out =
-        ltc_render().args(SMALL).arg("--scene").arg(&path).arg("--out").arg(dir.join("frame")).output().expect("runs");
+    let out = ltc_render()
+        .args(SMALL)
+        .arg("--scene")
+        .arg(&path)
+        .arg("--out")
+        .arg(dir.join("frame"))
+        .output()
+        .expect("runs");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(stderr.contains("the scene has no triangles to draw"), "{stderr}");

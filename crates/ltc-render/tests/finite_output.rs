@@ -35,12 +35,23 @@ fn cameras(scene: &Scene) -> [(&'static str, Camera); 2] {
 
 /// The first pixel of `image` that is not finite or is negative.
 fn first_bad(image: &[[f32; 4]]) -> Option<(usize, [f32; 4])> {
-    image.iter().enumerate().find(|(_, p)| p[..3].iter().any(|c| !c.is_finite() || *c < 0.0)).map(|(i, p)| (i, *p))
+    image
+        .iter()
+        .enumerate()
+        .find(|(_, p)| p[..3].iter().any(|c| !c.is_finite() || *c < 0.0))
+        .map(|(i, p)| (i, *p))
 }
 
 /// Renders `lights` in every mode, loop and view and asserts every radiance value is finite
 /// and ≥ 0.
-fn assert_finite(gpu: &GpuContext, r: &mut Renderer, gs: &GpuScene, scene: &Scene, name: &str, lights: &[Light]) {
+fn assert_finite(
+    gpu: &GpuContext,
+    r: &mut Renderer,
+    gs: &GpuScene,
+    scene: &Scene,
+    name: &str,
+    lights: &[Light],
+) {
     for light_loop in LOOPS {
         let drawn: Vec<Light> = lights.iter().map(|&l| LightRange::Own.apply(l, light_loop)).collect();
         r.set_lights(&gpu.device, &drawn).unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -139,7 +150,10 @@ fn random_light(rng: &mut SplitMix64) -> Light {
         1 => Light::spot(p, d, c, i, number(rng), number(rng)),
         2 => Light::directional(d, c, i),
         _ => Light {
-            kind: ltc_render::LightKind::Spot { inner_cone_angle: number(rng), outer_cone_angle: number(rng) },
+            kind: ltc_render::LightKind::Spot {
+                inner_cone_angle: number(rng),
+                outer_cone_angle: number(rng),
+            },
             position: p,
             direction: d,
             color: c,
@@ -192,7 +206,9 @@ fn random_light_sets_with_extremes_render_finite_pixels_or_are_refused_by_name()
                 }
                 drawn += 1;
             }
-            (result, bad) => panic!("set {set}: {result:?} for the first invalid light {bad:?} of {lights:?}"),
+            (result, bad) => {
+                panic!("set {set}: {result:?} for the first invalid light {bad:?} of {lights:?}")
+            }
         }
     }
     eprintln!("{drawn} sets drawn, {refused} refused");

@@ -457,7 +457,10 @@ fn a_light_node_whose_translation_overflows_drops_that_light_not_the_file() {
     let path = lit_quad(
         "light-translation-overflow",
         json!([{ "type": "point", "intensity": 10.0 }, { "type": "point", "intensity": 10.0 }]),
-        vec![json!({ "name": "Far away", "translation": [1e39, 0.0, 1.0] }), json!({ "translation": [0.0, 0.0, 1.0] })],
+        vec![
+            json!({ "name": "Far away", "translation": [1e39, 0.0, 1.0] }),
+            json!({ "translation": [0.0, 0.0, 1.0] }),
+        ],
     );
     let loaded = load(&path).expect("the rest of the scene loads");
     assert_eq!(loaded.scene.lights.len(), 1);
@@ -508,7 +511,11 @@ fn an_emission_beyond_the_gbuffer_is_clamped_with_a_warning() {
         root["meshes"][0]["primitives"][0]["material"] = json!(0);
     });
     let loaded = load(&path).expect("loads");
-    assert!(loaded.warnings.iter().any(|w| w.contains("material 0") && w.contains("65504")), "{:?}", loaded.warnings);
+    assert!(
+        loaded.warnings.iter().any(|w| w.contains("material 0") && w.contains("65504")),
+        "{:?}",
+        loaded.warnings
+    );
     assert_eq!(loaded.scene.materials[0].emissive, glam::Vec3::splat(ltc_render::scene::MAX_EMISSIVE));
     assert!(render_finite(&loaded.scene).0);
 }

@@ -58,14 +58,15 @@ fn document(g: &mut Gen) -> (Value, Vec<u8>) {
     for _ in 0..1 + g.below(3) {
         // A quad at a random scale (up to what overflows f32 after the node transform).
         let s = [1.0, 1.0, 1.0, 1e-30, 1e12, 1e20, 3e38][g.below(7)] as f32;
-        let p: Vec<f32> = [-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0].iter().map(|x| x * s).collect();
+        let p: Vec<f32> =
+            [-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0].iter().map(|x| x * s).collect();
         let pos = w.floats(&p, "VEC3");
         let nor = w.floats(&[0.0, 0.0, 1.0].repeat(4), "VEC3");
         let uv = w.floats(&[0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0], "VEC2");
         let indices: Vec<u32> = match g.below(12) {
-            0 => vec![],                 // no triangle
+            0 => vec![],                    // no triangle
             1 => vec![0, 1, 2, 0, 2, 3, 3], // a stray index
-            2 => vec![0, 0, 0],          // degenerate
+            2 => vec![0, 0, 0],             // degenerate
             _ => vec![0, 1, 2, 0, 2, 3],
         };
         let idx = w.indices(&indices, [8, 16, 32][g.below(3)]);
@@ -106,7 +107,11 @@ fn document(g: &mut Gen) -> (Value, Vec<u8>) {
         let mut children = vec![];
         for _ in 0..g.below(4) {
             // Mostly a tree (later nodes), sometimes any node: shared children, cycles, itself.
-            let c = if g.chance(0.97) && i + 1 < n_nodes { i + 1 + g.below(n_nodes - i - 1) } else { g.below(n_nodes) };
+            let c = if g.chance(0.97) && i + 1 < n_nodes {
+                i + 1 + g.below(n_nodes - i - 1)
+            } else {
+                g.below(n_nodes)
+            };
             children.push(c);
         }
         if !children.is_empty() {
@@ -171,7 +176,8 @@ fn document(g: &mut Gen) -> (Value, Vec<u8>) {
         let mut m = json!({ "pbrMetallicRoughness": pbr });
         g.maybe(&mut m, "emissiveFactor", |g| g.numbers(3, (0.0, 1.0)));
         if g.chance(0.4) {
-            m["extensions"] = json!({ "KHR_materials_emissive_strength": { "emissiveStrength": g.number((0.0, 10.0)) } });
+            m["extensions"] =
+                json!({ "KHR_materials_emissive_strength": { "emissiveStrength": g.number((0.0, 10.0)) } });
         }
         if g.chance(0.3) {
             m["normalTexture"] = json!({ "index": 0, "scale": g.number((0.0, 2.0)) });
@@ -229,7 +235,8 @@ fn glb(json: &Value, bin: &[u8]) -> Vec<u8> {
 #[test]
 fn random_documents_load_and_render_finite_pixels_or_give_one_clean_error() {
     let count = std::env::var("LTC_STRUCTURAL_FUZZ").ok().and_then(|v| v.parse().ok()).unwrap_or(2000);
-    let seed = std::env::var("LTC_STRUCTURAL_FUZZ_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x5eed_2020);
+    let seed =
+        std::env::var("LTC_STRUCTURAL_FUZZ_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x5eed_2020);
     let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
     let mut r = common::renderer(&gpu, (16, 16));
     let mut g = Gen(SplitMix64::new(seed));
@@ -242,19 +249,22 @@ fn random_documents_load_and_render_finite_pixels_or_give_one_clean_error() {
             let _ = std::fs::write(&dump, &bytes);
             panic!("document {i}: {why}; saved to {}", dump.display());
         };
-        let loaded = match std::panic::catch_unwind(|| ltc_render::gltf::load_slice(&bytes, None, "random.glb")) {
-            Err(_) => keep("the loader panicked"),
-            Ok(Err(e)) => {
-                let message = e.to_string();
-                if !message.starts_with("random.glb: ") || message.contains('\n') {
-                    keep(&format!("the error is not one line naming the file: {message:?}"));
+        let loaded =
+            match std::panic::catch_unwind(|| ltc_render::gltf::load_slice(&bytes, None, "random.glb")) {
+                Err(_) => keep("the loader panicked"),
+                Ok(Err(e)) => {
+                    let message = e.to_string();
+                    if !message.starts_with("random.glb: ") || message.contains('\n') {
+                        keep(&format!("the error is not one line naming the file: {message:?}"));
+                    }
+                    if std::env::var_os("LTC_FUZZ_VERBOSE").is_some() {
+                        eprintln!("refused: {message}");
+                    }
+                    refused += 1;
+                    continue;
                 }
-                if std::env::var_os("LTC_FUZZ_VERBOSE").is_some() { eprintln!("refused: {message}"); }
-                refused += 1;
-                continue;
-            }
-            Ok(Ok(loaded)) => loaded,
-        };
+                Ok(Ok(loaded)) => loaded,
+            };
         let scene = loaded.scene;
         let light_loop = [LightLoop::BruteForce, LightLoop::Clustered][i % 2];
         let mode = [ShadingMode::Ltc, ShadingMode::Brdf, ShadingMode::Floor][(i / 2) % 3];
@@ -274,7 +284,9 @@ fn random_documents_load_and_render_finite_pixels_or_give_one_clean_error() {
             keep(&format!("the loaded scene does not render: {e}"));
         }
         let image = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-        if let Some((k, p)) = image.iter().enumerate().find(|(_, p)| p[..3].iter().any(|c| !c.is_finite() || *c < 0.0)) {
+        if let Some((k, p)) =
+            image.iter().enumerate().find(|(_, p)| p[..3].iter().any(|c| !c.is_finite() || *c < 0.0))
+        {
             keep(&format!("{mode:?} {light_loop:?}: pixel {k} is {p:?}"));
         }
         if let Err(e) = gpu.check() {

@@ -343,14 +343,16 @@ fn build_scene(
         problems.warn("the scene has no triangles to draw".into());
     }
     if scene.bounds().is_some_and(|b| 0.5 * b.size().length() < crate::scene::Bounds::MIN_RADIUS) {
-        problems.warn("the scene is smaller than a micrometre; it is framed as a sphere of 1 µm radius".into());
+        problems
+            .warn("the scene is smaller than a micrometre; it is framed as a sphere of 1 µm radius".into());
     }
     let bounds = scene.frame_from_bounds();
     if let Some((m, p)) = camera {
         let camera = gltf_camera(bounds, m, &p);
         match camera.validate() {
             Ok(()) => scene.camera = camera,
-            Err(e) => problems.warn(format!("the file's camera is not used ({e}); the view is framed from the bounds")),
+            Err(e) => problems
+                .warn(format!("the file's camera is not used ({e}); the view is framed from the bounds")),
         }
     }
     Ok(LoadedScene { scene, warnings: problems.warnings })
@@ -592,7 +594,12 @@ impl<'a> Builder<'a> {
             gltf::khr_lights_punctual::Kind::Spot { inner_cone_angle, outer_cone_angle } => {
                 let (inner, outer) = (inner_cone_angle, outer_cone_angle);
                 let half_pi = std::f32::consts::FRAC_PI_2;
-                if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer && outer <= half_pi) {
+                if !(inner.is_finite()
+                    && outer.is_finite()
+                    && 0.0 <= inner
+                    && inner <= outer
+                    && outer <= half_pi)
+                {
                     self.problems.warn(format!(
                         "{name} has cone angles inner {inner} and outer {outer} \
                          (0 <= inner <= outer <= π/2 expected); drawn with them clamped"
