@@ -174,7 +174,8 @@ impl Light {
             return bad("range", self.range.to_string(), "a finite number ≥ 0 (0: unbounded)");
         }
         let max = crate::scene::MAX_COORDINATE;
-        if !self.is_directional() && !(self.position.abs().max_element() <= max) {
+        let within = self.position.is_finite() && self.position.abs().max_element() <= max;
+        if !self.is_directional() && !within {
             return bad("position", vector(self.position), "coordinates within ±1e12 m");
         }
         if self.kind != LightKind::Point

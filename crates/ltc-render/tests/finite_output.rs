@@ -68,6 +68,9 @@ fn assert_finite(
     }
 }
 
+/// A light of one type from its position, colour and intensity.
+type MakeLight = dyn Fn(Vec3, Vec3, f32) -> Light;
+
 /// The extremes of a light type's numbers, each alone, as (name, light).
 fn extremes(make: impl Fn(Vec3, Vec3, f32) -> Light) -> Vec<(String, Light)> {
     let above = Vec3::new(0.3, 1.0, 0.5);
@@ -98,7 +101,7 @@ fn extreme_lights_of_every_type_give_finite_non_negative_pixels_in_every_mode_an
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = common::renderer(&gpu, (32, 32));
     let down = Vec3::NEG_Y;
-    let kinds: [(&str, Box<dyn Fn(Vec3, Vec3, f32) -> Light>); 3] = [
+    let kinds: [(&str, Box<MakeLight>); 3] = [
         ("point", Box::new(Light::point)),
         ("spot", Box::new(move |p, c, i| Light::spot(p, down, c, i, 0.0, 1.5))),
         ("spot, zero cone", Box::new(move |p, c, i| Light::spot(p, down, c, i, 0.0, 0.0))),
@@ -161,7 +164,7 @@ fn random_light(rng: &mut SplitMix64) -> Light {
             range: 0.0,
         },
     };
-    if rng.next_u64() % 2 == 0 {
+    if rng.next_u64().is_multiple_of(2) {
         light.with_range(number(rng))
     } else {
         light

@@ -177,7 +177,7 @@ pub(super) fn material(
     let factor = Vec3::from(m.emissive_factor());
     let factor = if factor.is_finite() { factor.max(Vec3::ZERO) } else { Vec3::ZERO };
     let mut emissive = factor * finite(strength, 1.0).max(0.0);
-    if !(emissive.max_element() <= crate::scene::MAX_EMISSIVE) {
+    if !emissive.is_finite() || emissive.max_element() > crate::scene::MAX_EMISSIVE {
         problems.warn(format!(
             "{}: its emissive factor × strength ({}) is beyond what the G-buffer holds; drawn with {} nits",
             m.index().map_or("the default material".to_string(), |i| format!("material {i}")),

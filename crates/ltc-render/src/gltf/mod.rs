@@ -376,7 +376,7 @@ fn drop_far_instances(scene: &mut Scene, problems: &mut Problems) {
     scene.instances.retain(|i| {
         mesh_bounds.get(i.mesh).copied().flatten().is_none_or(|b| {
             let w = b.transformed(i.transform);
-            w.min.abs().max(w.max.abs()).max_element() <= max
+            w.min.is_finite() && w.max.is_finite() && w.min.abs().max(w.max.abs()).max_element() <= max
         })
     });
     let dropped = before - scene.instances.len();

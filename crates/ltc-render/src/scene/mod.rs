@@ -371,7 +371,7 @@ impl Camera {
     /// ```
     pub fn validate(&self) -> Result<(), String> {
         let v = |p: Vec3| format!("[{}, {}, {}]", p.x, p.y, p.z);
-        let within = |p: Vec3| p.abs().max_element() <= MAX_COORDINATE;
+        let within = |p: Vec3| p.is_finite() && p.abs().max_element() <= MAX_COORDINATE;
         if !(within(self.position) && within(self.target)) {
             return Err(format!(
                 "position {} and target {} must be finite, within ±1e12 m",
