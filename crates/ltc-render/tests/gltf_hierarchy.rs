@@ -2,9 +2,10 @@
 //! 1,000,000-node wide tree load without recursion on the call stack, within a stated time and
 //! a stated peak of heap memory (counted by this test binary's allocator).
 //!
-//! The bounds, measured on the 2-core CI machine (release build) with a margin:
-//! - chain of 100,000 nodes (a 5.6 MB file): under 10 s and 512 MiB of peak heap;
-//! - wide tree of 1,000,000 nodes (a 17 MB file): under 30 s and 2 GiB of peak heap.
+//! The bounds, with a wide margin over what the 2-core CI machine measures (docs/measurements.md:
+//! ~37 ms and 43 MiB for the chain, ~0.33 s and 376 MiB for the tree, release build):
+//! - chain of 100,000 nodes (a 4.6 MB file): under 10 s and 512 MiB of peak heap;
+//! - wide tree of 1,000,000 nodes (a 9.9 MB file): under 30 s and 2 GiB of peak heap.
 //!
 //! They run one after the other in one test, so that the peak of one is not the other's.
 
