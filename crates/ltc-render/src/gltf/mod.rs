@@ -402,7 +402,8 @@ fn camera_of(camera: &gltf::Camera<'_>, problems: &mut Problems) -> Option<Persp
         gltf::camera::Projection::Perspective(p) => {
             let mut yfov = p.yfov();
             if !(yfov.is_finite() && yfov > 0.0 && yfov < 3.1) {
-                problems.warn(format!("{name} has yfov {yfov} (0 < yfov < 3.1 rad expected); drawn with 45°"));
+                problems
+                    .warn(format!("{name} has yfov {yfov} (0 < yfov < 3.1 rad expected); drawn with 45°"));
                 yfov = 45f32.to_radians();
             }
             if let Some(aspect) = p.aspect_ratio().filter(|a| !(a.is_finite() && *a > 0.0)) {
