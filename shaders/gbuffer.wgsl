@@ -164,8 +164,8 @@ fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     var out: GBuffer;
     out.normal_roughness = vec4<f32>(n, roughness);
     out.base_metallic = vec4<f32>(base.rgb, metallic);
-    // Half floats hold at most 65504 (scene::MAX_EMISSIVE); beyond it a texel would be inf.
-    let emissive = min(material.emissive_roughness.xyz * emissive_texel, vec3<f32>(65504.0));
+    // Half floats hold at most HALF_MAX (scene::MAX_EMISSIVE); beyond it a texel would be inf.
+    let emissive = min(material.emissive_roughness.xyz * emissive_texel, vec3<f32>(HALF_MAX));
     out.emissive_occlusion = vec4<f32>(emissive, occlusion);
     // Along the pixel's ray: from the eye, or for an orthographic camera from the view plane.
     let to_point = in.world - camera.position.xyz;

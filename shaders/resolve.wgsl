@@ -73,7 +73,7 @@ fn fs_resolve(in: VertexOut) -> Targets {
         }
         radiance = min(radiance, vec3<f32>(resolve.params.z));
     }
-    // Every tone map maps 65504 to its white (and x^2 there is finite).
-    let display = tonemap(min(radiance * resolve.params.x, vec3<f32>(65504.0)), resolve.flags.z);
+    // Every tone map maps HALF_MAX (65504) to its white (and x^2 there is finite).
+    let display = tonemap(min(radiance * resolve.params.x, vec3<f32>(HALF_MAX)), resolve.flags.z);
     return Targets(vec4<f32>(radiance, 1.0), vec4<f32>(display, 1.0));
 }

@@ -129,6 +129,12 @@ impl Light {
     }
 }
 
+/// Whether spot cone angles (radians) lie in KHR_lights_punctual's domain,
+/// 0 ≤ inner ≤ outer ≤ π/2 (NaN and infinities do not).
+pub(crate) fn cone_in_domain(inner: f32, outer: f32) -> bool {
+    0.0 <= inner && inner <= outer && outer <= std::f32::consts::FRAC_PI_2
+}
+
 /// A light value outside the domain the renderer shades: which quantity, its value, and what
 /// is expected.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -173,9 +179,7 @@ impl Light {
         if !(self.range.is_finite() && self.range >= 0.0) {
             return bad("range", self.range.to_string(), "a finite number ≥ 0 (0: unbounded)");
         }
-        let max = crate::scene::MAX_COORDINATE;
-        let within = self.position.is_finite() && self.position.abs().max_element() <= max;
-        if !self.is_directional() && !within {
+        if !self.is_directional() && !crate::scene::within(self.position, crate::scene::MAX_COORDINATE) {
             return bad("position", vector(self.position), "coordinates within ±1e12 m");
         }
         if self.kind != LightKind::Point
@@ -184,9 +188,7 @@ impl Light {
             return bad("direction", vector(self.direction), "finite and non-zero");
         }
         if let LightKind::Spot { inner_cone_angle: inner, outer_cone_angle: outer } = self.kind {
-            let half_pi = std::f32::consts::FRAC_PI_2;
-            if !(inner.is_finite() && outer.is_finite() && 0.0 <= inner && inner <= outer && outer <= half_pi)
-            {
+            if !cone_in_domain(inner, outer) {
                 return bad(
                     "cone (inner, outer)",
                     format!("({inner}, {outer})"),

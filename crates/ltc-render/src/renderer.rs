@@ -210,6 +210,11 @@ impl Renderer {
     /// [`RenderError::InvalidLight`], naming it and the value ([`Light::validate`]).
     pub fn set_lights(&mut self, device: &wgpu::Device, lights: &[Light]) -> Result<(), RenderError> {
         validate_lights(lights)?;
+        self.rebuild_lights(device, lights)
+    }
+
+    /// A new light set for lights already validated.
+    fn rebuild_lights(&mut self, device: &wgpu::Device, lights: &[Light]) -> Result<(), RenderError> {
         let capacity = self.lights.cluster_capacity();
         self.lights = LightSet::new(device, &self.lighting_pass, &self.assign_pass, lights, capacity)?;
         Ok(())
@@ -225,7 +230,7 @@ impl Renderer {
     ) -> Result<(), RenderError> {
         validate_lights(lights)?;
         if lights.is_empty() || !self.lights.write(queue, lights) {
-            return self.set_lights(device, lights);
+            return self.rebuild_lights(device, lights);
         }
         Ok(())
     }

@@ -22,6 +22,15 @@ fn scene() -> Scene {
     s
 }
 
+/// The device, the scene, its upload and a renderer of `size`.
+fn fixture(size: (u32, u32)) -> (GpuContext, Scene, GpuScene, Renderer) {
+    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let scene = scene();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let r = common::renderer(&gpu, size);
+    (gpu, scene, gs, r)
+}
+
 /// The scene's camera, and one grazing the floor (2 cm above it, looking along it).
 fn cameras(scene: &Scene) -> [(&'static str, Camera); 2] {
     let grazing = Camera {
@@ -96,10 +105,7 @@ fn extremes(make: impl Fn(Vec3, Vec3, f32) -> Light) -> Vec<(String, Light)> {
 
 #[test]
 fn extreme_lights_of_every_type_give_finite_non_negative_pixels_in_every_mode_and_loop() {
-    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    let scene = scene();
-    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = common::renderer(&gpu, (32, 32));
+    let (gpu, scene, gs, mut r) = fixture((32, 32));
     let down = Vec3::NEG_Y;
     let kinds: [(&str, Box<MakeLight>); 3] = [
         ("point", Box::new(Light::point)),
@@ -173,10 +179,7 @@ fn random_light(rng: &mut SplitMix64) -> Light {
 
 #[test]
 fn random_light_sets_with_extremes_render_finite_pixels_or_are_refused_by_name() {
-    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    let scene = scene();
-    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = common::renderer(&gpu, (24, 24));
+    let (gpu, scene, gs, mut r) = fixture((24, 24));
     let mut rng = SplitMix64::new(0x11_6475);
     let (mut drawn, mut refused) = (0, 0);
     for set in 0..300 {
@@ -221,10 +224,7 @@ fn random_light_sets_with_extremes_render_finite_pixels_or_are_refused_by_name()
 
 #[test]
 fn an_invalid_camera_or_exposure_is_refused_not_drawn_black() {
-    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    let scene = scene();
-    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = common::renderer(&gpu, (16, 16));
+    let (gpu, scene, gs, mut r) = fixture((16, 16));
     let c = scene.camera;
     for (camera, says) in [
         (Camera { near: 10.0, far: 1.0, ..c }, "near plane 10 and far plane 1"),

@@ -240,12 +240,11 @@ impl mikktspace::Geometry for MikkGeometry<'_> {
 }
 
 /// Tangents by MikkTSpace (the glTF-specified method when TANGENT is missing), per triangle
-/// corner.
-/// Without tangents (zero: the shader keeps the vertex normal) where positions or texture
-/// coordinates exceed 1e12, whose products overflow f32 inside MikkTSpace (mikktspace 0.3.0
-/// then indexes out of bounds, found by the structural fuzzer).
-/// Degenerate triangles (zero area: they draw nothing) are left out first: with only such
-/// triangles mikktspace 0.3.0 indexes out of bounds too.
+/// corner, for the triangles of non-zero area (the degenerate ones draw nothing and are left
+/// out). Where positions or texture coordinates exceed 1e12, whose products overflow f32 inside
+/// MikkTSpace, or no triangle is left, the tangents are zero and the shader keeps the vertex
+/// normal: mikktspace 0.3.0 indexes out of bounds on both inputs (found by the structural
+/// fuzzer).
 fn mikktspace_tangents(mesh: &Mesh) -> Mesh {
     let mut m = unindexed(mesh);
     let tame = |x: &[f32]| x.iter().all(|c| c.abs() <= 1e12);

@@ -342,11 +342,11 @@ fn build_scene(
     if scene.instances.is_empty() {
         problems.warn("the scene has no triangles to draw".into());
     }
-    if scene.bounds().is_some_and(|b| 0.5 * b.size().length() < crate::scene::Bounds::MIN_RADIUS) {
+    let bounds = scene.frame_from_bounds();
+    if bounds.is_some_and(|b| 0.5 * b.size().length() < crate::scene::Bounds::MIN_RADIUS) {
         problems
             .warn("the scene is smaller than a micrometre; it is framed as a sphere of 1 µm radius".into());
     }
-    let bounds = scene.frame_from_bounds();
     if let Some((m, p)) = camera {
         let camera = gltf_camera(bounds, m, &p);
         match camera.validate() {
@@ -367,16 +367,12 @@ pub const MAX_SCENE_EXTENT: f32 = crate::scene::MAX_COORDINATE / 100.0;
 /// [`MAX_SCENE_EXTENT`]: the rest of the scene is framed and drawn without them.
 fn drop_far_instances(scene: &mut Scene, problems: &mut Problems) {
     let max = MAX_SCENE_EXTENT;
-    let mesh_bounds: Vec<Option<crate::scene::Bounds>> = scene
-        .meshes
-        .iter()
-        .map(|m| crate::scene::Bounds::of_points(m.vertices.iter().map(|v| v.position.into())))
-        .collect();
+    let mesh_bounds = scene.mesh_bounds();
     let before = scene.instances.len();
     scene.instances.retain(|i| {
         mesh_bounds.get(i.mesh).copied().flatten().is_none_or(|b| {
             let w = b.transformed(i.transform);
-            w.min.is_finite() && w.max.is_finite() && w.min.abs().max(w.max.abs()).max_element() <= max
+            crate::scene::within(w.min, max) && crate::scene::within(w.max, max)
         })
     });
     let dropped = before - scene.instances.len();
@@ -594,13 +590,7 @@ impl<'a> Builder<'a> {
             gltf::khr_lights_punctual::Kind::Point => Light::point(position, color, light.intensity()),
             gltf::khr_lights_punctual::Kind::Spot { inner_cone_angle, outer_cone_angle } => {
                 let (inner, outer) = (inner_cone_angle, outer_cone_angle);
-                let half_pi = std::f32::consts::FRAC_PI_2;
-                if !(inner.is_finite()
-                    && outer.is_finite()
-                    && 0.0 <= inner
-                    && inner <= outer
-                    && outer <= half_pi)
-                {
+                if !crate::lights::cone_in_domain(inner, outer) {
                     self.problems.warn(format!(
                         "{name} has cone angles inner {inner} and outer {outer} \
                          (0 <= inner <= outer <= π/2 expected); drawn with them clamped"

@@ -104,7 +104,7 @@ impl ResolvePass {
         if self.radiance_format == RADIANCE_FORMAT {
             f32::MAX
         } else {
-            65504.0
+            crate::scene::HALF_MAX
         }
     }
 
@@ -133,7 +133,11 @@ impl ResolvePass {
                 // Renderer::render refuses these (Output::validate); a caller that records
                 // frames itself gets exposure 0 and the default scale instead of a NaN frame.
                 if output.exposure.is_finite() { output.exposure.max(0.0) } else { 0.0 },
-                if output.heat_scale.is_finite() { output.heat_scale.max(1e-6) } else { 64.0 },
+                if output.heat_scale.is_finite() {
+                    output.heat_scale.max(1e-6)
+                } else {
+                    Output::default().heat_scale
+                },
                 self.max_radiance(),
                 0.0,
             ],

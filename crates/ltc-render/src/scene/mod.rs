@@ -296,13 +296,22 @@ pub struct Instance {
 
 /// The brightest emission a material is drawn with, in nits: the G-buffer keeps emission in
 /// half floats, whose largest finite value this is (the G-buffer pass clamps to it).
-pub const MAX_EMISSIVE: f32 = 65504.0;
+pub const MAX_EMISSIVE: f32 = HALF_MAX;
+
+/// The largest finite half float, 65504: what the G-buffer's emission and the radiance
+/// fallback target hold (`HALF_MAX` in WGSL, generated from this).
+pub const HALF_MAX: f32 = half::f16::MAX.to_f32_const();
 
 /// The largest world coordinate, in metres, of what the renderer shades: lights and surfaces
 /// within ±1e12 m of the origin. Beyond it squared distances and the LTC's |M⁻¹ L|² leave what
 /// an f32 holds; the glTF loader drops what lies beyond, with a warning, and
 /// [`crate::Light::validate`] refuses a light there.
 pub const MAX_COORDINATE: f32 = 1e12;
+
+/// Whether every coordinate of `p` is finite and within ±`max`.
+pub(crate) fn within(p: Vec3, max: f32) -> bool {
+    p.is_finite() && p.abs().max_element() <= max
+}
 
 /// How a [`Camera`] projects.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -371,8 +380,7 @@ impl Camera {
     /// ```
     pub fn validate(&self) -> Result<(), String> {
         let v = |p: Vec3| format!("[{}, {}, {}]", p.x, p.y, p.z);
-        let within = |p: Vec3| p.is_finite() && p.abs().max_element() <= MAX_COORDINATE;
-        if !(within(self.position) && within(self.target)) {
+        if !(within(self.position, MAX_COORDINATE) && within(self.target, MAX_COORDINATE)) {
             return Err(format!(
                 "position {} and target {} must be finite, within ±1e12 m",
                 v(self.position),
@@ -542,6 +550,11 @@ impl Scene {
         }
     }
 
+    /// The bounds of each mesh in its own space (`None` for a mesh without vertices), by index.
+    pub(crate) fn mesh_bounds(&self) -> Vec<Option<Bounds>> {
+        self.meshes.iter().map(|m| Bounds::of_points(m.vertices.iter().map(|v| v.position.into()))).collect()
+    }
+
     /// World-space bounds of every instance (transformed mesh bounds); `None` for an empty scene.
     ///
     /// ```
@@ -549,11 +562,7 @@ impl Scene {
     /// assert!((b.max.x - 6.0).abs() < 1e-5);
     /// ```
     pub fn bounds(&self) -> Option<Bounds> {
-        let mesh_bounds: Vec<Option<Bounds>> = self
-            .meshes
-            .iter()
-            .map(|m| Bounds::of_points(m.vertices.iter().map(|v| v.position.into())))
-            .collect();
+        let mesh_bounds = self.mesh_bounds();
         self.instances
             .iter()
             .filter_map(|i| mesh_bounds.get(i.mesh).copied().flatten().map(|b| b.transformed(i.transform)))
