@@ -1,4 +1,5 @@
-//! `viewer`: an egui window that toggles LTC and BRDF shading live.
+//! `viewer`: an egui window that shades many lights of every KHR_lights_punctual type (point,
+//! spot and directional) with LTC or the exact BRDF, toggled live.
 
 use anyhow::{bail, Result};
 use clap::Parser;
