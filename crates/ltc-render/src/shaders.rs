@@ -193,7 +193,7 @@ pub const LIGHT_LANES: &str = "LIGHT_LANES";
 /// construction: the light loops run to a count bounded by the batch size or the cluster list's
 /// capacity, the light assignment over a light's box of clusters, the prefix sum over the grid,
 /// and the lighting's inner loops over a constant group size. The counter costs the light loop
-/// about a third of its scalar instructions (see `isa/`).
+/// about a third of its scalar instructions (see the `isa-report` crate).
 pub const RUNTIME_CHECKS: wgpu::ShaderRuntimeChecks =
     wgpu::ShaderRuntimeChecks { force_loop_bounding: false, ..wgpu::ShaderRuntimeChecks::checked() };
 

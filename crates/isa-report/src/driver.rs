@@ -34,7 +34,7 @@ fn run(cmd: &mut Command) -> Result<(), String> {
     ))
 }
 
-/// The URI and codename of the machine's main Debian suite, from its apt sources (deb822
+/// Reads the URI and codename of the machine's main Debian suite, from its apt sources (deb822
 /// `.sources` files or the one-line `sources.list`).
 fn debian_source() -> Result<(String, String), String> {
     let os = std::fs::read_to_string("/etc/os-release").unwrap_or_default();
@@ -79,7 +79,7 @@ fn debian_source() -> Result<(String, String), String> {
 }
 
 impl Driver {
-    /// The driver under `dir`, downloading and unpacking it first if it is not there.
+    /// Returns the driver under `dir`, downloading and unpacking it first if it is not there.
     pub fn ensure(dir: &Path) -> Result<Self, String> {
         let d = Driver { root: dir.to_path_buf() };
         if d.lib("libvulkan_radeon.so").exists()
@@ -133,7 +133,7 @@ impl Driver {
         self.root.join("radv_icd.json")
     }
 
-    /// The environment of a process that compiles for `gpu` (an `AMDGPU_GPU_ID` such as
+    /// Returns the environment of a process that compiles for `gpu` (an `AMDGPU_GPU_ID` such as
     /// `navi31`) and prints every shader's ISA and statistics on stderr.
     pub fn env(&self, gpu: &str) -> Vec<(String, String)> {
         let lib_dir = self.root.join("root").join(LIB_DIR);

@@ -3,9 +3,12 @@
 //! AMD disassembly it prints is counted ([`aco`]). A static count from the driver's own
 //! compiler, not a timing.
 //!
-//! Used by `examples/isa_report.rs` (the report) and `tests/isa_budget.rs` (the CI gate).
+//! Used by the `isa-report` binary (`cargo run --release -p isa-report`, the report) and by
+//! `tests/isa_budget.rs` (`cargo test --release -p isa-report`, the CI gate). Both re-run their
+//! own executable as the compiling child under the shim: their `main` starts with
+//! [`run_child_if_asked`].
 
-#![allow(dead_code)]
+#![warn(missing_docs)]
 
 pub mod aco;
 pub mod driver;
@@ -21,20 +24,21 @@ pub const GPUS: [(&str, &str); 3] = [("navi31", "RDNA3"), ("navi21", "RDNA2"), (
 pub const GATE_GPU: &str = "navi31";
 
 /// The gate's tolerance: a kernel's per-light VALU-cycle estimate may exceed its budget by this.
-pub const TOLERANCE: f64 = 0.02;
+const TOLERANCE: f64 = 0.02;
 
 const BEGIN: &str = "=== ltc-render lighting kernels: begin ===";
 const END: &str = "=== ltc-render lighting kernels: end ===";
 
 /// The argument that makes a report or gate binary the compiling child.
-pub const CHILD_ARG: &str = "--isa-child";
+const CHILD_ARG: &str = "--isa-child";
 
-/// The committed budget of the gate.
+/// Returns the path of the gate's committed budget, `crates/isa-report/budget_navi31.csv`.
 pub fn budget_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("isa").join("budget_navi31.csv")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("budget_navi31.csv")
 }
 
-/// Where the report and the driver go: `target/isa/`.
+/// Returns where the report and the driver go: the workspace's `target/isa/` (or
+/// `$CARGO_TARGET_DIR/isa/`).
 pub fn out_dir() -> PathBuf {
     let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| {
         let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -46,7 +50,7 @@ pub fn out_dir() -> PathBuf {
 /// In the child process (RADV under the shim): builds the lighting pass, whose twelve kernels
 /// the driver prints between two markers, in [`ltc_render::LightingPass::KERNELS`] order (point
 /// lights only, then every type).
-pub fn child_main() -> Result<(), String> {
+fn child_main() -> Result<(), String> {
     let gpu = ltc_render::GpuContext::new().map_err(|e| format!("{e}"))?;
     let name = gpu.adapter_name();
     if !name.contains("RADV") {
@@ -62,8 +66,9 @@ pub fn child_main() -> Result<(), String> {
     Ok(())
 }
 
-/// Runs `exe CHILD_ARG` under the driver for one GPU and returns the dump of the lighting
-/// kernels.
+/// Runs `exe --isa-child` under the driver for one GPU and returns the dump of the lighting
+/// kernels. `exe` must be a binary whose `main` starts with [`run_child_if_asked`] (the report's
+/// or the gate's own executable).
 pub fn compile(driver: &driver::Driver, gpu: &str, exe: &Path) -> Result<String, String> {
     let out = std::process::Command::new(exe)
         .arg(CHILD_ARG)
@@ -111,7 +116,7 @@ pub const COLUMNS: [&str; 12] = [
 ];
 
 impl KernelRow {
-    /// `ltc/brute-force` (point lights), `ltc/brute-force/spot`, …
+    /// Returns the kernel's name: `ltc/brute-force` (point lights), `ltc/brute-force/spot`, …
     pub fn kernel(&self) -> String {
         match self.light {
             "point" => format!("{}/{}", self.mode.name(), self.light_loop.name()),
@@ -119,7 +124,7 @@ impl KernelRow {
         }
     }
 
-    /// The figures, in [`COLUMNS`] order (per light, except the last three).
+    /// Returns the figures, in [`COLUMNS`] order (per light, except the last three).
     pub fn values(&self) -> [f64; 12] {
         let (c, k) = (&self.cost.per_light, &self.cost);
         [
@@ -139,8 +144,9 @@ impl KernelRow {
     }
 }
 
-/// In a report or gate binary: when started as the compiling child ([`CHILD_ARG`]), compiles
-/// and returns its exit code; otherwise `None`.
+/// Compiles the lighting pass and returns the exit code when this process was started as the
+/// compiling child (with `--isa-child`, by [`compile`]); otherwise returns `None`. A report or
+/// gate binary calls it first thing in `main`.
 pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
     if !std::env::args().any(|a| a == CHILD_ARG) {
         return None;
@@ -155,9 +161,9 @@ pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
 }
 
 /// The light types in the order every lighting kernel loops over them.
-pub const LIGHT_TYPES: [&str; 3] = ["point", "spot", "directional"];
+const LIGHT_TYPES: [&str; 3] = ["point", "spot", "directional"];
 
-/// The twelve kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`] (for point
+/// Reads the twelve kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`] (for point
 /// lights only, then for sets with every type): one row per light type, the point lights' from
 /// the point-only kernel, the spot and directional lights' from the kernel with every type.
 pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
@@ -192,7 +198,7 @@ fn find<'a>(
     rows.iter().find(|r| r.gpu == gpu && r.mode == mode && r.light_loop == light_loop && r.light == "point")
 }
 
-/// The report as Markdown.
+/// Formats the report as Markdown; `mesa` is the driver's version.
 pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
     let mut md = String::new();
     let _ = writeln!(
@@ -261,7 +267,7 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
     md
 }
 
-/// The report as CSV, one row per GPU and kernel.
+/// Formats the report as CSV, one row per GPU and kernel.
 pub fn csv(rows: &[KernelRow]) -> String {
     let mut s = format!("gpu,kernel,{}\n", COLUMNS.join(","));
     for r in rows {
@@ -271,12 +277,12 @@ pub fn csv(rows: &[KernelRow]) -> String {
     s
 }
 
-/// The budget file: `kernel,valu_cycles_per_light` for the gate GPU.
+/// Formats the budget file: `kernel,valu_cycles_per_light` for the gate GPU.
 pub fn budget_csv(rows: &[KernelRow]) -> String {
     let mut s = format!(
         "# Per-light VALU-cycle budget of each lighting kernel on {GATE_GPU} (Mesa {}), checked by\n\
          # tests/isa_budget.rs within +{:.0} %. Lower it in the commit that makes a kernel cheaper:\n\
-         # cargo run --release -p ltc-render --example isa_report -- --write-budget\n\
+         # cargo run --release -p isa-report -- --write-budget\n\
          kernel,valu_cycles_per_light\n",
         driver::PACKAGES[0].1,
         TOLERANCE * 100.0

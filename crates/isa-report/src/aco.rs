@@ -28,7 +28,7 @@ pub struct Block {
     pub instructions: Vec<String>,
 }
 
-/// Every shader of a dump, in the order the driver compiled them.
+/// Parses every shader of a dump, in the order the driver compiled them.
 pub fn parse_dump(text: &str) -> Vec<Shader> {
     let mut shaders = vec![];
     for section in text.split("ACO shader stage: ").skip(1) {
@@ -89,7 +89,7 @@ pub enum Class {
     Other,
 }
 
-/// The class of an instruction by its opcode.
+/// Classifies an instruction by its opcode.
 pub fn classify(instruction: &str) -> Class {
     let op = instruction.split_whitespace().next().unwrap_or_default();
     const TRANSCENDENTAL: [&str; 8] =
@@ -153,7 +153,7 @@ pub struct Counts {
 
 impl Counts {
     /// Counts a list of instructions.
-    pub fn of<'a>(instructions: impl IntoIterator<Item = &'a String>) -> Self {
+    fn of<'a>(instructions: impl IntoIterator<Item = &'a String>) -> Self {
         let mut c = Counts::default();
         for i in instructions {
             match classify(i) {
@@ -174,14 +174,14 @@ impl Counts {
         c
     }
 
-    /// VALU cycles per wave under the report's model: a full-rate VALU instruction issues in
+    /// Returns the VALU cycles per wave under the report's model: a full-rate VALU instruction issues in
     /// one cycle, a transcendental one in four (quarter rate); dual issue, co-issue of
     /// transcendentals and memory latency are not modelled.
     pub fn valu_cycles(&self) -> f64 {
         self.valu + 4.0 * self.transcendental
     }
 
-    /// The two counts added (`sign` 1) or the second taken from the first (`sign` -1).
+    /// Adds the two counts (`sign` 1) or takes the second from the first (`sign` -1).
     fn combine(&self, o: &Counts, sign: f64) -> Self {
         Counts {
             valu: self.valu + sign * o.valu,
@@ -194,18 +194,18 @@ impl Counts {
         }
     }
 
-    /// Both counts together.
-    pub fn plus(&self, o: &Counts) -> Self {
+    /// Adds both counts together.
+    fn plus(&self, o: &Counts) -> Self {
         self.combine(o, 1.0)
     }
 
-    /// These counts without `o`'s.
-    pub fn minus(&self, o: &Counts) -> Self {
+    /// Takes `o`'s counts from these.
+    fn minus(&self, o: &Counts) -> Self {
         self.combine(o, -1.0)
     }
 
-    /// Every count divided by `n`.
-    pub fn per(&self, n: f64) -> Self {
+    /// Divides every count by `n`.
+    fn per(&self, n: f64) -> Self {
         Counts {
             valu: self.valu / n,
             transcendental: self.transcendental / n,
@@ -227,7 +227,7 @@ pub struct Loop {
     pub last: usize,
 }
 
-/// The branch target of an instruction, if it is a branch.
+/// Returns the branch target of an instruction, if it is a branch.
 fn branch_target(instruction: &str) -> Option<u32> {
     let mut parts = instruction.split_whitespace();
     let op = parts.next()?;
@@ -237,7 +237,7 @@ fn branch_target(instruction: &str) -> Option<u32> {
     parts.next()?.strip_prefix("BB")?.parse().ok()
 }
 
-/// Every loop of a shader, by its back edges, outermost first.
+/// Finds every loop of a shader, by its back edges, outermost first.
 pub fn loops(shader: &Shader) -> Vec<Loop> {
     let index: BTreeMap<u32, usize> = shader.blocks.iter().enumerate().map(|(i, b)| (b.id, i)).collect();
     let mut out = vec![];
@@ -256,12 +256,12 @@ pub fn loops(shader: &Shader) -> Vec<Loop> {
 }
 
 impl Shader {
-    /// The instructions of blocks `first..=last`.
-    pub fn instructions(&self, first: usize, last: usize) -> impl Iterator<Item = &String> {
+    /// Returns the instructions of blocks `first..=last`.
+    fn instructions(&self, first: usize, last: usize) -> impl Iterator<Item = &String> {
         self.blocks[first..=last].iter().flat_map(|b| b.instructions.iter())
     }
 
-    /// The light loop: the loop with the most VALU work (a lighting kernel has one).
+    /// Finds the light loop: the loop with the most VALU work (a lighting kernel has one).
     pub fn light_loop(&self) -> Option<Loop> {
         loops(self).into_iter().max_by(|a, b| {
             let w = |l: &Loop| Counts::of(self.instructions(l.first, l.last)).valu_cycles();
@@ -269,19 +269,19 @@ impl Shader {
         })
     }
 
-    /// Everything outside a loop: the per-pixel set-up and the final store.
-    pub fn outside(&self, l: Loop) -> Counts {
+    /// Counts everything outside a loop: the per-pixel set-up and the final store.
+    fn outside(&self, l: Loop) -> Counts {
         let inside = Counts::of(self.instructions(l.first, l.last));
         Counts::of(self.instructions(0, self.blocks.len().saturating_sub(1))).minus(&inside)
     }
 }
 
-/// How many lights one iteration of a loop fetches. A light the whole wave shares (the
+/// Counts the lights one iteration of a loop fetches. A light the whole wave shares (the
 /// brute-force loop) is one 256-bit scalar buffer load (a 512-bit one holds two); lights that
 /// differ per lane (the clustered loop) are each reached through one 32-bit index load from the
 /// cluster list. A loop that fetches neither (a directional light's loop reads only parts of
 /// its records) counts its [`counter_step`]; one without a counter, one light per iteration.
-pub fn lights_per_iteration<'a>(instructions: impl IntoIterator<Item = &'a String>) -> u32 {
+fn lights_per_iteration<'a>(instructions: impl IntoIterator<Item = &'a String>) -> u32 {
     let instructions: Vec<&String> = instructions.into_iter().collect();
     let (mut scalar, mut indices) = (0, 0);
     for i in &instructions {
@@ -305,7 +305,7 @@ pub fn lights_per_iteration<'a>(instructions: impl IntoIterator<Item = &'a Strin
     }
 }
 
-/// The step of a loop's counter: the constant that the loop adds to a scalar register its exit
+/// Reads the step of a loop's counter: the constant that the loop adds to a scalar register its exit
 /// test compares (`s_cmp_* sN, …` and `s_add_u32 sN, sN, 4` or `s_addk_i32 sN, 0x4`).
 pub fn counter_step<'a>(instructions: impl IntoIterator<Item = &'a String>) -> Option<u32> {
     let instructions: Vec<&String> = instructions.into_iter().collect();
@@ -351,9 +351,9 @@ pub struct KernelCost {
     pub waves_per_simd: u64,
 }
 
-/// The costs of a kernel that loops over one or more light types in turn (points, then spots,
-/// then directional lights), one per type in program order: each type has one top-level loop,
-/// which fetches [`lights_per_iteration`] lights per iteration (the lights that do not fill a
+/// Measures the costs of a kernel that loops over one or more light types in turn (points, then
+/// spots, then directional lights), one per type in program order: each type has one top-level
+/// loop, which fetches [`KernelCost::lights_per_iteration`] lights per iteration (the lights that do not fill a
 /// group are shaded before it, outside any loop, and count as set-up). `None` without a loop.
 pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
     let all = loops(shader);
@@ -374,13 +374,13 @@ pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {
     Some(top.iter().map(|&l| loop_cost(shader, l, setup)).collect())
 }
 
-/// The cost of a lighting kernel with one light loop, or `None` when it has no loop.
+/// Measures the cost of a lighting kernel with one light loop, or `None` when it has no loop.
 pub fn kernel_cost(shader: &Shader) -> Option<KernelCost> {
     let l = shader.light_loop()?;
     Some(loop_cost(shader, l, shader.outside(l)))
 }
 
-/// The per-light cost of one loop of a shader, with the kernel's set-up and registers.
+/// Measures the per-light cost of one loop of a shader, with the kernel's set-up and registers.
 fn loop_cost(shader: &Shader, l: Loop, setup: Counts) -> KernelCost {
     let lights = lights_per_iteration(shader.instructions(l.first, l.last));
     KernelCost {

@@ -2,12 +2,9 @@
 //! 25.0.7's ACO for navi31: the LTC kernel of the brute-force and of the clustered loop, with
 //! their NIR and ACO IR), and on small hand-written loops.
 
-#[path = "../isa/aco.rs"]
-mod aco;
+use isa_report::aco::{self, classify, kernel_cost, loops, parse_dump, Class};
 
-use aco::{classify, kernel_cost, loops, parse_dump, Class};
-
-const SAMPLE: &str = include_str!("../isa/sample/navi31_ltc_brute_force_and_clustered.txt");
+const SAMPLE: &str = include_str!("../sample/navi31_ltc_brute_force_and_clustered.txt");
 
 #[test]
 fn the_sample_holds_two_compute_shaders_with_their_statistics() {

@@ -1,13 +1,12 @@
 //! The deterministic performance gate: the per-light VALU-cycle estimate of every lighting
 //! kernel on navi31 (RDNA3), from the ISA Mesa's RADV generates without a GPU, stays within
-//! +2 % of `isa/budget_navi31.csv`.
+//! +2 % of `crates/isa-report/budget_navi31.csv`. A test without the libtest harness: the
+//! compiling child is this test executable again, started with `--isa-child`.
 //!
 //! It needs Debian's apt-get and dpkg to fetch the driver (cached under `target/isa/driver/`).
 //! Where they are missing it says so and skips, except under CI (`CI` set), where that fails.
 
-#[path = "../isa/mod.rs"]
-mod isa;
-
+use isa_report as isa;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {

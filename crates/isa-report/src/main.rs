@@ -1,18 +1,16 @@
 //! The per-light ISA report of the lighting kernels on AMD GPUs, without a GPU.
 //!
-//! `cargo run --release -p ltc-render --example isa_report` fetches Mesa's RADV and its no-op
-//! DRM shim once (Debian's backports, unpacked under `target/isa/driver/`, the system's Mesa
-//! untouched), compiles the lighting pass for RDNA3 (navi31), RDNA2 (navi21) and GCN 5
-//! (vega10), and writes `target/isa/report.md`, `report.csv` and the raw dumps
-//! `target/isa/raw/<gpu>.txt`.
+//! `cargo run --release -p isa-report` fetches Mesa's RADV and its no-op DRM shim once (Debian's
+//! backports, unpacked under `target/isa/driver/`, the system's Mesa untouched), compiles the
+//! lighting pass for RDNA3 (navi31), RDNA2 (navi21) and GCN 5 (vega10), and writes
+//! `target/isa/report.md`, `report.csv` and the raw dumps `target/isa/raw/<gpu>.txt`.
 //!
 //! Flags: `--gpus navi31,navi21` (any `AMDGPU_GPU_ID` the shim knows), `--check` (fail when a
-//! navi31 kernel is over `isa/budget_navi31.csv`), `--write-budget` (rewrite that file from
-//! this run).
+//! navi31 kernel is over `crates/isa-report/budget_navi31.csv`), `--write-budget` (rewrite that
+//! file from this run). The child that compiles under the shim is this executable again, started
+//! with `--isa-child`.
 
-#[path = "../isa/mod.rs"]
-mod isa;
-
+use isa_report as isa;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
