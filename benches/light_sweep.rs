@@ -16,8 +16,8 @@
 
 use criterion::{criterion_group, Criterion};
 use ltc_render::{
-    wgpu, FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, PassTimes, Renderer, Scene,
-    ShadingMode,
+    wgpu, FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightType, PassTimes, Renderer,
+    Scene, ShadingMode,
 };
 use std::time::{Duration, Instant};
 
@@ -132,7 +132,12 @@ fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<Light> {
     match kind {
         Lights::Unbounded => s.scene.random_lights(SEED, n),
         Lights::Local => {
-            s.scene.random_local_lights(SEED, n, LOCAL_RANGE * s.scale, LOCAL_INTENSITY * s.scale * s.scale)
+            let (range, intensity) = (LOCAL_RANGE * s.scale, LOCAL_INTENSITY * s.scale * s.scale);
+            s.scene
+                .random_lights(SEED, n)
+                .into_iter()
+                .map(|l| Light { intensity, ..l }.with_range(range))
+                .collect()
         }
     }
 }
@@ -343,18 +348,15 @@ fn light_types(
     csv: &mut String,
 ) -> String {
     let n = counts.iter().copied().filter(|&c| c <= 1000).max().unwrap_or(counts[0]);
-    let mixes = [
-        ("point", LightMix::points(n)),
-        ("spot", LightMix { spots: n, ..Default::default() }),
-        ("directional", LightMix { directionals: n, ..Default::default() }),
-    ];
+    let mixes = LightType::ALL.map(|t| (t.name(), LightMix::of(t, n)));
     let mut md = format!(
         "\n## Light types: brute force, {n} lights of one type\n\n\
          | light type | lighting BRDF (ms) | lighting LTC (ms) | lighting floor (ms) | BRDF / LTC | LTC / floor | LTC vs point lights |\n|---|---|---|---|---|---|---|\n"
     );
     let mut point_ltc = 0.0;
-    for (name, mix) in mixes {
-        let lights = s.scene.random_light_mix(SEED, mix);
+    // The first type of the list (point lights) is the reference of the last column.
+    for (i, (name, mix)) in mixes.into_iter().enumerate() {
+        let lights = s.scene.random_lights(SEED, mix);
         s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
         let mut t = [0.0; 3];
         for (k, case) in TABLE1.iter().enumerate() {
@@ -372,7 +374,7 @@ fn light_types(
             ));
         }
         let [b, l, f] = t;
-        if name == "point" {
+        if i == 0 {
             point_ltc = l;
         }
         md.push_str(&format!(

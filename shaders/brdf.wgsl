@@ -1,5 +1,6 @@
 // BRDF terms of the chapter (Eqs. 4-10), one function each; CPU twins in ltc-fit/src/brdf.rs.
-// Roughness r is perceptual, alpha = max(r^2, ALPHA_MIN).
+// Roughness r is perceptual, alpha = max(r^2, ALPHA_MIN). No bindings.
+#define_import_path ltc_render::brdf
 
 const PI: f32 = 3.14159265358979;
 const ALPHA_MIN: f32 = 1e-4;

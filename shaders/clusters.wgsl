@@ -1,5 +1,7 @@
 // The view-space cluster grid (froxels): nx x ny screen tiles times nz depth slices spaced
-// exponentially between the near and far planes. Pure functions; no bindings.
+// exponentially between the near and far planes, and what the light assignment knows of a
+// light's volume. Pure functions; no bindings.
+#define_import_path ltc_render::clusters
 
 struct ClusterGrid {
     // nx, ny, nz, number of lights
@@ -11,9 +13,10 @@ struct ClusterGrid {
     proj: vec4<f32>,
     // capacity of the index list, width, height, orthographic (1) or perspective (0)
     limits: vec4<u32>,
-    // point lights, spot lights, directional lights, 0: the light list holds them in this
-    // order; dims.w = points + spots are clustered, the directional lights are not
-    lights: vec4<u32>,
+    // Where each light type's lights begin in the light list, by LIGHT_* code, and where the
+    // last type's end: [point, spot, directional, end]. dims.w lights, those of the clustered
+    // types (which come first), are in the cluster lists.
+    type_begin: array<vec4<u32>, 2>,
 }
 
 fn grid_cluster_count(g: ClusterGrid) -> u32 {
@@ -24,15 +27,11 @@ fn cluster_index(g: ClusterGrid, x: u32, y: u32, z: u32) -> u32 {
     return x + g.dims.x * (y + g.dims.y * z);
 }
 
-// With spot lights (`two_slots`), each cluster has two list slots, its point lights then its
-// spot lights: the counts, offsets and cursors are indexed by cluster_slot(cluster, is_spot), so
-// a cluster's list is its point lights followed by its spot lights. A set of point lights only
-// has one slot per cluster.
-fn cluster_slot(cluster: u32, is_spot: bool, two_slots: bool) -> u32 {
-    if two_slots {
-        return 2u * cluster + select(0u, 1u, is_spot);
-    }
-    return cluster;
+// Each cluster has one list slot per clustered light type (`slots` of them; one for a set of
+// point lights only): the counts, offsets and cursors are indexed by
+// cluster_slot(cluster, type code), so a cluster's list is its lights of each type in type order.
+fn cluster_slot(cluster: u32, kind: u32, slots: u32) -> u32 {
+    return slots * cluster + kind;
 }
 
 // Depth slice of a view depth (distance along the view axis), clamped to the grid.
@@ -144,55 +143,10 @@ fn sphere_touches_froxel(f: FroxelBox, c: vec3<f32>, r: f32) -> bool {
     return dot(p - q, p - q) <= rr * rr;
 }
 
-// A spot light as the light assignment sees it, in view space: apex, unit axis, range (0:
-// unbounded), and the outer cone's cosine and sine; `bound` is the world-space bounding sphere
-// of the lit region (the cone cut by the range sphere; centre xyz, radius w).
-struct SpotCone {
-    apex: vec3<f32>,
-    axis: vec3<f32>,
-    range: f32,
-    cos_outer: f32,
-    sin_outer: f32,
+// A clustered light's volume as the light assignment sees it: the world-space sphere around
+// what it lights (centre xyz, radius w; radius 0: unbounded), and its type's own shape inside
+// that sphere, in view space, which the type's module reads (a spot light's cone).
+struct LightVolume {
     bound: vec4<f32>,
-}
-
-fn spot_cone(g: ClusterGrid, light: Light, cone: vec4<f32>) -> SpotCone {
-    var s: SpotCone;
-    let scale = length(cone.xyz);
-    let axis_world = cone.xyz / scale;
-    // o = -cos(outer) s.
-    s.cos_outer = clamp(-cone.w / scale, 0.0, 1.0);
-    s.sin_outer = sqrt(max(1.0 - s.cos_outer * s.cos_outer, 0.0));
-    s.range = light.position_range.w;
-    s.apex = (g.view * vec4<f32>(light.position_range.xyz, 1.0)).xyz;
-    s.axis = (g.view * vec4<f32>(axis_world, 0.0)).xyz;
-    // The smallest sphere around the cone of slant length r: through the apex and the cap's
-    // rim for a narrow cone (outer <= 45 degrees), around the cap's disc for a wide one; both
-    // hold the spherical cap too.
-    let r = s.range;
-    if s.cos_outer >= 0.70710678 {
-        let radius = r / (2.0 * s.cos_outer);
-        s.bound = vec4<f32>(light.position_range.xyz + axis_world * radius, radius);
-    } else {
-        s.bound = vec4<f32>(light.position_range.xyz + axis_world * (r * s.cos_outer), r * s.sin_outer);
-    }
-    return s;
-}
-
-// Whether a spot light's cone can reach a froxel: the froxel's bounding sphere against the cone
-// (the sphere-cone test of Wronski 2016, conservative), past the apex and within the range.
-fn cone_touches_froxel(f: FroxelBox, s: SpotCone) -> bool {
-    // Back to view space (z negative in front of the camera).
-    let lo = vec3<f32>(f.lo.x, f.lo.y, -f.hi.z);
-    let hi = vec3<f32>(f.hi.x, f.hi.y, -f.lo.z);
-    let centre = 0.5 * (lo + hi);
-    let radius = 0.5 * length(hi - lo) * 1.0001 + 1e-5;
-    let v = centre - s.apex;
-    let v2 = dot(v, v);
-    let along = dot(v, s.axis);
-    let across = sqrt(max(v2 - along * along, 0.0));
-    // The distance from the sphere's centre to the cone's side (negative inside).
-    let to_side = s.cos_outer * across - along * s.sin_outer;
-    let beyond = s.range > 0.0 && along > radius + s.range;
-    return !(to_side > radius || beyond || along < -radius);
+    shape: array<vec4<f32>, 2>,
 }

@@ -1,4 +1,8 @@
-// Per-frame data and the G-buffer as the lighting passes read it (group 0).
+// Per-frame data and the G-buffer as the lighting and resolve passes read it (group 0), and the
+// surface of a pixel.
+#define_import_path ltc_render::frame
+
+#import ltc_render::ltc::ltc_n_dot_v
 
 struct Frame {
     camera_pos: vec4<f32>,

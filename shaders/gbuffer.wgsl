@@ -2,6 +2,8 @@
 // roughness, base colour + metallic, emissive + occlusion and the distance along the camera ray.
 // ALPHA_* and TEXTURE_* come from the generated constants (ltc_render::shaders::constants).
 
+#import ltc_render::constants::{ALPHA_MASK, ALPHA_BLEND, TEXTURE_BASE_COLOR, TEXTURE_METALLIC_ROUGHNESS, TEXTURE_NORMAL, TEXTURE_OCCLUSION, TEXTURE_EMISSIVE, HALF_MAX}
+
 struct Camera {
     view_proj: mat4x4<f32>,
     position: vec4<f32>,

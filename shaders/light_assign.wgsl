@@ -1,12 +1,17 @@
 // The light-assignment pass: three dispatches that build exact per-cluster light lists of the
-// point and spot lights (the directional lights are not clustered), each cluster's list its
-// point lights then its spot lights (cluster_slot).
+// lights of the clustered types (lights/types.wgsl; directional lights are not clustered), each
+// cluster's list its lights of each type in type order (cluster_slot).
 //   1. cluster_count (one invocation per light): +1 on every cluster of the light's box;
 //   2. cluster_scan (one workgroup): exclusive prefix sum of the counts -> offsets, and the
 //      total, the largest count and a copy of the offsets as fill cursors;
 //   3. cluster_fill (one invocation per light): each light writes its index into its clusters.
 // If the total exceeds the index list's capacity, nothing past it is written and stats.overflow
 // is set; the renderer reads the stats back, grows the list and renders the frame again.
+
+#import ltc_render::constants::LIGHT_CLUSTERED_TYPES
+#import ltc_render::lights::Light
+#import ltc_render::clusters::{ClusterGrid, cluster_slot, cluster_index, grid_cluster_count, light_cluster_box, froxel_box, sphere_touches_froxel}
+#import ltc_render::lights::types::{light_reads_cone, light_volume, light_touches_froxel}
 
 struct ClusterStats {
     total: atomic<u32>,
@@ -26,37 +31,52 @@ struct ClusterStats {
 @group(0) @binding(6) var<storage, read_write> stats: ClusterStats;
 @group(0) @binding(7) var<storage, read> all_cones: array<vec4<f32>>;
 
-// Whether the light set has other lights than point lights (as OTHER_LIGHT_TYPES in
-// lighting.wgsl): the pipelines for point lights only have no cone code and one list slot per
-// cluster.
+// Whether the light set has lights of other types than point lights (as OTHER_LIGHT_TYPES in
+// lighting.wgsl): the pipelines for point lights only have no other type's code and one list
+// slot per cluster.
 override OTHER_LIGHT_TYPES: bool = true;
 
-// Visits every cluster light `i` (a point or spot light) reaches: counts it (pass 1) or writes
-// it (pass 3), in the cluster's slot of its type. A spot light's clusters are those its cone can
-// reach: inside the box of the cone's bounding sphere, touched by that sphere and by the cone.
+// List slots per cluster: one per clustered light type.
+fn slots_per_cluster() -> u32 {
+    return select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
+}
+
+// The type of clustered light `i` (the light list is in type order).
+fn clustered_type_of(g: ClusterGrid, i: u32) -> u32 {
+    var kind = 0u;
+    for (var k = 1u; k < slots_per_cluster(); k++) {
+        if i >= g.type_begin[k / 4u][k % 4u] {
+            kind = k;
+        }
+    }
+    return kind;
+}
+
+// Visits every cluster that clustered light `i` reaches: counts it (pass 1) or writes it (pass
+// 3), in the cluster's slot of its type. The light's clusters are those inside the box of its
+// volume's bounding sphere that the sphere touches and, for a type with a shape of its own
+// (a spot light's cone), that the shape touches (lights/types.wgsl).
 fn assign_light(i: u32, fill: bool) {
     // One copy of the grid for the whole visit (read from storage once, not per froxel).
     let g = grid;
     if i >= g.dims.w {
         return;
     }
+    let kind = clustered_type_of(g, i);
     let light = all_lights[i];
-    let is_spot = OTHER_LIGHT_TYPES && i >= g.lights.x;
-    var centre = light.position_range.xyz;
-    var r = light.position_range.w;
-    var cone: SpotCone;
-    if is_spot {
-        cone = spot_cone(g, light, all_cones[i]);
-        if r > 0.0 {
-            centre = cone.bound.xyz;
-            r = cone.bound.w;
-        }
+    var cone = vec4<f32>(0.0);
+    if light_reads_cone(kind) {
+        cone = all_cones[i];
     }
+    let volume = light_volume(kind, g, light, cone);
+    let centre = volume.bound.xyz;
+    let r = volume.bound.w;
     let b = light_cluster_box(g, centre, r);
     if !b.valid {
         return;
     }
     let c = (g.view * vec4<f32>(centre, 1.0)).xyz;
+    let slots = slots_per_cluster();
     for (var z = b.lo.z; z <= b.hi.z; z++) {
         for (var y = b.lo.y; y <= b.hi.y; y++) {
             for (var x = b.lo.x; x <= b.hi.x; x++) {
@@ -64,10 +84,10 @@ fn assign_light(i: u32, fill: bool) {
                 if r > 0.0 && !sphere_touches_froxel(f, c, r) {
                     continue;
                 }
-                if is_spot && !cone_touches_froxel(f, cone) {
+                if !light_touches_froxel(kind, f, volume) {
                     continue;
                 }
-                let slot = cluster_slot(cluster_index(g, x, y, z), is_spot, OTHER_LIGHT_TYPES);
+                let slot = cluster_slot(cluster_index(g, x, y, z), kind, slots);
                 if !fill {
                     atomicAdd(&counts[slot], 1u);
                     continue;
@@ -93,16 +113,19 @@ var<workgroup> partial: array<u32, SCAN_THREADS>;
 
 @compute @workgroup_size(256, 1, 1)
 fn cluster_scan(@builtin(local_invocation_id) lid: vec3<u32>) {
-    // Whole clusters per thread (both slots), so `largest` is a cluster's total.
+    // Whole clusters per thread (every slot), so `largest` is a cluster's total.
     let clusters = grid_cluster_count(grid);
     let per = (clusters + SCAN_THREADS - 1u) / SCAN_THREADS;
-    let slots = select(1u, 2u, OTHER_LIGHT_TYPES);
+    let slots = slots_per_cluster();
     let start = slots * lid.x * per;
     let end = min(start + slots * per, slots * clusters);
     var sum = 0u;
     var largest = 0u;
     for (var i = start; i < end; i += slots) {
-        let c = atomicLoad(&counts[i]) + select(0u, atomicLoad(&counts[i + 1u]), OTHER_LIGHT_TYPES);
+        var c = 0u;
+        for (var k = 0u; k < slots; k++) {
+            c += atomicLoad(&counts[i + k]);
+        }
         sum += c;
         largest = max(largest, c);
     }

@@ -1,15 +1,24 @@
-// The lighting pass: per pixel, the loop over the lights, written once and run once per light
-// type (point, spot, directional). The pipeline-overridable LIGHT_LOOP picks where the lights
-// come from (every light of a batch, or the pixel's cluster and every directional light) and
-// SHADING_MODE (shading.wgsl) what each light adds. The two per-pixel sums are added into
-// the storage buffer that the resolve reads.
+// The lighting pass: per pixel, the loop over its lights, written once and run once per light
+// type with the type's code as a constant (the types' own code is in lights/, dispatched by
+// lights/types.wgsl). Get the light, test it, add its term: the pipeline-overridable LIGHT_LOOP
+// picks where the lights come from (every light of a batch, or the pixel's cluster and every
+// unclustered light) and SHADING_MODE (shading.wgsl) what each light adds. The two per-pixel
+// sums are added into the storage buffer that the resolve reads.
 //
-// Composed with the def LIGHT_LANES (CPU adapters, shaders.rs), the brute-force loop fetches its
-// lights one per SIMD lane and broadcasts them (the lane fetch below).
+// Composed with the shader def LIGHT_LANES (the renderer's choice for CPU adapters), the
+// brute-force loop fetches its lights one per SIMD lane and broadcasts them (the lane fetch).
+
+#import ltc_render::constants::{BATCH_SIZE, LANE_COUNT, LOOP_BRUTE_FORCE, LOOP_CLUSTERED, LIGHT_TYPE_COUNT, LIGHT_CLUSTERED_TYPES, LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL}
+#import ltc_render::frame::{frame, Surface, pixel_surface}
+#import ltc_render::lights::{Light, LightSample, Sums}
+#import ltc_render::clusters::{ClusterGrid, cluster_slot, pixel_cluster}
+#import ltc_render::shading::{ShadingPoint, shading_point, shade_light}
+#import ltc_render::lights::types::{light_at_point, light_reaches, light_windowed, light_reads_cone}
 
 override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
-// Whether the light set has spot or directional lights: a pipeline for point lights only has
-// neither loop (nor their registers), so point lights cost what they cost before the other types.
+// Whether the light set has lights of other types than point lights: a pipeline for point
+// lights only has none of their loops (nor their registers), so point lights cost what they
+// cost before the other types.
 override OTHER_LIGHT_TYPES: bool = true;
 
 // Group 2, the frame's sums, two vec4 per pixel:
@@ -21,13 +30,13 @@ override OTHER_LIGHT_TYPES: bool = true;
 // reads the same light, which uniform (constant-cache) loads broadcast. The clustered loop
 // reads the cluster lists of light_assign.wgsl and the whole light buffer.
 struct Batch {
-    // Index of the batch's first light in the whole list (the binding starts there).
+    // Index of the batch's first light in the whole list (the binding starts there), and how
+    // many lights it has.
     first: u32,
     count: u32,
-    // Where the batch's spot lights and directional lights begin, within the batch: its
-    // lights are in type order.
-    spot_begin: u32,
-    directional_begin: u32,
+    // Where each type's lights begin within the batch (its lights are in type order), by type
+    // code, followed by where they end (type_begin_at).
+    type_begin: array<vec4<u32>, 2>,
 }
 
 @group(3) @binding(0) var<uniform> batch_lights: array<Light, BATCH_SIZE>;
@@ -39,7 +48,7 @@ struct Batch {
 @group(3) @binding(4) var<storage, read> cluster_counts: array<u32>;
 @group(3) @binding(5) var<storage, read> cluster_offsets: array<u32>;
 @group(3) @binding(6) var<storage, read> cluster_indices: array<u32>;
-// The lights' direction array (lights.wgsl), whole: only spot and directional lights read it
+// The lights' direction array (lights.wgsl), whole: only the types that read it do
 // (brute force at the batch's offset, with the same index for every invocation).
 @group(3) @binding(7) var<storage, read> all_cones: array<vec4<f32>>;
 
@@ -47,64 +56,77 @@ fn pixel_index(p: vec2<u32>) -> u32 {
     return 2u * (p.x + p.y * frame.size.x);
 }
 
-// The pixel's lights: for each type, indices [first, end) of `light_at`.
-struct LightRange {
+// ---- Where a pixel's lights are ----
+
+// Indices [first, end) of a range of light-list entries (light_index).
+struct IndexRange {
     first: u32,
     end: u32,
 }
 
+// The pixel's lights: a range per light type, by type code.
 struct PixelLights {
-    points: LightRange,
-    spots: LightRange,
-    directionals: LightRange,
+    ranges: array<IndexRange, LIGHT_TYPE_COUNT>,
 }
 
+// Entry k of a type_begin table (Batch, ClusterGrid).
+fn type_begin_at(table: array<vec4<u32>, 2>, k: u32) -> u32 {
+    return table[k / 4u][k % 4u];
+}
+
+// The pixel's lights. Clustered: the cluster's list holds each clustered type's lights in
+// type order (light_assign.wgsl), clamped to the list's capacity; the other types' lights are
+// read from the light list directly. Brute force: the batch's lights of each type.
 fn pixel_lights(p: vec2<u32>, s: Surface) -> PixelLights {
+    var lights: PixelLights;
     if LIGHT_LOOP == LOOP_CLUSTERED {
         let depth = dot(s.position - frame.camera_pos.xyz, frame.forward.xyz);
         let c = pixel_cluster(grid, p, depth);
-        let first = cluster_offsets[cluster_slot(c, false, OTHER_LIGHT_TYPES)];
-        let spots = first + cluster_counts[cluster_slot(c, false, OTHER_LIGHT_TYPES)];
-        var end = spots;
-        if OTHER_LIGHT_TYPES {
-            end += cluster_counts[cluster_slot(c, true, true)];
-        }
+        let slots = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
         let cap = grid.limits.x;
-        // The directional lights follow the clustered ones in the light list, read directly.
-        let d = grid.dims.w;
-        return PixelLights(
-            LightRange(first, min(spots, cap)),
-            LightRange(min(spots, cap), min(end, cap)),
-            LightRange(d, d + grid.lights.z),
-        );
+        var first = cluster_offsets[cluster_slot(c, 0u, slots)];
+        var end = first;
+        for (var k = 0u; k < LIGHT_TYPE_COUNT; k++) {
+            if k < slots {
+                end += cluster_counts[cluster_slot(c, k, slots)];
+                lights.ranges[k] = IndexRange(first, min(end, cap));
+                first = min(end, cap);
+            } else {
+                lights.ranges[k] = IndexRange(type_begin_at(grid.type_begin, k), type_begin_at(grid.type_begin, k + 1u));
+            }
+        }
+        return lights;
     }
     let count = min(batch.count, BATCH_SIZE);
-    let spot_begin = min(batch.spot_begin, count);
-    let directional_begin = clamp(batch.directional_begin, spot_begin, count);
-    return PixelLights(
-        LightRange(0u, spot_begin),
-        LightRange(spot_begin, directional_begin),
-        LightRange(directional_begin, count),
-    );
+    var first = 0u;
+    for (var k = 0u; k < LIGHT_TYPE_COUNT; k++) {
+        let end = clamp(type_begin_at(batch.type_begin, k + 1u), first, count);
+        lights.ranges[k] = IndexRange(first, end);
+        first = end;
+    }
+    return lights;
 }
 
-// The light-list index of entry `i` of a range: through the cluster index list (`listed`) or
-// directly; brute force reads the batch window.
-fn light_index(i: u32, listed: bool) -> u32 {
-    if LIGHT_LOOP == LOOP_CLUSTERED && listed {
+// ---- One light ----
+
+// The light-list index of entry `i` of a range of lights of type `kind`: through the cluster
+// index list for a clustered type in the clustered loop, directly otherwise; brute force reads
+// the batch window.
+fn light_index(i: u32, kind: u32) -> u32 {
+    if LIGHT_LOOP == LOOP_CLUSTERED && kind < LIGHT_CLUSTERED_TYPES {
         return cluster_indices[i];
     }
     return i;
 }
 
-fn light_at(index: u32) -> Light {
+fn light_record(index: u32) -> Light {
     if LIGHT_LOOP == LOOP_CLUSTERED {
         return all_lights[index];
     }
     return batch_lights[index];
 }
 
-// The direction and cone of a spot or directional light (lights.wgsl).
+// The direction array's entry of light-list entry `index` (brute force: of the batch).
 fn cone_at(index: u32) -> vec4<f32> {
     if LIGHT_LOOP == LOOP_CLUSTERED {
         return all_cones[index];
@@ -112,88 +134,56 @@ fn cone_at(index: u32) -> vec4<f32> {
     return all_cones[batch.first + index];
 }
 
-// The geometry of a light of type `kind` at the point, with its cone's attenuation in the window
-// for a spot light and a window of 1 for a directional one.
-fn sample_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> LightSample {
-    if kind == LIGHT_DIRECTIONAL {
-        return direction_sample(px, cone.xyz);
-    }
-    var s = light_sample(px, light.position_range.xyz);
-    if kind == LIGHT_SPOT {
-        s.window = spot_attenuation(cone, px.position - light.position_range.xyz, inverseSqrt(s.d2));
-    }
-    return s;
-}
-
-// Whether a light reaches the point: in front of its horizon (the LTC lobe leaks below it; a
-// light within LTC_HORIZON_MIN of the tangent plane is not shaded, so no term is inf or NaN),
-// within its range window, and for a spot light inside its outer cone.
-fn reaches(s: LightSample, light: Light, kind: u32) -> bool {
-    let lit = s.n_dot_l > LTC_HORIZON_MIN && !out_of_range(s.d2, light.intensity.w);
-    if kind == LIGHT_SPOT {
-        return lit && s.window > 0.0;
-    }
-    return lit;
-}
-
-// The term of a light that reaches the point, with its range window.
-fn add_reached(px: ShadingPoint, s: LightSample, light: Light, kind: u32, acc: ptr<function, Sums>) {
-    var w = s;
-    if kind == LIGHT_POINT {
-        w.window = range_window(s.d2, light.intensity.w);
-    } else if kind == LIGHT_SPOT {
-        w.window = s.window * range_window(s.d2, light.intensity.w);
-    }
-    shade_light(px, w, light.intensity.xyz, acc);
-}
-
-// A light fetched for the loop: the record, its geometry at the point and whether it reaches it.
-struct Fetched {
-    light: Light,
-    sample: LightSample,
-    reached: bool,
-}
-
-// The cone of light-list entry `index` for a light of type `kind` (a point light has none).
-fn cone_of(index: u32, kind: u32) -> vec4<f32> {
+// The direction entry of a light of a type that reads it; zero for the others.
+fn light_cone(index: u32, kind: u32) -> vec4<f32> {
     var cone = vec4<f32>(0.0);
-    if kind != LIGHT_POINT {
+    if light_reads_cone(kind) {
         cone = cone_at(index);
     }
     return cone;
 }
 
-// A light's record and cone, with its geometry at the point and whether it reaches it.
-fn sampled(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> Fetched {
-    let sample = sample_light(px, light, cone, kind);
-    return Fetched(light, sample, reaches(sample, light, kind));
+// A light as the shading point sees it: its record, its geometry there, whether it reaches it.
+struct LightAtPoint {
+    light: Light,
+    sample: LightSample,
+    reaches: bool,
 }
 
-// Entry `i` of a range of lights of type `kind`.
-fn fetch(px: ShadingPoint, i: u32, kind: u32, listed: bool) -> Fetched {
-    let index = light_index(i, listed);
-    return sampled(px, light_at(index), cone_of(index, kind), kind);
+// Tests a light of type `kind` at the point.
+fn test_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> LightAtPoint {
+    let sample = light_at_point(kind, px, light, cone);
+    return LightAtPoint(light, sample, light_reaches(kind, sample, light));
 }
 
-fn add_fetched(px: ShadingPoint, f: Fetched, kind: u32, acc: ptr<function, Sums>) {
-    if f.reached {
-        add_reached(px, f.sample, f.light, kind, acc);
+// Gets entry `i` of a range of lights of type `kind` and tests it.
+fn get_light(px: ShadingPoint, i: u32, kind: u32) -> LightAtPoint {
+    let index = light_index(i, kind);
+    return test_light(px, light_record(index), light_cone(index, kind), kind);
+}
+
+// Adds the term of a light that reaches the point, with its window.
+fn add_light(px: ShadingPoint, l: LightAtPoint, kind: u32, acc: ptr<function, Sums>) {
+    if l.reaches {
+        shade_light(px, light_windowed(kind, l.sample, l.light), l.light.intensity.xyz, acc);
     }
 }
 
-// Lights fetched together, four at a time: the group's loads issue at once, its lights'
-// geometry and tests are computed before any branch, and the loop's own scalar work is shared
-// by the group. (Written out rather than as arrays over a counter, which a compiler may keep
-// in memory where it does not unroll the loop.)
+// ---- The loop over one type's lights ----
+
+// Lights are fetched in groups of four: a group's loads issue at once, its lights' geometry and
+// tests are computed before any branch, and the loop's own scalar work is shared by the group.
+// (Written out rather than as arrays over a counter, which a compiler may keep in memory where it
+// does not unroll the loop.) The lights that do not fill a group come first, as a group of
+// three without a loop: their records are loaded and tested whether or not the range holds them
+// (an index past the range reads another light, or a clamped one, which is not added), so those
+// loads come before the loop and the loop reuses their buffer's descriptor instead of reloading
+// it every iteration.
 const LIGHT_GROUP: u32 = 4u;
 
-// The loop over one type's lights, written once; called with a constant `kind`, so each type's
-// loop compiles to its own code. The lights that do not fill a group come first, as a group of
-// three without a loop: their records are loaded and their geometry computed whether or not the
-// range holds them (an index past the range reads another light, or a clamped one, which is
-// not added), so those loads come before the loop and the loop reuses their buffer's
-// descriptor instead of reloading it every iteration.
-fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, acc: ptr<function, Sums>) {
+// Every light of a range of type `kind` (a constant at each call, so each type's loop compiles
+// to its own code).
+fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
 #ifdef LIGHT_LANES
     if lanes_fetch() {
         for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
@@ -204,24 +194,24 @@ fn shade_lights(px: ShadingPoint, lights: LightRange, kind: u32, listed: bool, a
 #endif
     let first = lights.first;
     let rest = (lights.end - min(first, lights.end)) % LIGHT_GROUP;
-    var f0 = fetch(px, first, kind, listed);
-    var f1 = fetch(px, first + 1u, kind, listed);
-    var f2 = fetch(px, first + 2u, kind, listed);
-    f0.reached = f0.reached && rest > 0u;
-    f1.reached = f1.reached && rest > 1u;
-    f2.reached = f2.reached && rest > 2u;
-    add_fetched(px, f0, kind, acc);
-    add_fetched(px, f1, kind, acc);
-    add_fetched(px, f2, kind, acc);
+    var l0 = get_light(px, first, kind);
+    var l1 = get_light(px, first + 1u, kind);
+    var l2 = get_light(px, first + 2u, kind);
+    l0.reaches = l0.reaches && rest > 0u;
+    l1.reaches = l1.reaches && rest > 1u;
+    l2.reaches = l2.reaches && rest > 2u;
+    add_light(px, l0, kind, acc);
+    add_light(px, l1, kind, acc);
+    add_light(px, l2, kind, acc);
     for (var i = first + rest; i < lights.end; i += LIGHT_GROUP) {
-        let f0 = fetch(px, i, kind, listed);
-        let f1 = fetch(px, i + 1u, kind, listed);
-        let f2 = fetch(px, i + 2u, kind, listed);
-        let f3 = fetch(px, i + 3u, kind, listed);
-        add_fetched(px, f0, kind, acc);
-        add_fetched(px, f1, kind, acc);
-        add_fetched(px, f2, kind, acc);
-        add_fetched(px, f3, kind, acc);
+        let l0 = get_light(px, i, kind);
+        let l1 = get_light(px, i + 1u, kind);
+        let l2 = get_light(px, i + 2u, kind);
+        let l3 = get_light(px, i + 3u, kind);
+        add_light(px, l0, kind, acc);
+        add_light(px, l1, kind, acc);
+        add_light(px, l2, kind, acc);
+        add_light(px, l3, kind, acc);
     }
 }
 
@@ -242,19 +232,19 @@ fn lanes_fetch() -> bool {
     return lanes_on;
 }
 
-// One light handed to every lane: added where it is in the range and reaches the point.
+// A light handed to every lane by lane `k`: added where it is in the range and reaches the
+// point (subgroupBroadcast takes a constant lane, so the eight calls are written out).
 fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, in_range: bool, kind: u32, acc: ptr<function, Sums>) {
-    var f = sampled(px, light, cone, kind);
-    f.reached = f.reached && in_range && lane_shades;
-    add_fetched(px, f, kind, acc);
+    var l = test_light(px, light, cone, kind);
+    l.reaches = l.reaches && in_range && lane_shades;
+    add_light(px, l, kind, acc);
 }
 
-// Lights i .. i + LANE_COUNT of a range ending at `end`, one loaded per lane, each broadcast
-// (subgroupBroadcast takes a constant lane, so the eight are written out).
+// Lights i .. i + LANE_COUNT of a range ending at `end`, one loaded per lane, each broadcast.
 fn shade_lane_group(px: ShadingPoint, i: u32, end: u32, kind: u32, acc: ptr<function, Sums>) {
     let index = min(i + lane_index, BATCH_SIZE - 1u);
-    let m = light_at(index);
-    let c = cone_of(index, kind);
+    let m = light_record(index);
+    let c = light_cone(index, kind);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), i < end, kind, acc);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), i + 1u < end, kind, acc);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), i + 2u < end, kind, acc);
@@ -289,6 +279,8 @@ fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
 }
 #endif
 
+// ---- One pixel ----
+
 // One pixel: its lights of every type, added into the frame's sums.
 fn light_pixel(p: vec2<u32>) {
     let s = pixel_surface(p);
@@ -300,12 +292,19 @@ fn light_pixel(p: vec2<u32>) {
     lane_shades = s.covered;
 #endif
     let lights = pixel_lights(p, s);
+    // The number of lights the clustered loop goes through, for the light-count view (counted
+    // here, so that only the count stays live through the loops).
+    var looped = 0u;
+    for (var k = 0u; k < LIGHT_TYPE_COUNT; k++) {
+        looped += lights.ranges[k].end - lights.ranges[k].first;
+    }
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
-    shade_lights(px, lights.points, LIGHT_POINT, true, &acc);
+    // Each type's loop, by its constant code (the list of lights/types.wgsl).
+    shade_lights(px, lights.ranges[LIGHT_POINT], LIGHT_POINT, &acc);
     if OTHER_LIGHT_TYPES {
-        shade_lights(px, lights.spots, LIGHT_SPOT, true, &acc);
-        shade_lights(px, lights.directionals, LIGHT_DIRECTIONAL, false, &acc);
+        shade_lights(px, lights.ranges[LIGHT_SPOT], LIGHT_SPOT, &acc);
+        shade_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
     }
 #ifdef LIGHT_LANES
     if !s.covered {
@@ -314,7 +313,6 @@ fn light_pixel(p: vec2<u32>) {
 #endif
     // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums.
     let o = pixel_index(p);
-    let looped = lights.directionals.end - lights.directionals.first + lights.spots.end - lights.points.first;
     let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED);
     sums[o] += vec4<f32>(acc.spec, 0.0);
     sums[o + 1u] += vec4<f32>(acc.diff, tested);

@@ -1,11 +1,13 @@
-// The lights of KHR_lights_punctual (point, spot, directional: colour, intensity in candela or
-// illuminance in lux, optional range, spot cones) as the shaders see them, the range window and
-// the spot attenuation (docs/method.md, §4). No bindings.
+// What every light type shares (docs/method.md, §4): the record as the shaders see it, a light
+// as one shading point sees it, the two sums and the range window. Each type's own geometry is
+// its module in lights/ (point, spot, directional). No bindings. CPU twin:
+// crates/ltc-render/src/lights/mod.rs.
 //
-// A light's type is not stored: a light set keeps its lights in type order (LIGHT_POINT,
-// LIGHT_SPOT, LIGHT_DIRECTIONAL) and each loop runs over one type's range of indices. What a
-// point light does not need, the direction and the spot cone, is a second array beside the
-// lights (one vec4 per light, same index), which the point lights' loop never reads.
+// A light's type is not stored: a light set keeps its lights in type order (the LIGHT_* codes)
+// and each loop runs over one type's range of indices. What a point light does not need, the
+// direction and the spot cone, is a second array beside the lights (one vec4 per light, same
+// index), which the point lights' loop never reads.
+#define_import_path ltc_render::lights
 
 struct Light {
     // xyz position, w range (0: unbounded), for the light assignment
@@ -15,16 +17,17 @@ struct Light {
     intensity: vec4<f32>,
 }
 
-// The direction array's entry of a light ("cone"): spot: xyz the direction it points along
-// times the cone scale s, w the cone offset o; directional: xyz the unit direction it shines
-// along; point: unused.
+// The direction array's entry of a light ("cone") is its type's own (lights/spot.wgsl,
+// lights/directional.wgsl); a point light has none.
 
 // A light as one shading point sees it. `l` is L = p_light - p, in world space or in the
-// point's local frame (t1, t2, n), whichever the shading mode uses; d2 = L.L; n_dot_l is n.L
+// point's local frame (t1, t2, n), whichever the shading mode uses; dist_sq = L.L; n_dot_l is n.L
 // (unnormalized, or for unit L where inv_d is set, 1/|L|), and the range window.
+// (No member name ends in a digit: naga_oil 0.23 then fails to find the member of a struct
+// imported from another module, "invalid field accessor".)
 struct LightSample {
     l: vec3<f32>,
-    d2: f32,
+    dist_sq: f32,
     n_dot_l: f32,
     inv_d: f32,
     window: f32,
@@ -47,11 +50,4 @@ fn range_window(d2: f32, inv_range2: f32) -> f32 {
     let x = d2 * inv_range2;
     let f = clamp(1.0 - x * x, 0.0, 1.0);
     return f * f;
-}
-
-// KHR_lights_punctual's spot attenuation, clamp(cos(theta) s + o, 0, 1)^2, for the vector from
-// the light to the point and its inverse length; theta is the angle from the spot's axis.
-fn spot_attenuation(cone: vec4<f32>, to_point: vec3<f32>, inv_d: f32) -> f32 {
-    let a = clamp(dot(cone.xyz, to_point) * inv_d + cone.w, 0.0, 1.0);
-    return a * a;
 }

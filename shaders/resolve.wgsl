@@ -4,6 +4,11 @@
 // BRDF mode (Eq. 28): L = S_spec + c S_diff.  Floor: L = S_diff.
 // Emissive is added, then exposure and the tone map for the display target.
 
+#import ltc_render::constants::{MODE_BRDF, MODE_FLOOR, VIEW_LIGHT_COUNT, VIEW_SPECULAR, VIEW_DIFFUSE, VIEW_FULL, HALF_MAX}
+#import ltc_render::frame::{frame, Surface, load_surface}
+#import ltc_render::ltc::ltc_resolve
+#import ltc_render::tonemap::tonemap
+
 struct Resolve {
     // mode, view, tone map, 0
     flags: vec4<u32>,

@@ -1,8 +1,9 @@
 // The three shading modes: per-pixel set-up, the geometry of one light, and the term one light
 // adds (docs/method.md, §4 and §5). The lighting loop (lighting.wgsl) calls `shading_point`
-// once per pixel, `light_sample` once per light, and `shade_light` for each light that reaches
-// the point; the mode is the pipeline-overridable SHADING_MODE, so each pipeline compiles one
-// mode's code only. No bindings of its own.
+// once per pixel; a light type's module (lights/) calls `position_sample` or `direction_sample`
+// once per light, and the loop `shade_light` for each light that reaches the point. The mode
+// is the pipeline-overridable SHADING_MODE (@id(0): naga_oil renames an imported module's
+// overrides, ids stay), so each pipeline compiles one mode's code only. No bindings of its own.
 //
 // LTC (Eq. 27): sums of E_i max(0, w.z)/(w.w)^2 for w = M^-1 R l_i, specular and diffuse.
 // With L = p_light - p unnormalized and d = |L|, E_i = I/d^2 and w = M^-1 R L:
@@ -13,7 +14,15 @@
 // BRDF (Eq. 28): sums of f_spec E_i (n.l_i) and (f_d / c) E_i (n.l_i).
 // Floor: the sum of E_i max(n.l_i, 0) alone, the cheapest possible light loop.
 
-override SHADING_MODE: u32 = MODE_LTC;
+#define_import_path ltc_render::shading
+
+#import ltc_render::constants::{MODE_LTC, MODE_BRDF, MODE_FLOOR}
+#import ltc_render::frame::{Surface, shading_n_dot_v}
+#import ltc_render::brdf::{alpha_from_roughness, d_ggx, v_smith_ggx_correlated, fresnel_schlick, diffuse_burley}
+#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights}
+#import ltc_render::lights::{LightSample, Sums}
+
+@id(0) override SHADING_MODE: u32 = MODE_LTC;
 
 // The LTC set-up of a pixel (ltc.wgsl).
 fn ltc_surface(s: Surface) -> LtcPixel {
@@ -36,7 +45,7 @@ fn ltc_direction_sample(px: LtcPixel, to_light: vec3<f32>) -> LightSample {
 
 // One light's LTC terms (Eq. 27, ltc.wgsl), for its colour x intensity in candela.
 fn ltc_light(px: LtcPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
-    let w = ltc_light_weights(px, s.l, sqrt(s.d2) * s.window);
+    let w = ltc_light_weights(px, s.l, sqrt(s.dist_sq) * s.window);
     (*acc).spec += intensity * w.x;
     (*acc).diff += intensity * w.y;
 }
@@ -49,7 +58,7 @@ struct BrdfPixel {
     nv: f32,
     roughness: f32,
     alpha: f32,
-    f0: vec3<f32>,
+    f0_rgb: vec3<f32>,
 }
 
 fn brdf_pixel(s: Surface) -> BrdfPixel {
@@ -81,7 +90,7 @@ fn brdf_light(px: BrdfPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<func
     let lh = clamp(dot(l, h), 0.0, 1.0);
     let irradiance = intensity * (s.inv_d * s.inv_d * nl * s.window);
     let dv = d_ggx(nh, cross(px.n, h), px.alpha) * v_smith_ggx_correlated(px.nv, nl, px.alpha);
-    (*acc).spec += irradiance * dv * fresnel_schlick(px.f0, lh);
+    (*acc).spec += irradiance * dv * fresnel_schlick(px.f0_rgb, lh);
     (*acc).diff += irradiance * diffuse_burley(px.nv, nl, lh, px.roughness);
 }
 
@@ -98,7 +107,7 @@ fn world_direction_sample(n: vec3<f32>, to_light: vec3<f32>) -> LightSample {
 
 // One light's floor term, E n.l, into the diffuse sum.
 fn floor_light(s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
-    let inv_d = inverseSqrt(s.d2);
+    let inv_d = inverseSqrt(s.dist_sq);
     (*acc).diff += intensity * (s.n_dot_l * inv_d * inv_d * inv_d * s.window);
 }
 
@@ -124,7 +133,7 @@ fn shading_point(s: Surface) -> ShadingPoint {
 }
 
 // The geometry of a light at `light_position` as the mode needs it (the window is set later).
-fn light_sample(px: ShadingPoint, light_position: vec3<f32>) -> LightSample {
+fn position_sample(px: ShadingPoint, light_position: vec3<f32>) -> LightSample {
     switch SHADING_MODE {
         case MODE_LTC: { return ltc_light_sample(px.ltc, light_position); }
         case MODE_BRDF: { return brdf_light_sample(px.brdf, light_position); }

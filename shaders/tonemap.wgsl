@@ -1,4 +1,7 @@
-// Named tone maps for the display target (TONEMAP_* codes: ltc_render::ToneMap).
+// Named tone maps for the display target (TONEMAP_* codes: ltc_render::ToneMap). No bindings.
+#define_import_path ltc_render::tonemap
+
+#import ltc_render::constants::{TONEMAP_REINHARD, TONEMAP_ACES, TONEMAP_CLAMP}
 
 // Reinhard 2002, x / (1 + x), per channel.
 fn tonemap_reinhard(x: vec3<f32>) -> vec3<f32> {

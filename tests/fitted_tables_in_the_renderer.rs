@@ -28,14 +28,14 @@ fn a_coarse_fit_from_ltc_fit_renders_and_matches_the_cpu_twin() {
     r.set_lights(&gpu.device, &lights).expect("lights");
     let settings = FrameSettings { mode: ShadingMode::Ltc, ..Default::default() };
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
-    let embedded = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let embedded = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
 
     r.set_tables(&gpu.device, &spec, &diff).expect("tables of one size");
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
-    let coarse = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let coarse = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     assert_ne!(embedded, coarse, "the fitted tables were not used");
 
-    let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
+    let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
     let cpu = shade_image(&g, &scene.camera, &lights, ShadingMode::Ltc, &spec, &diff);
     let max = cpu.iter().map(|[s, d]| (*s + *d).max_element()).fold(0.0, f64::max);
     for (i, (p, [s, d])) in coarse.iter().zip(&cpu).enumerate() {

@@ -13,7 +13,7 @@
 pub mod aco;
 pub mod driver;
 
-use ltc_render::{LightLoop, ShadingMode};
+use ltc_render::{LightLoop, LightType, ShadingMode};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -160,9 +160,6 @@ pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
     })
 }
 
-/// The light types in the order every lighting kernel loops over them.
-const LIGHT_TYPES: [&str; 3] = ["point", "spot", "directional"];
-
 /// Reads the twelve kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`] (for point
 /// lights only, then for sets with every type): one row per light type, the point lights' from
 /// the point-only kernel, the spot and directional lights' from the kernel with every type.
@@ -181,9 +178,12 @@ pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
                 .ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has not one loop per light type"))
         };
         let points = costs(&shaders[k], 1)?;
-        let every = costs(&shaders[k + kernels.len()], LIGHT_TYPES.len())?;
-        for (light, cost) in LIGHT_TYPES.into_iter().zip([points[0], every[1], every[2]]) {
-            rows.push(KernelRow { gpu: gpu.to_string(), mode, light_loop, light, cost });
+        let every = costs(&shaders[k + kernels.len()], LightType::COUNT)?;
+        // Every kernel loops over the types in type order; the first type (point lights) also
+        // has a kernel of its own, the one a set of point lights only uses.
+        for t in LightType::ALL {
+            let cost = if t == LightType::ALL[0] { points[0] } else { every[t as usize] };
+            rows.push(KernelRow { gpu: gpu.to_string(), mode, light_loop, light: t.name(), cost });
         }
     }
     Ok(rows)
@@ -195,7 +195,9 @@ fn find<'a>(
     mode: ShadingMode,
     light_loop: LightLoop,
 ) -> Option<&'a KernelRow> {
-    rows.iter().find(|r| r.gpu == gpu && r.mode == mode && r.light_loop == light_loop && r.light == "point")
+    rows.iter().find(|r| {
+        r.gpu == gpu && r.mode == mode && r.light_loop == light_loop && r.light == LightType::ALL[0].name()
+    })
 }
 
 /// Formats the report as Markdown; `mesa` is the driver's version.
@@ -328,7 +330,7 @@ pub fn check_budget(rows: &[KernelRow], budget: &str) -> (Vec<String>, bool) {
             }
         }
     }
-    let expected = ltc_render::LightingPass::KERNELS.len() * LIGHT_TYPES.len();
+    let expected = ltc_render::LightingPass::KERNELS.len() * LightType::COUNT;
     if entries.len() != expected {
         ok = false;
         lines.push(format!("the budget lists {} kernels, not {expected}", entries.len()));

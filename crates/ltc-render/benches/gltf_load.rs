@@ -44,7 +44,8 @@ fn bench(c: &mut Criterion) {
             r.set_lights(&gpu.device, &s.random_lights(1, 100)).unwrap_or_else(|e| panic!("{e}"));
             r.render(&gpu.device, &gpu.queue, &gs, &s.camera, &FrameSettings::default())
                 .unwrap_or_else(|e| panic!("{e}"));
-            r.read_display(&gpu.device, &gpu.queue).unwrap_or_else(|e| panic!("{e}"))
+            r.read(&gpu.device, &gpu.queue, ltc_render::frame::DisplayTarget)
+                .unwrap_or_else(|e| panic!("{e}"))
         })
     });
     g.finish();

@@ -33,7 +33,7 @@ fn main() -> anyhow::Result<()> {
     );
     // ... your passes after (post-processing of renderer.radiance_texture(), UI, ...) ...
     queue.submit([encoder.finish()]);
-    let radiance = renderer.read_radiance(&device, &queue)?;
+    let radiance = renderer.read(&device, &queue, ltc_render::frame::RadianceTarget)?;
     let centre = radiance[(size.1 / 2 * size.0 + size.0 / 2) as usize];
     println!("LTC radiance at the centre: {:?}", &centre[..3]);
 
@@ -43,7 +43,14 @@ fn main() -> anyhow::Result<()> {
     //    exact BRDF and the clustered light loop, over lights of range 0.6 m. A clustered frame
     //    you submit yourself may overflow the cluster lists: read the stats, grow, record again
     //    (`Renderer::render` does this for you).
-    renderer.set_lights(&device, &scene.random_local_lights(7, 500, 0.6, 0.3))?;
+    renderer.set_lights(
+        &device,
+        &scene
+            .random_lights(7, 500)
+            .into_iter()
+            .map(|l| ltc_render::Light { intensity: 0.3, ..l }.with_range(0.6))
+            .collect::<Vec<_>>(),
+    )?;
     let settings =
         FrameSettings { mode: ShadingMode::Brdf, light_loop: LightLoop::Clustered, ..Default::default() };
     let stats = loop {

@@ -86,14 +86,14 @@ pub fn compare_modes(
         let mut s = FrameSettings { mode, ..*settings };
         s.output.view = View::Full;
         renderer.render(d, q, scene, camera, &s)?;
-        let full = renderer.read_radiance(d, q)?;
-        let display = renderer.read_display(d, q)?;
+        let full = renderer.read(d, q, crate::frame::RadianceTarget)?;
+        let display = renderer.read(d, q, crate::frame::DisplayTarget)?;
         s.output.view = View::Specular;
         renderer.resolve_again(d, q, &s);
-        let spec = renderer.read_radiance(d, q)?;
+        let spec = renderer.read(d, q, crate::frame::RadianceTarget)?;
         s.output.view = View::Diffuse;
         renderer.resolve_again(d, q, &s);
-        let diff = renderer.read_radiance(d, q)?;
+        let diff = renderer.read(d, q, crate::frame::RadianceTarget)?;
         out.push((full, display, spec, diff));
     }
     let (b, a) = (out.pop().unwrap_or_default(), out.pop().unwrap_or_default());

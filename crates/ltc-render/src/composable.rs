@@ -1,8 +1,22 @@
-//! The LTC shading functions as a WGSL module that another renderer imports into its own
-//! shaders through [`naga_oil`] (Bevy's shader composer), with its own light loop.
+//! The crate's WGSL modules for another renderer's shaders, through [`naga_oil`] (Bevy's shader
+//! composer): [`add_to`] adds every one of them to a composer, the same modules the crate's own
+//! passes are composed from ([`crate::shaders::modules`]).
 //!
-//! The module `ltc_render::ltc` is `shaders/ltc.wgsl`, the same text the crate's own lighting
-//! and resolve passes are composed from. It declares one binding, the tables' storage buffer
+//! | module | what it holds |
+//! |---|---|
+//! | `ltc_render::constants` | the constants shared with Rust (light types, modes, batch size) |
+//! | `ltc_render::brdf` | GGX D, height-correlated Smith G2, Schlick F, Burley diffuse |
+//! | `ltc_render::ltc` | the LTC tables' binding, lookup and evaluation (below) |
+//! | `ltc_render::frame` | the frame uniform and the G-buffer (group 0), a pixel's surface |
+//! | `ltc_render::lights` | the light record, a light at a shading point, the range window |
+//! | `ltc_render::lights::point`, `::spot`, `::directional` | each type's geometry and culling |
+//! | `ltc_render::lights::types` | the type list: a light's functions by its type code |
+//! | `ltc_render::clusters` | the froxel grid and its culling tests |
+//! | `ltc_render::shading` | the per-light terms in the LTC, exact-BRDF and floor modes |
+//! | `ltc_render::tonemap` | the display tone maps |
+//!
+//! Most renderers need `ltc_render::ltc` alone, with their own light loop. It is
+//! `shaders/ltc.wgsl` and declares one binding, the tables' storage buffer
 //! ([`crate::LtcGpuTables`]), at the [`TableSlot`] the caller picks, and these functions:
 //!
 //! | function | what it is |
@@ -88,8 +102,8 @@ pub fn module_descriptor(slot: TableSlot) -> ComposableModuleDescriptor<'static>
     }
 }
 
-/// Adds the module to `composer`, with the tables at `slot`; shaders composed after it can
-/// `#import ltc_render::ltc`.
+/// Adds every module of the crate to `composer`, with the tables at `slot`; shaders composed
+/// after it can `#import ltc_render::ltc` or any other of them.
 ///
 /// ```
 /// let mut composer = ltc_render::composable::naga_oil::compose::Composer::default();
@@ -98,7 +112,7 @@ pub fn module_descriptor(slot: TableSlot) -> ComposableModuleDescriptor<'static>
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn add_to(composer: &mut Composer, slot: TableSlot) -> Result<(), Box<ComposerError>> {
-    composer.add_composable_module(module_descriptor(slot)).map(|_| ()).map_err(Box::new)
+    crate::shaders::add_modules(composer, slot)
 }
 
 #[cfg(test)]
@@ -197,11 +211,17 @@ fn fs(@builtin(position) frag: vec4<f32>, @location(0) p: vec3<f32>, @location(1
     }
 
     #[test]
-    fn the_crate_s_passes_are_composed_from_the_same_text() {
-        let lighting = crate::shaders::compose(crate::shaders::LIGHTING).expect("composes");
-        let resolve = crate::shaders::compose(crate::shaders::RESOLVE).expect("composes");
-        for line in SOURCE.lines().filter(|l| !l.contains("#define_import_path") && !l.contains("#{")) {
-            assert!(lighting.contains(line) && resolve.contains(line), "not in the crate's passes: {line}");
+    fn every_module_declares_the_path_it_is_added_under() {
+        assert!(SOURCE.contains(&format!("#define_import_path {MODULE_NAME}\n")));
+        for m in crate::shaders::modules() {
+            let declared = m.source.lines().find_map(|l| l.strip_prefix("#define_import_path "));
+            assert_eq!(declared, Some(m.import_path), "{}", m.file);
         }
+        let mut composer = Composer::default();
+        add_to(&mut composer, TableSlot::RENDERER).expect("adds");
+        for m in crate::shaders::modules() {
+            assert!(composer.contains_module(m.import_path), "{}", m.import_path);
+        }
+        assert!(composer.contains_module(crate::shaders::CONSTANTS));
     }
 }

@@ -116,9 +116,6 @@ pub enum RenderError {
         /// The first thing the device refused, as wgpu words it.
         reason: String,
     },
-    /// A shader file name that the crate does not have.
-    #[error(transparent)]
-    Shader(#[from] crate::shaders::UnknownShader),
     /// wgpu reported validation errors.
     #[error("GPU validation error: {0}")]
     Validation(String),

@@ -83,8 +83,8 @@ impl GpuContext {
         down.flags.contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
             && limits.max_storage_buffers_per_shader_stage >= 6
             && limits.max_uniform_buffer_binding_size >= crate::frame::BATCH_BYTES
-            && renderable(crate::passes::DISTANCE_FORMAT)
-            && renderable(crate::passes::RADIANCE_FORMAT_FALLBACK)
+            && renderable(crate::frame::DISTANCE_FORMAT)
+            && renderable(crate::frame::RADIANCE_FORMAT_FALLBACK)
     }
 
     /// Creates the device on a given adapter (for windowed use, an adapter compatible with the

@@ -33,21 +33,23 @@
 //! renderer.set_lights(&gpu.device, &scene.random_lights(42, 1000))?;
 //! let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
 //! renderer.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &FrameSettings::default())?;
-//! let pixels = renderer.read_display(&gpu.device, &gpu.queue)?;
+//! let pixels = renderer.read(&gpu.device, &gpu.queue, ltc_render::frame::DisplayTarget)?;
 //! # Ok::<(), ltc_render::RenderError>(())
 //! ```
 
 #![warn(missing_docs)]
 
+#[cfg(feature = "clap")]
+pub mod cli;
 pub mod compare;
-#[cfg(feature = "naga_oil")]
 pub mod composable;
 pub mod cpu;
+mod domain;
 mod error;
 pub mod frame;
 pub mod gltf;
 mod gpu;
-mod lights;
+pub mod lights;
 pub mod output;
 pub mod passes;
 pub mod readback;
@@ -62,19 +64,18 @@ pub mod timing;
 pub use wgpu;
 
 pub use error::{ReadbackError, RenderError};
-pub use frame::{FrameTargets, LightSet, PixelSums};
+pub use frame::{ClusterStats, FrameTargets, LightSet, PixelSums};
 pub use gpu::GpuContext;
 pub use lights::{
-    random_lights, range_window, spot_attenuation, spot_scale_offset, GpuLight, GpuLightCone, InvalidLight,
-    Light, LightKind, LightRange, SplitMix64, DEFAULT_IRRADIANCE_CUTOFF,
+    InvalidLight, Light, LightKind, LightMix, LightRange, LightType, PerType, DEFAULT_IRRADIANCE_CUTOFF,
 };
-pub use passes::{
-    ClusterStats, GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass, BATCH_SIZE,
-};
+#[doc(hidden)]
+pub use passes::LightFetch;
+pub use passes::{GBufferPass, LightAssignPass, LightingPass, ResolvePass};
 pub use renderer::Renderer;
 pub use scene::{
-    AlphaMode, Bounds, Camera, GpuScene, Instance, LightMix, Material, Mesh, Projection, Scene, TextureUvs,
-    UvTransform, Vertex, GRID_METALLIC, GRID_ROUGHNESS,
+    AlphaMode, Bounds, Camera, GpuScene, Instance, Material, Mesh, Projection, Scene, TextureUvs,
+    UvTransform, Vertex,
 };
 pub use settings::{FrameSettings, LightLoop, Output, ShadingMode, ToneMap, View};
 pub use tables::{LtcGpuTables, TableSizeMismatch, TableSlot};

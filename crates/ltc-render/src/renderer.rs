@@ -1,12 +1,10 @@
 //! [`Renderer`]: the four passes, the frame targets and the light set of one view.
 
 use crate::frame::{
-    check_size, Frame, FrameInputs, FrameTargets, FrameUniform, LightSet, PixelSums, Uploads,
-    INITIAL_CLUSTER_CAPACITY,
+    check_size, ClusterStats, Frame, FrameInputs, FrameTargets, FrameUniform, GBuffer, LightSet,
+    TargetReadback, Uploads, INITIAL_CLUSTER_CAPACITY,
 };
-use crate::passes::{
-    ClusterStats, GBuffer, GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass,
-};
+use crate::passes::{GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass};
 use crate::scene::{Camera, GpuScene};
 use crate::settings::{FrameSettings, LightLoop};
 use crate::timing::{GpuTimer, PassTimes};
@@ -33,7 +31,7 @@ use crate::{Light, LtcGpuTables, RenderError};
 /// let mut encoder = gpu.device.create_command_encoder(&Default::default());
 /// r.encode_frame(&gpu.device, &mut encoder, &gpu_scene, &scene.camera, &settings);
 /// gpu.queue.submit([encoder.finish()]);
-/// let radiance = r.read_radiance(&gpu.device, &gpu.queue)?;
+/// let radiance = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget)?;
 /// # Ok::<(), ltc_render::RenderError>(())
 /// ```
 pub struct Renderer {
@@ -69,7 +67,7 @@ fn validate_lights(lights: &[Light]) -> Result<(), RenderError> {
     for (index, light) in lights.iter().enumerate() {
         light.validate().map_err(|source| RenderError::InvalidLight {
             index,
-            kind: light.kind.name(),
+            kind: light.kind.light_type().name(),
             source,
         })?;
     }
@@ -86,8 +84,7 @@ fn check_device(device: &wgpu::Device) -> Result<(), RenderError> {
 }
 
 impl Renderer {
-    /// Builds the passes for a frame size and a display format, with the light fetch that
-    /// suits the device ([`LightFetch::for_device`]).
+    /// Builds the passes for a frame size and a display format.
     pub fn new(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
@@ -98,15 +95,8 @@ impl Renderer {
     }
 
     /// [`Renderer::new`] with a given light fetch for the brute-force loop (both give the same
-    /// image; [`LightFetch::Lanes`] needs a device with `wgpu::Features::SUBGROUP`).
-    ///
-    /// ```no_run
-    /// # fn f(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<(), ltc_render::RenderError> {
-    /// use ltc_render::{LightFetch, Renderer};
-    /// let r = Renderer::with_light_fetch(device, queue, (256, 256), wgpu::TextureFormat::Rgba8UnormSrgb, LightFetch::Uniform)?;
-    /// assert_eq!(r.light_fetch(), LightFetch::Uniform);
-    /// # Ok(()) }
-    /// ```
+    /// image): the hook of the tests and the benchmark that compare them.
+    #[doc(hidden)]
     pub fn with_light_fetch(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
@@ -136,12 +126,11 @@ impl Renderer {
         let tables = LtcGpuTables::embedded(device);
         let inputs = FrameInputs::new(device);
         let gbuffer_pass = GBufferPass::new(device)?;
-        let assign_pass = LightAssignPass::new(device)?;
+        let assign_pass = LightAssignPass::new(device, &inputs)?;
         let lighting_pass = LightingPass::with_fetch(device, &inputs, &tables, fetch)?;
         let resolve_pass = ResolvePass::new(device, &inputs, &tables, display_format)?;
-        let targets =
-            FrameTargets::new(device, size, display_format, &inputs, &lighting_pass, &resolve_pass)?;
-        let lights = LightSet::new(device, &lighting_pass, &assign_pass, &[], INITIAL_CLUSTER_CAPACITY)?;
+        let targets = FrameTargets::new(device, size, display_format, &inputs)?;
+        let lights = LightSet::new(device, &inputs, &[], INITIAL_CLUSTER_CAPACITY)?;
         Ok(Self {
             timer: GpuTimer::new(device, queue),
             tables,
@@ -157,6 +146,7 @@ impl Renderer {
     }
 
     /// The light fetch of the brute-force loop.
+    #[doc(hidden)]
     pub fn light_fetch(&self) -> LightFetch {
         self.lighting_pass.fetch()
     }
@@ -193,14 +183,7 @@ impl Renderer {
         if size == self.size() {
             return Ok(());
         }
-        self.targets = FrameTargets::new(
-            device,
-            size,
-            self.resolve_pass.display_format(),
-            &self.inputs,
-            &self.lighting_pass,
-            &self.resolve_pass,
-        )?;
+        self.targets = FrameTargets::new(device, size, self.resolve_pass.display_format(), &self.inputs)?;
         Ok(())
     }
 
@@ -216,7 +199,7 @@ impl Renderer {
     /// A new light set for lights already validated.
     fn rebuild_lights(&mut self, device: &wgpu::Device, lights: &[Light]) -> Result<(), RenderError> {
         let capacity = self.lights.cluster_capacity();
-        self.lights = LightSet::new(device, &self.lighting_pass, &self.assign_pass, lights, capacity)?;
+        self.lights = LightSet::new(device, &self.inputs, lights, capacity)?;
         Ok(())
     }
 
@@ -247,7 +230,7 @@ impl Renderer {
     }
 
     fn frame(&self) -> Frame<'_> {
-        Frame { targets: &self.targets, lights: &self.lights, tables: &self.tables }
+        Frame { inputs: &self.inputs, targets: &self.targets, lights: &self.lights, tables: &self.tables }
     }
 
     /// Records a whole frame: G-buffer, (light assignment,) lighting in `settings.mode`,
@@ -279,7 +262,7 @@ impl Renderer {
     fn upload_lighting<'a>(&'a self, uploads: &mut Uploads<'a>, camera: &Camera, settings: &FrameSettings) {
         let size = self.size();
         uploads.write(&self.inputs.uniform, bytemuck::bytes_of(&FrameUniform::new(camera, size.0, size.1)));
-        self.resolve_pass.upload(uploads, settings.mode, &settings.output);
+        self.resolve_pass.upload(uploads, &self.inputs, settings.mode, &settings.output);
         if settings.light_loop == LightLoop::Clustered {
             self.assign_pass.upload(uploads, camera, size, &self.lights);
         }
@@ -344,14 +327,14 @@ impl Renderer {
             if !stats.overflowed {
                 return Ok(());
             }
-            self.lights.grow_clusters(device, &self.lighting_pass, &self.assign_pass, stats.total)?;
+            self.lights.grow_clusters(device, &self.inputs, stats.total)?;
         }
         Err(RenderError::ClusterListsUnsettled { capacity: self.lights.cluster_capacity() })
     }
 
     /// Reads the light-assignment statistics of the last submitted clustered frame (blocks).
     pub fn read_cluster_stats(&mut self, device: &wgpu::Device) -> Result<ClusterStats, RenderError> {
-        let s = self.assign_pass.read_stats(device)?;
+        let s = self.lights.read_cluster_stats(device)?;
         self.last_cluster_stats = Some(s);
         Ok(s)
     }
@@ -365,7 +348,7 @@ impl Renderer {
     /// power of two), for callers that submit clustered frames themselves and see
     /// [`ClusterStats::overflowed`]. [`Renderer::render`] grows them by itself.
     pub fn set_cluster_capacity(&mut self, device: &wgpu::Device, refs: u32) -> Result<(), RenderError> {
-        self.lights.grow_clusters(device, &self.lighting_pass, &self.assign_pass, refs)
+        self.lights.grow_clusters(device, &self.inputs, refs)
     }
 
     /// Re-runs only the resolve over the last sums, with another output (e.g. another
@@ -374,7 +357,7 @@ impl Renderer {
         let mut encoder =
             device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("resolve") });
         let mut uploads = Uploads::default();
-        self.resolve_pass.upload(&mut uploads, settings.mode, &settings.output);
+        self.resolve_pass.upload(&mut uploads, &self.inputs, settings.mode, &settings.output);
         uploads.record(device, &mut encoder);
         self.resolve_pass.encode(&mut encoder, &self.frame(), None);
         queue.submit([encoder.finish()]);
@@ -400,64 +383,20 @@ impl Renderer {
         self.targets.display_view()
     }
 
-    /// Linear radiance of the last frame, RGBA per pixel, rows top to bottom (half floats
-    /// widened where the device keeps radiance in [`crate::passes::RADIANCE_FORMAT_FALLBACK`]).
-    pub fn read_radiance(
+    /// Reads a target of the last frame back (blocks until the GPU is done): the radiance, the
+    /// display image, the per-pixel sums or the G-buffer ([`TargetReadback`]).
+    ///
+    /// ```no_run
+    /// # fn f(r: &ltc_render::Renderer, d: &wgpu::Device, q: &wgpu::Queue) -> Result<(), ltc_render::RenderError> {
+    /// let rgba = r.read(d, q, ltc_render::frame::RadianceTarget)?;
+    /// # Ok(()) }
+    /// ```
+    pub fn read<T: TargetReadback>(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-    ) -> Result<Vec<[f32; 4]>, RenderError> {
-        use crate::readback::{f16s, f32s, read_texture};
-        let texture = self.radiance_texture();
-        let values = if texture.format() == crate::passes::RADIANCE_FORMAT {
-            f32s(&read_texture(device, queue, texture, 16)?)
-        } else {
-            f16s(&read_texture(device, queue, texture, 8)?)
-        };
-        Ok(values.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect())
-    }
-
-    /// The display target's bytes (4 per pixel).
-    pub fn read_display(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, RenderError> {
-        crate::readback::read_texture(device, queue, self.display_texture(), 4)
-    }
-
-    /// The per-pixel sums of the last frame, rows top to bottom.
-    pub fn read_sums(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<Vec<PixelSums>, RenderError> {
-        self.targets.read_sums(device, queue)
-    }
-
-    /// Lights the clustered loop tested at each pixel in the last frame (0 everywhere after a
-    /// brute-force frame), rows top to bottom.
-    pub fn read_light_counts(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<Vec<u32>, RenderError> {
-        Ok(self.read_sums(device, queue)?.iter().map(|s| s.lights_tested).collect())
-    }
-
-    /// The G-buffer of the last frame, decoded.
-    pub fn read_gbuffer(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<crate::cpu::GBufferData, RenderError> {
-        use crate::readback::{f16s, f32s, read_texture};
-        let four = |v: Vec<f32>| v.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect::<Vec<_>>();
-        let g = self.gbuffer();
-        let (width, height) = self.size();
-        Ok(crate::cpu::GBufferData {
-            width,
-            height,
-            normal_roughness: four(f16s(&read_texture(device, queue, &g.normal_roughness.0, 8)?)),
-            base_metallic: four(f16s(&read_texture(device, queue, &g.base_metallic.0, 8)?)),
-            emissive: four(f16s(&read_texture(device, queue, &g.emissive.0, 8)?)),
-            distance: f32s(&read_texture(device, queue, &g.distance.0, 4)?),
-        })
+        target: T,
+    ) -> Result<T::Data, RenderError> {
+        target.read(&self.targets, device, queue)
     }
 }

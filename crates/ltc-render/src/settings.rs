@@ -112,7 +112,7 @@ named_enum! {
     /// ```
     LightLoop, "light loop" {
         /// Every light at every pixel (the chapter's loop), in batches of
-        /// [`crate::BATCH_SIZE`] lights per dispatch.
+        /// [`crate::frame::BATCH_SIZE`] lights per dispatch.
         #[default]
         BruteForce = ("brute-force", 0, "LOOP_BRUTE_FORCE"),
         /// Only the lights of the pixel's view-space cluster: a light-assignment pass builds the

@@ -1,70 +1,153 @@
-//! The WGSL sources, embedded at build time, and how the passes compose them.
+//! The WGSL sources, embedded at build time, and the one composer that joins them.
 //!
-//! WGSL has no `#include`: a pipeline's module is its entry file preceded by every file it
-//! needs, in dependency order. [`MODULES`] is the one place where each file's needs are written;
-//! [`compose`] follows them. The constants that Rust and WGSL share (batch size, mode, loop,
-//! view, tone-map and alpha-mode codes) are not written in any WGSL file: [`constants`] generates
-//! them (and the largest half float, HALF_MAX) from the Rust definitions, ahead of every
-//! composed module.
+//! Every file of `shaders/` names what it uses with naga_oil's `#import`; the importable ones
+//! declare their path with `#define_import_path` ([`MODULES`]). [`composer`] adds them all to
+//! a naga_oil [`Composer`], and [`compose`] makes the module of one pass's entry file
+//! ([`Entry`]) with its shader defs ([`LIGHT_LANES`]): naga IR that wgpu takes as it is. The
+//! constants that Rust and WGSL share (batch size, light types, mode, loop, view, tone-map and
+//! alpha-mode codes, the largest half float) are not written in any WGSL file: [`constants`]
+//! generates the module `ltc_render::constants` from the Rust definitions.
+//!
+//! Renderers of their own import the same modules through [`crate::composable`].
 
+use crate::lights::LightType;
 use crate::settings::{LightLoop, ShadingMode, ToneMap, View};
+use crate::TableSlot;
+use naga_oil::compose::{
+    ComposableModuleDescriptor, Composer, ComposerError, NagaModuleDescriptor, ShaderDefValue, ShaderLanguage,
+};
+use std::collections::HashMap;
 
-/// Every WGSL file of `shaders/` with the files it needs (directly), by name.
-///
-/// Libraries declare functions and types; `frame.wgsl`, `ltc.wgsl` and the entry files also
-/// declare bindings. `ltc.wgsl` is also the naga_oil module `ltc_render::ltc` that other
-/// renderers import ([`crate::TableSlot`]): its `#define_import_path` line is dropped here and
-/// its slot's shader defs are replaced by [`crate::TableSlot::RENDERER`]. The entry files are `lighting.wgsl`, `light_assign.wgsl`, `resolve.wgsl`
-/// and `gbuffer.wgsl`.
-pub const MODULES: &[(&str, &str, &[&str])] = &[
-    ("brdf.wgsl", include_str!("../shaders/brdf.wgsl"), &[]),
-    ("frame.wgsl", include_str!("../shaders/frame.wgsl"), &["ltc.wgsl"]),
-    ("ltc.wgsl", include_str!("../shaders/ltc.wgsl"), &[]),
-    ("lights.wgsl", include_str!("../shaders/lights.wgsl"), &[]),
-    ("tonemap.wgsl", include_str!("../shaders/tonemap.wgsl"), &[]),
-    ("clusters.wgsl", include_str!("../shaders/clusters.wgsl"), &["lights.wgsl"]),
-    (
-        "shading.wgsl",
-        include_str!("../shaders/shading.wgsl"),
-        &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "lights.wgsl"],
-    ),
-    ("lighting.wgsl", include_str!("../shaders/lighting.wgsl"), &["shading.wgsl", "clusters.wgsl"]),
-    ("light_assign.wgsl", include_str!("../shaders/light_assign.wgsl"), &["clusters.wgsl"]),
-    (
-        "resolve.wgsl",
-        include_str!("../shaders/resolve.wgsl"),
-        &["frame.wgsl", "brdf.wgsl", "ltc.wgsl", "tonemap.wgsl"],
-    ),
-    ("gbuffer.wgsl", include_str!("../shaders/gbuffer.wgsl"), &[]),
+/// An importable WGSL module of the crate: its naga_oil import path, its file in `shaders/`
+/// and its text.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ModuleSource {
+    /// The path shaders `#import`, e.g. `ltc_render::lights::spot`.
+    pub import_path: &'static str,
+    /// The file, relative to `shaders/`.
+    pub file: &'static str,
+    /// The WGSL text.
+    pub source: &'static str,
+}
+
+/// The import path of the generated constants ([`constants`]).
+pub const CONSTANTS: &str = "ltc_render::constants";
+
+macro_rules! module {
+    ($path:literal, $file:literal) => {
+        ModuleSource { import_path: $path, file: $file, source: include_str!(concat!("../shaders/", $file)) }
+    };
+}
+
+/// The importable modules of `shaders/`, each after those it imports, apart from the generated
+/// [`CONSTANTS`] (first) and the light types' own modules, which the type table holds
+/// ([`modules`] puts them in their place).
+pub const MODULES: [ModuleSource; 8] = [
+    module!("ltc_render::brdf", "brdf.wgsl"),
+    module!("ltc_render::ltc", "ltc.wgsl"),
+    module!("ltc_render::frame", "frame.wgsl"),
+    module!("ltc_render::lights", "lights.wgsl"),
+    module!("ltc_render::clusters", "clusters.wgsl"),
+    module!("ltc_render::shading", "shading.wgsl"),
+    module!("ltc_render::lights::types", "lights/types.wgsl"),
+    module!("ltc_render::tonemap", "tonemap.wgsl"),
 ];
 
-/// The entry file of the lighting pass (one entry point, `lighting`).
-pub const LIGHTING: &str = "lighting.wgsl";
-/// The entry file of the light-assignment pass (`cluster_count`, `cluster_scan`, `cluster_fill`).
-pub const LIGHT_ASSIGN: &str = "light_assign.wgsl";
-/// The entry file of the resolve pass (`vs_fullscreen`, `fs_resolve`).
-pub const RESOLVE: &str = "resolve.wgsl";
-/// The entry file of the G-buffer pass (`vs_gbuffer`, `fs_gbuffer`).
-pub const GBUFFER: &str = "gbuffer.wgsl";
+/// Every importable module in the order a composer takes them (each after those it imports):
+/// [`MODULES`] with each light type's module ([`LightType::ALL`]) before the type list,
+/// `ltc_render::lights::types`. [`CONSTANTS`] is generated and not among them.
+///
+/// ```
+/// let names: Vec<_> = ltc_render::shaders::modules().iter().map(|m| m.import_path).collect();
+/// assert!(names.contains(&"ltc_render::lights::spot"));
+/// let at = |n: &str| names.iter().position(|m| *m == n);
+/// assert!(at("ltc_render::lights::spot") < at("ltc_render::lights::types"));
+/// ```
+pub fn modules() -> Vec<ModuleSource> {
+    let types =
+        MODULES.iter().position(|m| m.import_path == "ltc_render::lights::types").unwrap_or(MODULES.len());
+    let mut all = MODULES[..types].to_vec();
+    for t in LightType::ALL {
+        let (import_path, file, source) = t.info().wgsl_module;
+        all.push(ModuleSource { import_path, file, source });
+    }
+    all.extend_from_slice(&MODULES[types..]);
+    all
+}
 
-/// A file name that is not in [`MODULES`].
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("`{0}` is not a shader file of ltc-render (see ltc_render::shaders::MODULES)")]
-pub struct UnknownShader(pub String);
+/// A shader that naga_oil could not compose, with its report (file, line and the reason).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ComposeError(pub String);
 
-/// The WGSL constants shared with Rust, generated from the Rust definitions.
+/// A pass's entry file: composed into a module of its own, not imported.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Entry {
+    /// The lighting pass (one entry point, `lighting`).
+    Lighting,
+    /// The light-assignment pass (`cluster_count`, `cluster_scan`, `cluster_fill`).
+    LightAssign,
+    /// The resolve pass (`vs_fullscreen`, `fs_resolve`).
+    Resolve,
+    /// The G-buffer pass (`vs_gbuffer`, `fs_gbuffer`).
+    GBuffer,
+}
+
+impl Entry {
+    /// Every entry file.
+    pub const ALL: [Entry; 4] = [Entry::Lighting, Entry::LightAssign, Entry::Resolve, Entry::GBuffer];
+
+    /// Returns the entry file, relative to `shaders/`.
+    pub fn file(self) -> &'static str {
+        match self {
+            Entry::Lighting => "lighting.wgsl",
+            Entry::LightAssign => "light_assign.wgsl",
+            Entry::Resolve => "resolve.wgsl",
+            Entry::GBuffer => "gbuffer.wgsl",
+        }
+    }
+
+    /// Returns the entry file's text.
+    pub fn source(self) -> &'static str {
+        match self {
+            Entry::Lighting => include_str!("../shaders/lighting.wgsl"),
+            Entry::LightAssign => include_str!("../shaders/light_assign.wgsl"),
+            Entry::Resolve => include_str!("../shaders/resolve.wgsl"),
+            Entry::GBuffer => include_str!("../shaders/gbuffer.wgsl"),
+        }
+    }
+}
+
+/// The shader def of the lighting pass's lane fetch: brute-force lights loaded one per SIMD
+/// lane and broadcast with subgroup operations, which the renderer chooses for CPU adapters.
+pub const LIGHT_LANES: &str = "LIGHT_LANES";
+
+/// The pipeline-constant key of `SHADING_MODE` (shading.wgsl): its `@id`, since naga_oil renames
+/// the overrides of an imported module but keeps their ids.
+pub const SHADING_MODE_KEY: &str = "0";
+
+/// The module `ltc_render::constants`: the WGSL constants shared with Rust, generated from the
+/// Rust definitions.
 ///
 /// ```
 /// let c = ltc_render::shaders::constants();
+/// assert!(c.starts_with("#define_import_path ltc_render::constants"));
 /// assert!(c.contains("const BATCH_SIZE: u32 = 1024u;"));
+/// assert!(c.contains("const LIGHT_SPOT: u32 = 1u;"));
 /// assert!(c.contains("const MODE_BRDF: u32 = 1u;"));
 /// ```
 pub fn constants() -> String {
-    let mut s = String::from("// Generated by ltc_render::shaders::constants from the Rust definitions.\n");
+    let mut s = format!("#define_import_path {CONSTANTS}\n");
+    s.push_str("// Generated by ltc_render::shaders::constants from the Rust definitions.\n");
     s.push_str(&format!("const HALF_MAX: f32 = {:?};\n", crate::scene::HALF_MAX));
     let mut add = |name: &str, value: u32| s.push_str(&format!("const {name}: u32 = {value}u;\n"));
-    add("BATCH_SIZE", crate::BATCH_SIZE);
-    add("LANE_COUNT", crate::LightFetch::LANES);
+    add("BATCH_SIZE", crate::frame::BATCH_SIZE);
+    add("LANE_COUNT", LANE_COUNT);
+    add("LIGHT_TYPE_COUNT", LightType::COUNT as u32);
+    add("LIGHT_CLUSTERED_TYPES", LightType::ALL.iter().filter(|t| t.is_clustered()).count() as u32);
+    for (name, value) in crate::lights::wgsl_constants() {
+        add(name, value);
+    }
     for list in [
         ShadingMode::WGSL_CONSTANTS,
         LightLoop::WGSL_CONSTANTS,
@@ -72,7 +155,6 @@ pub fn constants() -> String {
         ToneMap::WGSL_CONSTANTS,
         crate::scene::AlphaMode::WGSL_CONSTANTS,
         crate::scene::TEXTURE_FLAGS,
-        crate::lights::LIGHT_KIND_CONSTANTS,
     ] {
         for &(name, value) in list {
             add(name, value);
@@ -81,112 +163,84 @@ pub fn constants() -> String {
     s
 }
 
-fn source(name: &str) -> Result<(&'static str, &'static [&'static str]), UnknownShader> {
-    MODULES
-        .iter()
-        .find(|(n, _, _)| *n == name)
-        .map(|&(_, text, deps)| (text, deps))
-        .ok_or_else(|| UnknownShader(name.to_string()))
+/// Lanes per subgroup that the lane fetch needs (the shaders' `LANE_COUNT`).
+pub(crate) const LANE_COUNT: u32 = 8;
+
+fn descriptor<'a>(
+    m: &ModuleSource,
+    source: &'a str,
+    defs: &HashMap<String, ShaderDefValue>,
+) -> ComposableModuleDescriptor<'a> {
+    ComposableModuleDescriptor {
+        source,
+        file_path: m.file,
+        language: ShaderLanguage::Wgsl,
+        as_name: Some(m.import_path.to_string()),
+        additional_imports: &[],
+        shader_defs: defs.clone(),
+    }
 }
 
-/// The files a module consists of, in order: every dependency before the files that need it,
-/// each once, the entry file last.
+/// Adds every module of the crate to `composer` ([`CONSTANTS`] and [`modules`]), with the LTC
+/// tables' binding at `slot`; shaders composed after it can `#import` any of them.
+pub fn add_modules(composer: &mut Composer, slot: TableSlot) -> Result<(), Box<ComposerError>> {
+    let defs: HashMap<String, ShaderDefValue> =
+        slot.shader_defs().into_iter().map(|(k, v)| (k.to_string(), ShaderDefValue::UInt(v))).collect();
+    let generated = constants();
+    let constants_module = ModuleSource { import_path: CONSTANTS, file: "constants.wgsl", source: "" };
+    composer.add_composable_module(descriptor(&constants_module, &generated, &defs)).map_err(Box::new)?;
+    for m in modules() {
+        composer.add_composable_module(descriptor(&m, m.source, &defs)).map_err(Box::new)?;
+    }
+    Ok(())
+}
+
+/// A composer holding every module of the crate with the tables at `slot`. Validation is
+/// wgpu's (the device's capabilities decide what a module may use), so the composer checks
+/// none.
+pub fn composer(slot: TableSlot) -> Result<Composer, Box<ComposerError>> {
+    let mut composer = Composer::non_validating();
+    add_modules(&mut composer, slot)?;
+    Ok(composer)
+}
+
+/// Composes the module of a pass's entry file with shader defs (`#ifdef NAME` blocks kept for
+/// the names in `defs`), the tables at the renderer's slot ([`TableSlot::RENDERER`]).
 ///
 /// ```
-/// let files = ltc_render::shaders::files_of("lighting.wgsl")?;
-/// assert_eq!(files.last(), Some(&"lighting.wgsl"));
-/// assert!(files.iter().position(|f| *f == "brdf.wgsl") < files.iter().position(|f| *f == "shading.wgsl"));
-/// # Ok::<(), ltc_render::shaders::UnknownShader>(())
+/// use ltc_render::shaders::{compose, Entry, LIGHT_LANES};
+/// let m = compose(Entry::GBuffer, &[])?;
+/// assert!(m.entry_points.iter().any(|e| e.name == "fs_gbuffer"));
+/// # Ok::<(), ltc_render::shaders::ComposeError>(())
 /// ```
-pub fn files_of(entry: &str) -> Result<Vec<&'static str>, UnknownShader> {
-    fn visit(name: &str, out: &mut Vec<&'static str>) -> Result<(), UnknownShader> {
-        let (_, deps) = source(name)?;
-        for d in deps {
-            visit(d, out)?;
-        }
-        let own = MODULES.iter().find(|(n, _, _)| *n == name).map(|(n, _, _)| *n);
-        if let Some(n) = own {
-            if !out.contains(&n) {
-                out.push(n);
-            }
-        }
-        Ok(())
-    }
-    let mut out = vec![];
-    visit(entry, &mut out)?;
-    Ok(out)
+pub fn compose(entry: Entry, defs: &[&str]) -> Result<naga::Module, ComposeError> {
+    let mut composer = Composer::non_validating();
+    add_modules(&mut composer, TableSlot::RENDERER).map_err(|e| ComposeError(e.emit_to_string(&composer)))?;
+    composer
+        .make_naga_module(NagaModuleDescriptor {
+            source: entry.source(),
+            file_path: entry.file(),
+            shader_defs: defs.iter().map(|d| (d.to_string(), ShaderDefValue::Bool(true))).collect(),
+            ..Default::default()
+        })
+        .map_err(|e| ComposeError(e.emit_to_string(&composer)))
 }
 
-/// A file as it enters a module: the naga_oil directive dropped, the shader defs of the
-/// tables' slot replaced by the renderer's own slot.
-fn preprocess(text: &str, defs: &[&str]) -> String {
-    let mut out = String::with_capacity(text.len());
-    // Lines between `#ifdef NAME` and `#else` / `#endif` (naga_oil's syntax, not nested) are
-    // kept when NAME is among `defs`, those after `#else` when it is not.
-    let mut keep = true;
-    for line in text.lines() {
-        let directive = line.trim_start();
-        if directive.starts_with("#define_import_path") {
-            continue;
-        }
-        if let Some(name) = directive.strip_prefix("#ifdef ") {
-            keep = defs.contains(&name.trim());
-            continue;
-        }
-        if directive.starts_with("#else") {
-            keep = !keep;
-            continue;
-        }
-        if directive.starts_with("#endif") {
-            keep = true;
-            continue;
-        }
-        if !keep {
-            continue;
-        }
-        let mut line = line.to_string();
-        for (name, value) in crate::TableSlot::RENDERER.shader_defs() {
-            line = line.replace(&format!("#{{{name}}}"), &value.to_string());
-        }
-        out.push_str(&line);
-        out.push('\n');
-    }
-    out
-}
-
-/// The module of an entry file: [`constants`], then [`files_of`] concatenated.
+/// [`compose`] written back as WGSL (naga's writer), for reading or for tools that take text.
 ///
 /// ```
-/// let src = ltc_render::shaders::compose("gbuffer.wgsl")?;
-/// assert!(src.contains("fn fs_gbuffer"));
-/// assert!(ltc_render::shaders::compose("nope.wgsl").is_err());
-/// # Ok::<(), ltc_render::shaders::UnknownShader>(())
+/// use ltc_render::shaders::{compose_wgsl, Entry, LIGHT_LANES};
+/// assert!(!compose_wgsl(Entry::Lighting, &[])?.contains("subgroupBroadcast("));
+/// assert!(compose_wgsl(Entry::Lighting, &[LIGHT_LANES])?.contains("subgroupBroadcast("));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn compose(entry: &str) -> Result<String, UnknownShader> {
-    compose_with(entry, &[])
+pub fn compose_wgsl(entry: Entry, defs: &[&str]) -> Result<String, Box<dyn std::error::Error>> {
+    let module = compose(entry, defs)?;
+    let info =
+        naga::valid::Validator::new(naga::valid::ValidationFlags::empty(), naga::valid::Capabilities::all())
+            .validate(&module)?;
+    Ok(naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())?)
 }
-
-/// [`compose`] with shader defs: the `#ifdef NAME` blocks of the files are kept for the names
-/// in `defs` ([`LIGHT_LANES`] is the one the crate's shaders use).
-///
-/// ```
-/// use ltc_render::shaders::{compose, compose_with, LIGHTING, LIGHT_LANES};
-/// assert!(!compose(LIGHTING)?.contains("subgroupBroadcast("));
-/// assert!(compose_with(LIGHTING, &[LIGHT_LANES])?.contains("subgroupBroadcast("));
-/// # Ok::<(), ltc_render::shaders::UnknownShader>(())
-/// ```
-pub fn compose_with(entry: &str, defs: &[&str]) -> Result<String, UnknownShader> {
-    let mut s = constants();
-    for name in files_of(entry)? {
-        s.push_str(&format!("// ---- {name} ----\n"));
-        s.push_str(&preprocess(source(name)?.0, defs));
-    }
-    Ok(s)
-}
-
-/// The shader def of the lighting pass's lane fetch ([`crate::LightFetch::Lanes`]): brute-force
-/// lights loaded one per SIMD lane and broadcast with subgroup operations.
-pub const LIGHT_LANES: &str = "LIGHT_LANES";
 
 /// The checks wgpu adds to the crate's own shaders: bounds checks on every access, but no
 /// iteration counter in every loop (`force_loop_bounding`). Each loop of these shaders ends by
@@ -197,22 +251,19 @@ pub const LIGHT_LANES: &str = "LIGHT_LANES";
 pub const RUNTIME_CHECKS: wgpu::ShaderRuntimeChecks =
     wgpu::ShaderRuntimeChecks { force_loop_bounding: false, ..wgpu::ShaderRuntimeChecks::checked() };
 
-pub(crate) fn module(device: &wgpu::Device, entry: &str) -> Result<wgpu::ShaderModule, UnknownShader> {
-    module_with(device, entry, &[])
-}
-
-pub(crate) fn module_with(
-    device: &wgpu::Device,
-    entry: &str,
-    defs: &[&str],
-) -> Result<wgpu::ShaderModule, UnknownShader> {
+/// The shader module of a pass on `device`. The crate's own shaders always compose (the tests
+/// compose every entry with every def); a failure is a bug of this crate, reported as a panic.
+pub(crate) fn module(device: &wgpu::Device, entry: Entry, defs: &[&str]) -> wgpu::ShaderModule {
+    let module = compose(entry, defs).unwrap_or_else(|e| {
+        panic!("ltc-render's {} does not compose (a bug of ltc-render): {e}", entry.file())
+    });
     let desc = wgpu::ShaderModuleDescriptor {
-        label: Some(entry),
-        source: wgpu::ShaderSource::Wgsl(compose_with(entry, defs)?.into()),
+        label: Some(entry.file()),
+        source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
     };
     // SAFETY: the modules are the crate's own WGSL (never user input), every loop in them is
     // bounded (see RUNTIME_CHECKS), and bounds checks stay on.
-    Ok(unsafe { device.create_shader_module_trusted(desc, RUNTIME_CHECKS) })
+    unsafe { device.create_shader_module_trusted(desc, RUNTIME_CHECKS) }
 }
 
 #[cfg(test)]
@@ -220,23 +271,28 @@ mod tests {
     use super::*;
 
     /// A composed module and naga's layout of its types.
-    fn layout_of(entry: &str) -> (naga::Module, naga::proc::Layouter) {
-        let src = compose(entry).expect("composes");
-        let module = naga::front::wgsl::parse_str(&src)
-            .unwrap_or_else(|e| panic!("{entry}: {}", e.emit_to_string(&src)));
+    fn layout_of(entry: Entry) -> (naga::Module, naga::proc::Layouter) {
+        let module = compose(entry, &[]).unwrap_or_else(|e| panic!("{entry:?}: {e}"));
         let mut layouter = naga::proc::Layouter::default();
         layouter.update(module.to_ctx()).expect("layout");
         (module, layouter)
     }
 
+    /// Whether a type name of a composed module is `name` (naga_oil decorates imported names
+    /// with their module).
+    fn is_named(type_name: &str, name: &str) -> bool {
+        type_name == name
+            || type_name.strip_prefix(name).is_some_and(|rest| rest.starts_with("X_naga_oil_mod_X"))
+    }
+
     /// Size, alignment-padded, and member offsets of a WGSL struct by name.
-    fn wgsl_struct(entry: &str, name: &str) -> (u32, Vec<(String, u32)>) {
+    fn wgsl_struct(entry: Entry, name: &str) -> (u32, Vec<(String, u32)>) {
         let (module, layouter) = layout_of(entry);
         let (h, ty) = module
             .types
             .iter()
-            .find(|(_, t)| t.name.as_deref() == Some(name))
-            .unwrap_or_else(|| panic!("{entry}: no struct {name}"));
+            .find(|(_, t)| t.name.as_deref().is_some_and(|n| is_named(n, name)))
+            .unwrap_or_else(|| panic!("{entry:?}: no struct {name}"));
         let naga::TypeInner::Struct { members, .. } = &ty.inner else { panic!("{name} is not a struct") };
         let offsets = members.iter().map(|m| (m.name.clone().unwrap_or_default(), m.offset)).collect();
         (layouter[h].size, offsets)
@@ -256,16 +312,17 @@ mod tests {
 
     #[test]
     fn rust_structs_have_the_layout_of_the_wgsl_structs_they_mirror() {
-        use crate::frame::{BatchUniform, FrameUniform};
-        use crate::passes::{CameraUniform, ClusterStatsRaw, GridUniform, ResolveUniform};
-        mirrors!(FrameUniform, LIGHTING, "Frame", [camera_pos, forward, right, up, size]);
-        mirrors!(crate::GpuLight, LIGHTING, "Light", [position_range, intensity]);
-        mirrors!(BatchUniform, LIGHTING, "Batch", [first, count, spot_begin, directional_begin]);
-        mirrors!(GridUniform, LIGHTING, "ClusterGrid", [dims, view, proj, limits, lights]);
-        mirrors!(GridUniform, LIGHT_ASSIGN, "ClusterGrid", [dims, view, proj, limits, lights]);
-        mirrors!(ClusterStatsRaw, LIGHT_ASSIGN, "ClusterStats", [total, max_count, overflow, capacity]);
+        use crate::frame::{BatchUniform, ClusterStatsRaw, FrameUniform, GridUniform, ResolveUniform};
+        use crate::passes::CameraUniform;
+        use Entry::{GBuffer, LightAssign, Lighting, Resolve};
+        mirrors!(FrameUniform, Lighting, "Frame", [camera_pos, forward, right, up, size]);
+        mirrors!(crate::lights::GpuLight, Lighting, "Light", [position_range, intensity]);
+        mirrors!(BatchUniform, Lighting, "Batch", [first, count, type_begin]);
+        mirrors!(GridUniform, Lighting, "ClusterGrid", [dims, view, proj, limits, type_begin]);
+        mirrors!(GridUniform, LightAssign, "ClusterGrid", [dims, view, proj, limits, type_begin]);
+        mirrors!(ClusterStatsRaw, LightAssign, "ClusterStats", [total, max_count, overflow, capacity]);
         // The tables' header, then the nodes (a runtime-sized array) right after it.
-        let (_, members) = wgsl_struct(LIGHTING, "LtcTables");
+        let (_, members) = wgsl_struct(Lighting, "LtcTables");
         let header = std::mem::size_of::<crate::tables::LtcTablesHeader>() as u32;
         assert_eq!(
             members,
@@ -275,11 +332,11 @@ mod tests {
                 ("nodes".to_string(), header),
             ]
         );
-        mirrors!(ResolveUniform, RESOLVE, "Resolve", [flags, params]);
-        mirrors!(CameraUniform, GBUFFER, "Camera", [view_proj, position, forward]);
+        mirrors!(ResolveUniform, Resolve, "Resolve", [flags, params]);
+        mirrors!(CameraUniform, GBuffer, "Camera", [view_proj, position, forward]);
         mirrors!(
             crate::scene::MaterialUniform,
-            GBUFFER,
+            GBuffer,
             "MaterialUniform",
             [base_color, emissive_roughness, params, flags, uv]
         );
@@ -292,35 +349,36 @@ mod tests {
         struct Short {
             camera_pos: [f32; 4],
         }
-        let r = std::panic::catch_unwind(|| mirrors!(Short, LIGHTING, "Frame", [camera_pos]));
+        let r = std::panic::catch_unwind(|| mirrors!(Short, Entry::Lighting, "Frame", [camera_pos]));
         assert!(r.is_err());
     }
 
     #[test]
-    fn every_module_is_plain_wgsl_after_preprocessing() {
-        for (name, _, _) in MODULES {
-            let src = compose(name).expect("composes");
-            assert!(!src.contains("#{") && !src.contains("#define"), "{name}: a naga_oil directive is left");
+    fn every_entry_composes_with_the_tables_at_the_renderers_slot() {
+        for entry in Entry::ALL {
+            compose(entry, &[]).unwrap_or_else(|e| panic!("{entry:?}: {e}"));
         }
-        let lighting = compose(LIGHTING).expect("composes");
-        let slot = crate::TableSlot::RENDERER;
-        let decl = format!("@group({}) @binding({}) var<storage, read> ltc_tables", slot.group, slot.binding);
-        assert!(lighting.contains(&decl), "{decl}");
+        let lighting = compose(Entry::Lighting, &[]).expect("composes");
+        let slot = TableSlot::RENDERER;
+        let tables = lighting
+            .global_variables
+            .iter()
+            .find(|(_, g)| g.name.as_deref().is_some_and(|n| is_named(n, "ltc_tables")))
+            .and_then(|(_, g)| g.binding);
+        assert_eq!(tables, Some(naga::ResourceBinding { group: slot.group, binding: slot.binding }));
     }
 
+    /// No struct member of a module ends in a digit (`d2`, `f0`): naga_oil 0.23 loses such a
+    /// member of a struct imported from another module ("invalid field accessor").
     #[test]
-    fn compose_refuses_an_unknown_file_and_orders_dependencies() {
-        assert_eq!(compose("missing.wgsl"), Err(UnknownShader("missing.wgsl".into())));
-        for (name, _, deps) in MODULES {
-            let files = files_of(name).expect("known");
-            let at = |f: &str| files.iter().position(|x| *x == f).expect("listed");
-            for d in *deps {
-                assert!(at(d) < at(name), "{d} must come before {name}");
+    fn no_struct_member_ends_in_a_digit() {
+        for m in modules() {
+            for line in m.source.lines().map(str::trim_start) {
+                let Some((name, _)) = line.split_once(": ") else { continue };
+                let member = name.chars().all(|c| c.is_alphanumeric() || c == '_') && !line.starts_with("//");
+                let ends_in_digit = name.chars().last().is_some_and(|c| c.is_ascii_digit());
+                assert!(!(member && ends_in_digit && line.ends_with(',')), "{}: member `{name}`", m.file);
             }
-            let mut unique = files.clone();
-            unique.sort();
-            unique.dedup();
-            assert_eq!(unique.len(), files.len(), "{name}: a file composed twice");
         }
     }
 
@@ -328,12 +386,20 @@ mod tests {
     /// some shader.
     #[test]
     fn no_wgsl_constant_is_unused() {
-        let all: String = MODULES.iter().map(|(_, text, _)| *text).collect::<Vec<_>>().join("\n");
+        let texts: Vec<&str> =
+            modules().iter().map(|m| m.source).chain(Entry::ALL.iter().map(|e| e.source())).collect();
+        // Uses, not imports: an imported constant that nothing uses counts as unused.
+        let all = texts
+            .iter()
+            .flat_map(|t| t.lines())
+            .filter(|l| !l.trim_start().starts_with("#import"))
+            .collect::<Vec<_>>()
+            .join("\n");
         let words: Vec<&str> = all.split(|c: char| !(c.is_alphanumeric() || c == '_')).collect();
         let generated = constants();
-        let declared = MODULES
+        let declared = texts
             .iter()
-            .flat_map(|(_, text, _)| text.lines())
+            .flat_map(|text| text.lines())
             .chain(generated.lines())
             .filter_map(|l| l.trim_start().strip_prefix("const "))
             .filter_map(|l| l.split(':').next())

@@ -37,7 +37,7 @@ impl PassTimes {
 
 /// A query set of 8 timestamps (begin and end of each pass: G-buffer, light assignment, lighting,
 /// resolve) and its read-back buffers.
-pub struct GpuTimer {
+pub(crate) struct GpuTimer {
     pub(crate) set: wgpu::QuerySet,
     resolve: wgpu::Buffer,
     readback: wgpu::Buffer,

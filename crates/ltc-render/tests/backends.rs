@@ -11,7 +11,7 @@ fn display(gpu: &GpuContext, size: (u32, u32)) -> Result<Vec<u8>, RenderError> {
     let mut r = Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb)?;
     r.set_lights(&gpu.device, &scene.random_lights(1, 100))?;
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &FrameSettings::default())?;
-    r.read_display(&gpu.device, &gpu.queue)
+    r.read(&gpu.device, &gpu.queue, ltc_render::frame::DisplayTarget)
 }
 
 #[test]

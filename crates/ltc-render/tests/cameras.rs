@@ -10,7 +10,9 @@ use common::assert_clustered_equals_brute_force;
 use common::gltf_writer::{quad, test_dir, GltfWriter};
 use common::twin::check_twin;
 use glam::Vec3;
-use ltc_render::{FrameSettings, GpuContext, GpuScene, LightLoop, LightMix, Projection, Scene, ShadingMode};
+use ltc_render::{
+    FrameSettings, GpuContext, GpuScene, LightLoop, LightMix, LightType, Projection, Scene, ShadingMode,
+};
 use serde_json::json;
 
 fn gpu() -> GpuContext {
@@ -57,7 +59,7 @@ fn reconstructed_positions_lie_on_the_surfaces_for_both_projections() {
         let mut r = common::renderer(&gpu, size);
         r.set_lights(&gpu.device, &scene.random_lights(1, 8)).expect("lights");
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &FrameSettings::default()).expect("render");
-        let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
+        let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
         // Upward-facing pixels are the ground (y = 0) or a sphere's top (y = 0.8).
         let (mut up, mut off) = (0, vec![]);
         for y in 0..size.1 {
@@ -87,12 +89,18 @@ fn reconstructed_positions_lie_on_the_surfaces_for_both_projections() {
 fn an_orthographic_view_matches_the_twin_and_clusters_like_brute_force() {
     let gpu = gpu();
     let scene = ortho_grid();
-    let lights = scene.random_light_mix(4, LightMix { points: 40, spots: 20, directionals: 1 });
+    let lights = scene.random_lights(
+        4,
+        LightMix::of(LightType::Point, 40).with(LightType::Spot, 20).with(LightType::Directional, 1),
+    );
     for &mode in ShadingMode::ALL {
         check_twin(&gpu, &scene, &lights, mode, LightLoop::BruteForce, &format!("ortho-{}", mode.name()));
     }
     let local: Vec<_> = scene
-        .random_light_mix(9, LightMix { points: 300, spots: 100, directionals: 1 })
+        .random_lights(
+            9,
+            LightMix::of(LightType::Point, 300).with(LightType::Spot, 100).with(LightType::Directional, 1),
+        )
         .into_iter()
         .map(|l| l.with_range(0.8))
         .collect();

@@ -38,7 +38,13 @@ fn hard_lights(scene: &Scene) -> Vec<Light> {
     for i in 0..40 {
         v.push(light(Vec3::new(-4.0 + 0.2 * i as f32, 0.3, 0.5), 0.45));
     }
-    v.extend(scene.random_local_lights(11, 300, 0.5, 0.3));
+    v.extend(
+        scene
+            .random_lights(11, 300)
+            .into_iter()
+            .map(|l| ltc_render::Light { intensity: 0.3, ..l }.with_range(0.5))
+            .collect::<Vec<_>>(),
+    );
     v.extend(
         scene.random_lights(12, 100).into_iter().map(|l| l.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF)),
     );
@@ -68,7 +74,15 @@ fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = common::renderer(&gpu, (96, 64));
-    r.set_lights(&gpu.device, &scene.random_local_lights(3, 2000, 0.6, 0.3)).expect("lights");
+    r.set_lights(
+        &gpu.device,
+        &scene
+            .random_lights(3, 2000)
+            .into_iter()
+            .map(|l| ltc_render::Light { intensity: 0.3, ..l }.with_range(0.6))
+            .collect::<Vec<_>>(),
+    )
+    .expect("lights");
     r.set_cluster_capacity(&gpu.device, 64).expect("shrink for the test");
     assert_eq!(r.light_set().cluster_capacity(), 64);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, LightLoop::Clustered))
@@ -76,10 +90,10 @@ fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
     let stats = r.cluster_stats().expect("stats");
     assert!(!stats.overflowed, "{stats:?}");
     assert!(r.light_set().cluster_capacity() >= stats.total && stats.total > 64, "{stats:?}");
-    let culled = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let culled = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc, LightLoop::BruteForce))
         .expect("render");
-    let brute = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let brute = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     let (e, _) = max_rel_diff(&culled, &brute);
     assert!(e <= 1e-4, "after regrowth the image differs by {e}");
     gpu.check().expect("no validation error");
@@ -91,10 +105,18 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = common::renderer(&gpu, (64, 48));
-    r.set_lights(&gpu.device, &scene.random_local_lights(4, 65_536, 0.2, 0.05)).expect("65,536 lights");
+    r.set_lights(
+        &gpu.device,
+        &scene
+            .random_lights(4, 65_536)
+            .into_iter()
+            .map(|l| ltc_render::Light { intensity: 0.05, ..l }.with_range(0.2))
+            .collect::<Vec<_>>(),
+    )
+    .expect("65,536 lights");
     let s = settings(ShadingMode::Ltc, LightLoop::Clustered);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
-    let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     assert!(px.iter().all(|p| p.iter().all(|x| x.is_finite())) && px.iter().any(|p| p[0] > 0.0));
     let stats = r.cluster_stats().expect("stats");
     assert!(stats.total > 65_536 / 4 && !stats.overflowed, "{stats:?}");
@@ -106,7 +128,7 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
             ..s
         },
     );
-    let heat = r.read_radiance(&gpu.device, &gpu.queue).expect("heat");
+    let heat = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("heat");
     assert!(heat.iter().any(|p| p[0] > 0.5), "the light-count view is black");
     gpu.check().expect("no validation error");
 }

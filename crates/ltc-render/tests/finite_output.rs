@@ -5,9 +5,10 @@
 mod common;
 
 use glam::Vec3;
+use ltc_render::scene::SplitMix64;
 use ltc_render::{
     Camera, FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightRange, RenderError, Renderer, Scene,
-    ShadingMode, SplitMix64,
+    ShadingMode,
 };
 
 const MODES: [ShadingMode; 3] = [ShadingMode::Ltc, ShadingMode::Brdf, ShadingMode::Floor];
@@ -68,7 +69,8 @@ fn assert_finite(
             for mode in MODES {
                 let settings = FrameSettings { mode, light_loop, ..Default::default() };
                 r.render(&gpu.device, &gpu.queue, gs, &camera, &settings).expect("render");
-                let image = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+                let image =
+                    r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
                 if let Some((i, p)) = first_bad(&image) {
                     panic!("{name}, {view}, {mode:?}, {light_loop:?}: pixel {i} is {p:?}");
                 }
@@ -198,7 +200,7 @@ fn random_light_sets_with_extremes_render_finite_pixels_or_are_refused_by_name()
         match (result, first_invalid) {
             (Err(RenderError::InvalidLight { index, kind, source }), Some(bad)) => {
                 assert_eq!(index, bad, "set {set}: names the first invalid light");
-                assert_eq!(kind, lights[bad].kind.name());
+                assert_eq!(kind, lights[bad].kind.light_type().name());
                 let message = RenderError::InvalidLight { index, kind, source }.to_string();
                 assert!(message.starts_with(&format!("light {bad} ({kind}): its ")), "{message}");
                 refused += 1;
@@ -206,7 +208,8 @@ fn random_light_sets_with_extremes_render_finite_pixels_or_are_refused_by_name()
             (Ok(()), None) => {
                 let settings = FrameSettings { mode, light_loop, ..Default::default() };
                 r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
-                let image = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+                let image =
+                    r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
                 if let Some((i, p)) = first_bad(&image) {
                     panic!("set {set} ({mode:?}, {light_loop:?}) {lights:?}: pixel {i} is {p:?}");
                 }

@@ -272,7 +272,7 @@ fn scenes_with_warnings_render_without_validation_errors() {
             .expect("renderer");
     r.set_lights(&gpu.device, &loaded.scene.random_lights(1, 10)).expect("lights");
     r.render(&gpu.device, &gpu.queue, &gs, &loaded.scene.camera, &Default::default()).expect("render");
-    let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     assert!(px.iter().any(|p| p[0] > 0.0), "the quad is drawn");
     gpu.check().expect("no validation error");
 }
@@ -334,7 +334,7 @@ fn seeded_mutations_never_panic() {
     // LTC_MUTATIONS runs more (a longer local fuzzing run without cargo-fuzz).
     let count = std::env::var("LTC_MUTATIONS").ok().and_then(|v| v.parse().ok()).unwrap_or(20_000);
     let seed = std::env::var("LTC_MUTATION_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x5eed);
-    let mut rng = ltc_render::SplitMix64::new(seed);
+    let mut rng = ltc_render::scene::SplitMix64::new(seed);
     let mut loaded = 0;
     for i in 0..count {
         let mut bytes = seeds[i % seeds.len()].clone();
@@ -392,7 +392,7 @@ fn render_finite(scene: &ltc_render::Scene) -> (bool, bool) {
     for mode in [ltc_render::ShadingMode::Ltc, ltc_render::ShadingMode::Brdf] {
         let settings = ltc_render::FrameSettings { mode, ..Default::default() };
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
-        let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
         finite &= px.iter().all(|p| p.iter().all(|c| c.is_finite()));
         lit |= px.iter().any(|p| p[0] > 0.0);
     }

@@ -56,7 +56,7 @@ fn render(gpu: &GpuContext, path: &PathBuf) -> Vec<[f32; 4]> {
     r.set_lights(&gpu.device, &[Light::point(Vec3::new(0.3, 0.4, 1.5), Vec3::ONE, 3.0)]).expect("lights");
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &FrameSettings::default()).expect("render");
     gpu.check().expect("no validation error");
-    r.read_radiance(&gpu.device, &gpu.queue).expect("radiance")
+    r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
 }
 
 #[test]

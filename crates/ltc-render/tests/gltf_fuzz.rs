@@ -12,7 +12,8 @@
 mod common;
 
 use common::gltf_writer::{png, GltfWriter};
-use ltc_render::{FrameSettings, GpuContext, GpuScene, LightLoop, LightRange, ShadingMode, SplitMix64};
+use ltc_render::scene::SplitMix64;
+use ltc_render::{FrameSettings, GpuContext, GpuScene, LightLoop, LightRange, ShadingMode};
 use serde_json::{json, Value};
 use std::path::Path;
 
@@ -283,7 +284,7 @@ fn random_documents_load_and_render_finite_pixels_or_give_one_clean_error() {
         if let Err(e) = r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings) {
             keep(&format!("the loaded scene does not render: {e}"));
         }
-        let image = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        let image = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
         if let Some((k, p)) =
             image.iter().enumerate().find(|(_, p)| p[..3].iter().any(|c| !c.is_finite() || *c < 0.0))
         {

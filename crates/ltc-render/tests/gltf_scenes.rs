@@ -36,7 +36,7 @@ fn render(gpu: &GpuContext, scene: &Scene, random: usize, exposure: f32, mode: S
     let settings =
         FrameSettings { mode, output: Output { exposure, ..Default::default() }, ..Default::default() };
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
-    let px = r.read_display(&gpu.device, &gpu.queue).expect("display");
+    let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::DisplayTarget).expect("display");
     gpu.check().expect("no validation error");
     px
 }
@@ -250,7 +250,7 @@ fn the_feature_scene_loads_every_feature_and_matches_the_reference() {
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, SIZE, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
     r.render(&gpu.device, &gpu.queue, &gs, &s.camera, &FrameSettings::default()).expect("render");
-    let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
+    let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
     let pixel = |p: Vec3| {
         let c = s.camera.view_proj(1.0).project_point3(p);
         let (x, y) =

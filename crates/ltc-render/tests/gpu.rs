@@ -110,7 +110,7 @@ fn no_nan_or_infinity_in_any_output() {
                 },
             )
             .expect("render");
-            let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+            let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
             let bad = px.iter().position(|p| p.iter().any(|x| !x.is_finite()));
             assert!(bad.is_none(), "{mode:?} {view:?}: non-finite radiance at pixel {bad:?}");
             // The floor mode has no specular lobe: its specular view is black by design.
@@ -133,7 +133,7 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     let mut r = renderer(&gpu, (64, 64));
     for &mode in ShadingMode::ALL {
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode)).expect("render");
-        let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+        let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
         assert!(
             px.iter().all(|p| p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0),
             "{mode:?}: zero lights must be black"
@@ -147,11 +147,11 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
     r.set_lights(&gpu.device, &many).expect("65,536 lights");
     assert_eq!(r.light_set().batch_count(), 64);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("render");
-    let big = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let big = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     let boosted: Vec<Light> = base.iter().map(|l| Light { intensity: l.intensity * 64.0, ..*l }).collect();
     r.set_lights(&gpu.device, &boosted).expect("lights");
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Ltc)).expect("render");
-    let one = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let one = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     let e = ltc_render::compare::rel_l1(&big, &one);
     assert!(e < 1e-4, "64 batches differ from one batch by relL1 {e}");
     gpu.check().expect("no validation error");
@@ -199,7 +199,10 @@ fn resize_keeps_rendering_and_rejects_zero_size() {
     r.resize(&gpu.device, (48, 40)).expect("resize");
     assert_eq!(r.lights().len(), 10);
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(ShadingMode::Brdf)).expect("render");
-    assert_eq!(r.read_radiance(&gpu.device, &gpu.queue).expect("radiance").len(), 48 * 40);
+    assert_eq!(
+        r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance").len(),
+        48 * 40
+    );
     assert!(matches!(r.resize(&gpu.device, (0, 10)), Err(RenderError::FrameSize { .. })));
     gpu.check().expect("no validation error");
 }
@@ -252,7 +255,15 @@ fn two_frames_recorded_into_one_encoder_are_both_correct() {
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = renderer(&gpu, (64, 48));
-    r.set_lights(&gpu.device, &scene.random_local_lights(4, 300, 1.0, 0.5)).expect("lights");
+    r.set_lights(
+        &gpu.device,
+        &scene
+            .random_lights(4, 300)
+            .into_iter()
+            .map(|l| ltc_render::Light { intensity: 0.5, ..l }.with_range(1.0))
+            .collect::<Vec<_>>(),
+    )
+    .expect("lights");
     let mut moved = scene.camera;
     moved.position += Vec3::new(1.5, 0.5, 0.0);
     let first = settings(ShadingMode::Ltc);
@@ -263,7 +274,7 @@ fn two_frames_recorded_into_one_encoder_are_both_correct() {
         .iter()
         .map(|(camera, s)| {
             r.render(&gpu.device, &gpu.queue, &gs, camera, s).expect("render");
-            r.read_radiance(&gpu.device, &gpu.queue).expect("radiance")
+            r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
         })
         .collect();
     assert_ne!(alone[0], alone[1], "the two frames must differ for the test to mean anything");

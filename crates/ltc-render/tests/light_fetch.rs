@@ -8,9 +8,10 @@
 mod common;
 
 use common::max_rel_diff;
+use ltc_render::frame::BATCH_SIZE;
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, Light, LightFetch, LightLoop, LightMix, LightRange, Renderer, Scene,
-    ShadingMode, BATCH_SIZE,
+    FrameSettings, GpuContext, GpuScene, Light, LightFetch, LightLoop, LightMix, LightRange, LightType,
+    Renderer, Scene, ShadingMode,
 };
 
 fn gpu() -> GpuContext {
@@ -47,7 +48,10 @@ fn the_lane_fetch_gives_the_image_of_the_uniform_fetch() {
     // eight (nor of four), with ranges on every light.
     let points = scene.random_lights(4, BATCH_SIZE as usize + 3);
     let mixed: Vec<Light> = scene
-        .random_light_mix(9, LightMix { points: 29, spots: 21, directionals: 3 })
+        .random_lights(
+            9,
+            LightMix::of(LightType::Point, 29).with(LightType::Spot, 21).with(LightType::Directional, 3),
+        )
         .into_iter()
         .map(|l| LightRange::Fixed(2.5).apply(l, LightLoop::BruteForce))
         .collect();
@@ -58,7 +62,7 @@ fn the_lane_fetch_gives_the_image_of_the_uniform_fetch() {
             let settings = FrameSettings { mode, light_loop: LightLoop::BruteForce, ..Default::default() };
             let image = |r: &mut Renderer| {
                 r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
-                r.read_radiance(&gpu.device, &gpu.queue).expect("radiance")
+                r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
             };
             let (a, b) = (image(&mut lanes), image(&mut uniform));
             assert!(b.iter().any(|p| p[0] > 0.0), "{name} {mode:?}: black reference");

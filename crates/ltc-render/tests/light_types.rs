@@ -10,7 +10,8 @@ use common::assert_clustered_equals_brute_force;
 use common::twin::check_twin;
 use glam::Vec3;
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, Scene, ShadingMode, View,
+    FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, LightType, Scene,
+    ShadingMode, View,
 };
 
 fn gpu() -> GpuContext {
@@ -23,11 +24,14 @@ fn settings(mode: ShadingMode, light_loop: LightLoop) -> FrameSettings {
 
 /// Spot lights only; a directional light and point lights; all three types with ranges.
 fn light_sets(scene: &Scene) -> Vec<(&'static str, Vec<Light>)> {
-    let spots = scene.random_light_mix(5, LightMix { spots: 60, ..Default::default() });
+    let spots = scene.random_lights(5, LightMix::of(LightType::Spot, 60));
     let sun_and_points =
-        scene.random_light_mix(6, LightMix { points: 60, directionals: 1, ..Default::default() });
+        scene.random_lights(6, LightMix::of(LightType::Point, 60).with(LightType::Directional, 1));
     let mixed: Vec<Light> = scene
-        .random_light_mix(7, LightMix { points: 30, spots: 30, directionals: 2 })
+        .random_lights(
+            7,
+            LightMix::of(LightType::Point, 30).with(LightType::Spot, 30).with(LightType::Directional, 2),
+        )
         .into_iter()
         .map(|l| LightRange::Fixed(2.5).apply(l, LightLoop::BruteForce))
         .collect();
@@ -63,10 +67,10 @@ fn ltc_is_within_five_percent_of_the_brdf_with_spot_and_directional_lights() {
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = common::renderer(&gpu, (256, 256));
     let sets = [
-        ("spot lights only", scene.random_light_mix(1, LightMix { spots: 100, ..Default::default() })),
+        ("spot lights only", scene.random_lights(1, LightMix::of(LightType::Spot, 100))),
         (
             "a directional light and point lights",
-            scene.random_light_mix(1, LightMix { points: 100, directionals: 1, ..Default::default() }),
+            scene.random_lights(1, LightMix::of(LightType::Point, 100).with(LightType::Directional, 1)),
         ),
     ];
     for (name, lights) in sets {
@@ -101,10 +105,7 @@ fn hard_spots(scene: &Scene) -> Vec<Light> {
         spot(Vec3::new(0.0, 0.4, 0.0), Vec3::Y, 0.3, 0.6, 8.0), // inside a sphere, up
     ];
     v.extend(
-        scene
-            .random_light_mix(21, LightMix { spots: 200, ..Default::default() })
-            .into_iter()
-            .map(|l| l.with_range(1.5)),
+        scene.random_lights(21, LightMix::of(LightType::Spot, 200)).into_iter().map(|l| l.with_range(1.5)),
     );
     v
 }
@@ -182,7 +183,8 @@ fn edge_cases_of_the_new_light_types_give_no_nan_in_any_mode_or_loop() {
                     ..settings(mode, light_loop)
                 };
                 r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
-                let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+                let px =
+                    r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
                 let bad = px.iter().position(|p| p.iter().any(|x| !x.is_finite()));
                 assert!(
                     bad.is_none(),
@@ -196,8 +198,8 @@ fn edge_cases_of_the_new_light_types_give_no_nan_in_any_mode_or_loop() {
     let top = Scene::sphere_grid();
     r.render(&gpu.device, &gpu.queue, &gs, &top.camera, &settings(ShadingMode::Ltc, LightLoop::BruteForce))
         .expect("render");
-    let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
-    let px = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
+    let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
+    let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     let lit_upward = (0..px.len()).filter(|&i| g.normal_roughness[i][1] > 0.5 && px[i][0] > 0.0).count();
     assert_eq!(lit_upward, 0, "a light from below lit {lit_upward} upward-facing pixels");
     gpu.check().expect("no validation error");

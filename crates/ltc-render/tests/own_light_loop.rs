@@ -34,8 +34,8 @@ fn a_forward_renderer_with_the_module_matches_the_deferred_ltc_pass() {
     let settings =
         FrameSettings { mode: ShadingMode::Ltc, light_loop: LightLoop::BruteForce, ..Default::default() };
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("deferred frame");
-    let reference = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-    let gbuffer = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
+    let reference = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
+    let gbuffer = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
     gpu.check().expect("no validation error");
 
     // Where the geometry matches: covered in both, and so are the four neighbours (silhouette

@@ -1,51 +1,46 @@
-//! Every WGSL file parses and validates through naga, with no GPU: each file with the files it
-//! needs, each pass's composed module with its entry points, and each specialisation of the
-//! lighting pass's overridable constants.
+//! Every WGSL file composes, validates and specialises through naga_oil and naga, with no GPU:
+//! each pass's module with its entry points, each specialisation of the lighting pass's
+//! overridable constants, both light fetches.
 
-use ltc_render::shaders::{
-    compose, compose_with, constants, files_of, GBUFFER, LIGHTING, LIGHT_ASSIGN, LIGHT_LANES, MODULES,
-    RESOLVE,
-};
+use ltc_render::shaders::{compose, constants, modules, Entry, LIGHT_LANES, SHADING_MODE_KEY};
 use ltc_render::{LightLoop, ShadingMode};
 
-/// Each pass's entry file and the entry points its pipelines use.
-const PASSES: [(&str, &[&str]); 4] = [
-    (LIGHTING, &["lighting"]),
-    (LIGHT_ASSIGN, &["cluster_count", "cluster_scan", "cluster_fill"]),
-    (RESOLVE, &["vs_fullscreen", "fs_resolve"]),
-    (GBUFFER, &["vs_gbuffer", "fs_gbuffer"]),
-];
-
-fn validate(name: &str, src: &str) -> (naga::Module, naga::valid::ModuleInfo) {
-    validate_with(name, src, naga::valid::Capabilities::default())
+/// The entry points each pass's pipelines use.
+fn entry_points(entry: Entry) -> &'static [&'static str] {
+    match entry {
+        Entry::Lighting => &["lighting"],
+        Entry::LightAssign => &["cluster_count", "cluster_scan", "cluster_fill"],
+        Entry::Resolve => &["vs_fullscreen", "fs_resolve"],
+        Entry::GBuffer => &["vs_gbuffer", "fs_gbuffer"],
+    }
 }
 
-fn validate_with(
-    name: &str,
-    src: &str,
+fn validator(capabilities: naga::valid::Capabilities) -> naga::valid::Validator {
+    let mut v = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities);
+    if capabilities.contains(naga::valid::Capabilities::SUBGROUP) {
+        v.subgroup_stages(naga::valid::ShaderStages::COMPUTE)
+            .subgroup_operations(naga::valid::SubgroupOperationSet::all());
+    }
+    v
+}
+
+fn validate(
+    entry: Entry,
+    defs: &[&str],
     capabilities: naga::valid::Capabilities,
 ) -> (naga::Module, naga::valid::ModuleInfo) {
-    let module =
-        naga::front::wgsl::parse_str(src).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
-    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(src)));
+    let module = compose(entry, defs).unwrap_or_else(|e| panic!("{entry:?} {defs:?}: {e}"));
+    let info =
+        validator(capabilities).validate(&module).unwrap_or_else(|e| panic!("{entry:?} {defs:?}: {e:?}"));
     (module, info)
 }
 
 #[test]
-fn every_file_validates_with_what_it_needs() {
-    for (name, _, _) in MODULES {
-        validate(name, &compose(name).expect("composes"));
-    }
-}
-
-#[test]
-fn every_pass_module_has_its_entry_points() {
-    for (entry, points) in PASSES {
-        let (module, _) = validate(entry, &compose(entry).expect("composes"));
-        for e in points {
-            assert!(module.entry_points.iter().any(|p| p.name == *e), "{entry}: no entry point `{e}`");
+fn every_pass_module_validates_with_its_entry_points() {
+    for entry in Entry::ALL {
+        let (module, _) = validate(entry, &[], naga::valid::Capabilities::default());
+        for e in entry_points(entry) {
+            assert!(module.entry_points.iter().any(|p| p.name == *e), "{entry:?}: no entry point `{e}`");
         }
     }
 }
@@ -58,13 +53,12 @@ fn every_lighting_specialisation_validates() {
     for (defs, capabilities) in
         [(&[][..], naga::valid::Capabilities::default()), (&[LIGHT_LANES][..], subgroups)]
     {
-        let (module, info) =
-            validate_with(LIGHTING, &compose_with(LIGHTING, defs).expect("composes"), capabilities);
+        let (module, info) = validate(Entry::Lighting, defs, capabilities);
         for &light_loop in LightLoop::ALL {
             for &mode in ShadingMode::ALL {
                 for others in [false, true] {
                     let constants: naga::back::PipelineConstants = [
-                        ("SHADING_MODE".to_string(), f64::from(mode.code())),
+                        (SHADING_MODE_KEY.to_string(), f64::from(mode.code())),
                         ("LIGHT_LOOP".to_string(), f64::from(light_loop.code())),
                         ("OTHER_LIGHT_TYPES".to_string(), f64::from(u8::from(others))),
                     ]
@@ -78,43 +72,56 @@ fn every_lighting_specialisation_validates() {
     }
     // Without the subgroup capability the lane fetch does not validate: it is only built for
     // devices that have it.
-    let lanes = compose_with(LIGHTING, &[LIGHT_LANES]).expect("composes");
-    let module = naga::front::wgsl::parse_str(&lanes).expect("parses");
-    let mut plain = naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::default(),
-    );
-    assert!(plain.validate(&module).is_err());
+    let lanes = compose(Entry::Lighting, &[LIGHT_LANES]).expect("composes");
+    assert!(validator(naga::valid::Capabilities::default()).validate(&lanes).is_err());
 }
 
+/// Every WGSL file of `shaders/` is a module of the crate or a pass's entry, and every module
+/// is imported by some other file.
 #[test]
-fn every_shader_file_is_in_the_module_table_and_used_by_a_pass() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
-    let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
-        .expect("shaders folder")
-        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
-        .filter(|n| n.ends_with(".wgsl"))
-        .collect();
+fn every_shader_file_is_a_module_or_an_entry_and_every_module_is_imported() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    let mut on_disk = vec![];
+    let mut dirs = vec![root.clone()];
+    while let Some(dir) = dirs.pop() {
+        for e in std::fs::read_dir(&dir).expect("shaders folder").flatten() {
+            let path = e.path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|x| x == "wgsl") {
+                let rel = path.strip_prefix(&root).expect("inside").to_string_lossy().replace('\\', "/");
+                on_disk.push(rel);
+            }
+        }
+    }
     on_disk.sort();
-    let mut listed: Vec<String> = MODULES.iter().map(|(n, _, _)| n.to_string()).collect();
-    listed.sort();
-    assert_eq!(on_disk, listed, "shaders/ and shaders::MODULES differ");
-    for (name, _, _) in MODULES {
-        assert!(
-            PASSES.iter().any(|(entry, _)| files_of(entry).expect("known").contains(name)),
-            "{name} is in no pass"
-        );
+    let mut known: Vec<String> = modules()
+        .iter()
+        .map(|m| m.file.to_string())
+        .chain(Entry::ALL.iter().map(|e| e.file().to_string()))
+        .collect();
+    known.sort();
+    assert_eq!(on_disk, known, "shaders/ and shaders::modules() with the entries differ");
+    let texts: Vec<&str> =
+        modules().iter().map(|m| m.source).chain(Entry::ALL.iter().map(|e| e.source())).collect();
+    for m in modules() {
+        let imported = texts.iter().any(|t| {
+            t.lines().filter_map(|l| l.trim_start().strip_prefix("#import ")).any(|i| {
+                let path = i.split("::{").next().unwrap_or(i).trim();
+                path == m.import_path || path.rsplit_once("::").is_some_and(|(p, _)| p == m.import_path)
+            })
+        });
+        assert!(imported, "{} is imported by no file", m.import_path);
     }
 }
 
 #[test]
-fn no_shader_file_defines_a_shared_constant_or_its_include_order() {
+fn no_shader_file_defines_a_shared_constant() {
     let generated = constants();
-    for (name, text, _) in MODULES {
+    for m in modules() {
         for line in generated.lines().filter_map(|l| l.strip_prefix("const ")) {
             let decl = format!("const {}", line.split(':').next().unwrap_or_default());
-            assert!(!text.contains(&decl), "{name} declares `{decl}`, which Rust generates");
+            assert!(!m.source.contains(&decl), "{} declares `{decl}`, which Rust generates", m.file);
         }
-        assert!(!text.contains("Composed after"), "{name} writes its include order in its header");
     }
 }

@@ -1,9 +1,10 @@
 //! The egui application: a side panel of settings, the rendered view with orbit/pan/zoom, a
 //! help window, keyboard shortcuts, GPU times and a plot of frame and pass times.
 
-use crate::view::{DisplayMode, ViewCore, ViewSettings, MAX_DIRECTIONAL_LIGHTS, MAX_LIGHTS};
+use crate::view::{max_lights, DisplayMode, ViewCore, ViewSettings};
 use eframe::egui;
 use eframe::egui_wgpu;
+use ltc_render::LightType;
 use ltc_render::{wgpu, LightLoop, ToneMap};
 use std::collections::VecDeque;
 use std::path::PathBuf;
@@ -232,19 +233,20 @@ impl ViewerApp {
         ui.checkbox(&mut culled, "clustered light culling");
         s.light_loop = if culled { LightLoop::Clustered } else { LightLoop::BruteForce };
         ui.separator();
-        ui.add(egui::Slider::new(&mut s.light_count, 0..=MAX_LIGHTS).logarithmic(true).text("point lights"));
-        ui.horizontal(|ui| {
-            for n in [100, 500, 1000, 5000] {
-                if ui.button(n.to_string()).clicked() {
-                    s.light_count = n;
-                }
+        for t in LightType::ALL {
+            let count = &mut s.light_counts[t];
+            let slider = egui::Slider::new(count, 0..=max_lights(t)).logarithmic(t.is_clustered());
+            ui.add(slider.text(format!("{} lights", t.name())));
+            if t == LightType::Point {
+                ui.horizontal(|ui| {
+                    for n in [100, 500, 1000, 5000] {
+                        if ui.button(n.to_string()).clicked() {
+                            s.light_counts[t] = n;
+                        }
+                    }
+                });
             }
-        });
-        ui.add(egui::Slider::new(&mut s.spot_count, 0..=MAX_LIGHTS).logarithmic(true).text("spot lights"));
-        ui.add(
-            egui::Slider::new(&mut s.directional_count, 0..=MAX_DIRECTIONAL_LIGHTS)
-                .text("directional lights"),
-        );
+        }
         ui.add(egui::Slider::new(&mut s.light_range, 0.0..=5.0).text("light range (m, 0 = unbounded)"));
         ui.checkbox(&mut s.animate, "animate lights");
         ui.add(egui::Slider::new(&mut s.intensity, 0.0..=10.0).logarithmic(true).text("intensity"));

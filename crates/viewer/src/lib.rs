@@ -1,7 +1,8 @@
 //! # viewer
 //!
-//! The interactive egui viewer of `ltc-render`: many point lights, LTC against the exact BRDF,
-//! their difference and what each costs, live. `cargo run --release -p viewer`.
+//! The interactive egui viewer of `ltc-render`: many lights of every KHR_lights_punctual type
+//! (point, spot, directional), LTC against the exact BRDF, their difference and what each costs,
+//! live. `cargo run --release -p viewer`.
 //!
 //! - [`ViewCore`]: the render core (settings, scene, lights, renderer), usable without a window.
 //! - [`ViewerApp`]: the eframe application around it.
@@ -15,4 +16,6 @@ mod view;
 
 pub use app::{ScreenshotRequest, ViewerApp, SHORTCUTS};
 pub use camera::OrbitCamera;
-pub use view::{DisplayMode, ViewCore, ViewSettings, BUILT_IN_SCENE, MAX_DIRECTIONAL_LIGHTS, MAX_LIGHTS};
+pub use view::{
+    max_lights, DisplayMode, ViewCore, ViewSettings, BUILT_IN_SCENE, MAX_DIRECTIONAL_LIGHTS, MAX_LIGHTS,
+};

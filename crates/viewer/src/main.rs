@@ -5,12 +5,14 @@ use anyhow::{bail, Result};
 use clap::Parser;
 use eframe::egui;
 use eframe::egui_wgpu;
+use ltc_render::cli::LightArgs;
 use ltc_render::{wgpu, LightLoop, ToneMap};
 use std::path::PathBuf;
 use std::sync::Arc;
-use viewer::{DisplayMode, ScreenshotRequest, ViewSettings, ViewerApp, MAX_DIRECTIONAL_LIGHTS, MAX_LIGHTS};
+use viewer::{max_lights, DisplayMode, ScreenshotRequest, ViewSettings, ViewerApp};
 
-/// Many point lights, shaded with LTC or the exact BRDF; every panel setting is also a flag.
+/// Many lights of every KHR_lights_punctual type, shaded with LTC or the exact BRDF; every panel
+/// setting is also a flag.
 #[derive(Parser)]
 #[command(name = "viewer", version)]
 struct Args {
@@ -19,18 +21,8 @@ struct Args {
     /// Shading mode / view.
     #[arg(long, value_enum, default_value_t = DisplayMode::Ltc)]
     mode: DisplayMode,
-    /// Number of point lights (0–65536).
-    #[arg(long, default_value_t = 100)]
-    lights: usize,
-    /// Number of spot lights (0–65536), aimed at random points of the scene.
-    #[arg(long = "spot-lights", default_value_t = 0)]
-    spot_lights: usize,
-    /// Number of directional lights (0–8).
-    #[arg(long = "directional-lights", default_value_t = 0)]
-    directional_lights: usize,
-    /// Seed of the light set.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+    #[command(flatten)]
+    lights: LightArgs,
     /// Start with the light animation paused.
     #[arg(long)]
     no_animate: bool,
@@ -55,9 +47,6 @@ struct Args {
     /// Clustered light culling.
     #[arg(long)]
     culling: bool,
-    /// Give every light this range in metres (0: unbounded).
-    #[arg(long, default_value_t = 0.0)]
-    light_range: f32,
     /// Window size, WIDTHxHEIGHT (on lavapipe, drawing the window itself costs about as much as
     /// the frame: 1024x576 keeps it interactive).
     #[arg(long, default_value = "1024x576")]
@@ -74,11 +63,13 @@ struct Args {
 }
 
 fn settings(a: &Args) -> Result<ViewSettings> {
-    if a.lights > MAX_LIGHTS || a.spot_lights > MAX_LIGHTS {
-        bail!("--lights and --spot-lights must each be at most {MAX_LIGHTS}");
+    for (t, n) in a.lights.counts.iter() {
+        if n > max_lights(t) {
+            bail!("{} must be at most {}", LightArgs::count_flag(t), max_lights(t));
+        }
     }
-    if a.directional_lights > MAX_DIRECTIONAL_LIGHTS {
-        bail!("--directional-lights must be at most {MAX_DIRECTIONAL_LIGHTS}");
+    if !(a.lights.light_range.is_finite() && a.lights.light_range >= 0.0) {
+        bail!("--light-range must be a finite number ≥ 0");
     }
     for (name, v) in [("--scale", a.scale), ("--exposure", a.exposure), ("--intensity", a.intensity)] {
         if !(v.is_finite() && v >= 0.0) {
@@ -94,10 +85,8 @@ fn settings(a: &Args) -> Result<ViewSettings> {
     };
     Ok(ViewSettings {
         display: a.mode,
-        light_count: a.lights,
-        spot_count: a.spot_lights,
-        directional_count: a.directional_lights,
-        seed: a.seed,
+        light_counts: a.lights.counts,
+        seed: a.lights.seed,
         animate: !a.no_animate,
         intensity: a.intensity,
         material_override: over,
@@ -105,7 +94,7 @@ fn settings(a: &Args) -> Result<ViewSettings> {
         tone_map: a.tonemap,
         render_scale: a.scale,
         light_loop: if a.culling { LightLoop::Clustered } else { LightLoop::BruteForce },
-        light_range: a.light_range.max(0.0),
+        light_range: a.lights.light_range,
         ..ViewSettings::default()
     })
 }

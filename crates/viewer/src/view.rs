@@ -5,8 +5,8 @@
 use crate::OrbitCamera;
 use glam::Vec3;
 use ltc_render::{
-    wgpu, FrameSettings, GpuScene, Light, LightLoop, LightMix, LightRange, Output, PassTimes, RenderError,
-    Renderer, Scene, ShadingMode, ToneMap, View,
+    wgpu, FrameSettings, GpuScene, Light, LightLoop, LightMix, LightRange, LightType, Output, PassTimes,
+    RenderError, Renderer, Scene, ShadingMode, ToneMap, View,
 };
 
 /// What the view shows (`--mode` on the command line).
@@ -27,12 +27,9 @@ pub enum DisplayMode {
 pub struct ViewSettings {
     /// What to show.
     pub display: DisplayMode,
-    /// Number of point lights, 0 to 65,536.
-    pub light_count: usize,
-    /// Number of spot lights, 0 to 65,536 (aimed at random points of the scene).
-    pub spot_count: usize,
-    /// Number of directional lights, 0 to [`MAX_DIRECTIONAL_LIGHTS`].
-    pub directional_count: usize,
+    /// Number of random lights of each type, each 0 to [`max_lights`] (spot lights aimed at
+    /// random points of the scene).
+    pub light_counts: LightMix,
     /// Seed of the light set.
     pub seed: u64,
     /// Whether lights move.
@@ -59,9 +56,7 @@ impl Default for ViewSettings {
     fn default() -> Self {
         Self {
             display: DisplayMode::Ltc,
-            light_count: 100,
-            spot_count: 0,
-            directional_count: 0,
+            light_counts: LightMix::of(LightType::Point, 100),
             seed: 1,
             animate: true,
             intensity: 1.0,
@@ -76,10 +71,20 @@ impl Default for ViewSettings {
     }
 }
 
-/// The most point (and the most spot) lights the viewer offers.
+/// The most lights of a clustered type (point, spot) the viewer offers.
 pub const MAX_LIGHTS: usize = 65_536;
-/// The most directional lights the viewer offers.
+/// The most lights of a type that every pixel loops over (directional) the viewer offers.
 pub const MAX_DIRECTIONAL_LIGHTS: usize = 8;
+
+/// Returns the most lights of a type the viewer offers: [`MAX_LIGHTS`] for a clustered type,
+/// [`MAX_DIRECTIONAL_LIGHTS`] for one that every pixel loops over.
+pub fn max_lights(t: LightType) -> usize {
+    if t.is_clustered() {
+        MAX_LIGHTS
+    } else {
+        MAX_DIRECTIONAL_LIGHTS
+    }
+}
 
 /// The render core of the viewer.
 pub struct ViewCore {
@@ -132,7 +137,7 @@ impl ViewCore {
             scene,
             renderer,
             base_lights: vec![],
-            lights_key: (LightMix { points: usize::MAX, ..LightMix::default() }, 0),
+            lights_key: (LightMix::of(LightType::Point, usize::MAX), 0),
             applied_override: None,
             time: 0.0,
             last_rel_l1: None,
@@ -252,7 +257,7 @@ impl ViewCore {
         mode: ShadingMode,
     ) -> Result<Vec<[f32; 4]>, RenderError> {
         self.render_only(device, queue, camera, mode)?;
-        self.renderer.read_radiance(device, queue)
+        self.renderer.read(device, queue, ltc_render::frame::RadianceTarget)
     }
 
     fn apply_material_override(&mut self, queue: &wgpu::Queue) {
@@ -274,21 +279,17 @@ impl ViewCore {
         self.gpu_scene = GpuScene::new(device, queue, &scene);
         self.camera = OrbitCamera::from_camera(&scene.camera);
         self.scene = scene;
-        self.lights_key = (LightMix { points: usize::MAX, ..LightMix::default() }, 0);
+        self.lights_key = (LightMix::of(LightType::Point, usize::MAX), 0);
         self.applied_override = None;
     }
 
     fn update_lights(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<(), RenderError> {
         let s = &self.settings;
-        let mix = LightMix {
-            points: s.light_count.min(MAX_LIGHTS),
-            spots: s.spot_count.min(MAX_LIGHTS),
-            directionals: s.directional_count.min(MAX_DIRECTIONAL_LIGHTS),
-        };
+        let mix = LightMix::from_fn(|t| s.light_counts[t].min(max_lights(t)));
         let key = (mix, s.seed);
         if key != self.lights_key {
             self.base_lights = self.scene.lights.clone();
-            self.base_lights.extend(self.scene.random_light_mix(s.seed, mix));
+            self.base_lights.extend(self.scene.random_lights(s.seed, mix));
             self.lights_key = key;
         }
         let (light_loop, range) = (self.light_loop(), LightRange::from_metres(s.light_range));
@@ -320,6 +321,6 @@ impl ViewCore {
         if self.settings.display == DisplayMode::Difference && !self.difference_rgba.is_empty() {
             return Ok(self.difference_rgba.clone());
         }
-        self.renderer.read_display(device, queue)
+        self.renderer.read(device, queue, ltc_render::frame::DisplayTarget)
     }
 }

@@ -3,7 +3,7 @@
 //! raised. (It found lavapipe re-specialising the lighting shaders on uniform loop bounds at every
 //! dispatch, which the shaders now read from storage buffers.)
 
-use ltc_render::{wgpu, GpuContext};
+use ltc_render::{wgpu, GpuContext, LightMix, LightType};
 use viewer::{DisplayMode, ViewCore, ViewSettings};
 
 /// Resident set size in KiB (Linux).
@@ -34,9 +34,10 @@ fn thousand_frames_keep_memory_flat() {
     let mut peak = 0;
     for i in 0..1000usize {
         core.settings.display = modes[i % modes.len()];
-        core.settings.light_count = [0, 1, 17, 100, 250, 64][i % 6] + (i % 7);
-        core.settings.spot_count = [0, 3, 40][i % 3];
-        core.settings.directional_count = i % 2;
+        core.settings.light_counts =
+            LightMix::of(LightType::Point, [0, 1, 17, 100, 250, 64][i % 6] + (i % 7))
+                .with(LightType::Spot, [0, 3, 40][i % 3])
+                .with(LightType::Directional, i % 2);
         core.settings.animate = true;
         core.frame(&gpu.device, &gpu.queue, (128, 128), 1.0 / 60.0).expect("frame");
         if i % 50 == 0 {

@@ -14,7 +14,11 @@ fn harness(settings: ViewSettings) -> Harness<'static, ViewerApp> {
 }
 
 fn still() -> ViewSettings {
-    ViewSettings { animate: false, light_count: 50, ..ViewSettings::default() }
+    ViewSettings {
+        animate: false,
+        light_counts: ltc_render::LightMix::of(ltc_render::LightType::Point, 50),
+        ..ViewSettings::default()
+    }
 }
 
 fn frame_pixels(h: &Harness<'_, ViewerApp>) -> Vec<u8> {

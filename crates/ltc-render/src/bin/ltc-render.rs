@@ -2,10 +2,11 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Parser;
+use ltc_render::cli::LightArgs;
 use ltc_render::output::{write_exr, write_json, write_png, ExrLayer, FrameRecord};
 use ltc_render::{
-    FrameSettings, GpuContext, GpuScene, LightLoop, LightMix, LightRange, Output, Renderer, Scene,
-    ShadingMode, ToneMap, View,
+    FrameSettings, GpuContext, GpuScene, LightLoop, LightRange, Output, Renderer, Scene, ShadingMode,
+    ToneMap, View,
 };
 use std::path::PathBuf;
 
@@ -26,19 +27,8 @@ struct Args {
     /// (KHR_lights_punctual: point, spot, directional) are added to the random ones.
     #[arg(long)]
     scene: Option<PathBuf>,
-    /// Number of random point lights.
-    #[arg(long, default_value_t = 100)]
-    lights: usize,
-    /// Number of random spot lights, each aimed at a random point of the scene (they share the
-    /// random lights' total intensity with the point lights).
-    #[arg(long = "spot-lights", default_value_t = 0)]
-    spot_lights: usize,
-    /// Number of random directional lights, shining down from 30 to 75 degrees of elevation.
-    #[arg(long = "directional-lights", default_value_t = 0)]
-    directional_lights: usize,
-    /// Seed of the light set.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+    #[command(flatten)]
+    lights: LightArgs,
     /// Linear exposure before the tone map.
     #[arg(long, default_value_t = 1.0)]
     exposure: f32,
@@ -48,11 +38,6 @@ struct Args {
     /// Every light at every pixel (`brute-force`), or only the lights of the pixel's cluster.
     #[arg(long = "light-loop", alias = "culling", value_enum, default_value_t = LightLoop::BruteForce)]
     light_loop: LightLoop,
-    /// Give every light this range in metres (with the KHR_lights_punctual window); 0 keeps them
-    /// unbounded, except in the clustered loop, where a range is derived from the intensity
-    /// and an irradiance cut-off of 1e-3.
-    #[arg(long, default_value_t = 0.0)]
-    light_range: f32,
     /// What the PNG shows.
     #[arg(long, value_enum, default_value_t = View::Full)]
     view: View,
@@ -73,14 +58,14 @@ fn main() {
 }
 
 fn run(a: Args) -> Result<()> {
-    let mix = LightMix { points: a.lights, spots: a.spot_lights, directionals: a.directional_lights };
+    let mix = a.lights.counts;
     if mix.total() > 1 << 24 {
-        bail!("--lights, --spot-lights and --directional-lights must add up to at most 16777216");
+        bail!("{} must add up to at most 16777216", LightArgs::count_flags());
     }
     if !(a.exposure.is_finite() && a.exposure >= 0.0) {
         bail!("--exposure must be a finite number ≥ 0 (got {})", a.exposure);
     }
-    if !(a.light_range >= 0.0 && a.light_range.is_finite()) {
+    if !(a.lights.light_range >= 0.0 && a.lights.light_range.is_finite()) {
         bail!("--light-range must be a finite number ≥ 0");
     }
     // The output folder exists before any work is done (created where it is missing).
@@ -102,12 +87,12 @@ fn run(a: Args) -> Result<()> {
     let gpu_scene = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, (a.width, a.height), wgpu::TextureFormat::Rgba8UnormSrgb)?;
-    let range = LightRange::from_metres(a.light_range);
+    let range = LightRange::from_metres(a.lights.light_range);
     let lights: Vec<_> = scene
         .lights
         .iter()
         .copied()
-        .chain(scene.random_light_mix(a.seed, mix))
+        .chain(scene.random_lights(a.lights.seed, mix))
         .map(|l| range.apply(l, a.light_loop))
         .collect();
     r.set_lights(&gpu.device, &lights)?;
@@ -135,10 +120,14 @@ fn run(a: Args) -> Result<()> {
     }
     r.render(&gpu.device, &gpu.queue, &gpu_scene, &scene.camera, &settings)?;
     let times = r.pass_times(&gpu.device).transpose()?;
-    let display = r.read_display(&gpu.device, &gpu.queue)?;
+    let display = r.read(&gpu.device, &gpu.queue, ltc_render::frame::DisplayTarget)?;
     let mut extra_layers = vec![];
     if a.light_loop == LightLoop::Clustered {
-        let counts = r.read_light_counts(&gpu.device, &gpu.queue)?;
+        let counts = r
+            .read(&gpu.device, &gpu.queue, ltc_render::frame::SumsBuffer)?
+            .iter()
+            .map(|s| s.lights_tested)
+            .collect::<Vec<u32>>();
         extra_layers.push(ExrLayer::from_pixels(
             "lights_per_cluster",
             ["Y"],
@@ -153,13 +142,13 @@ fn run(a: Args) -> Result<()> {
     }
     settings.output.view = View::Full;
     r.resolve_again(&gpu.device, &gpu.queue, &settings);
-    let radiance = r.read_radiance(&gpu.device, &gpu.queue)?;
-    let g = r.read_gbuffer(&gpu.device, &gpu.queue)?;
+    let radiance = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget)?;
+    let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets)?;
     let mut lobes = vec![];
     for view in [View::Specular, View::Diffuse] {
         settings.output.view = view;
         r.resolve_again(&gpu.device, &gpu.queue, &settings);
-        lobes.push(r.read_radiance(&gpu.device, &gpu.queue)?);
+        lobes.push(r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget)?);
     }
     gpu.check()?;
     let positions: Vec<[f32; 3]> = (0..a.height)

@@ -1,8 +1,13 @@
-//! [`LightSet`]: everything whose lifetime is the light list's.
+//! [`LightSet`]: everything whose lifetime is the light list's — the lights in type order, the
+//! brute-force batches, and the cluster grid's buffers and index list.
 
-use crate::lights::{GpuLight, GpuLightCone, Light};
-use crate::passes::{LightAssignPass, LightingPass, BATCH_SIZE};
+use super::{buffer_entry, FrameInputs};
+use crate::lights::{count_types, gpu_cone, GpuLight, Light, LightType, PerType};
 use crate::RenderError;
+
+/// Lights one brute-force dispatch adds (`BATCH_SIZE` in the shaders): one 32 KiB uniform
+/// binding. Bounded batches also keep every dispatch short.
+pub const BATCH_SIZE: u32 = 1024;
 
 pub(crate) const LIGHT_BYTES: u64 = std::mem::size_of::<GpuLight>() as u64;
 
@@ -12,31 +17,146 @@ pub(crate) const BATCH_BYTES: u64 = BATCH_SIZE as u64 * LIGHT_BYTES;
 /// Light references the cluster lists of a new light set hold before they first grow.
 pub(crate) const INITIAL_CLUSTER_CAPACITY: u32 = 1 << 20;
 
+/// Screen tiles across.
+pub const CLUSTERS_X: u32 = 32;
+/// Screen tiles down.
+pub const CLUSTERS_Y: u32 = 18;
+/// Depth slices, exponentially spaced between the camera's near and far planes.
+pub const CLUSTERS_Z: u32 = 48;
+const CLUSTER_COUNT: u64 = (CLUSTERS_X * CLUSTERS_Y * CLUSTERS_Z) as u64;
+
+/// Entries of a `type_begin` table (`Batch`, `ClusterGrid`): where each light type begins, and
+/// where the last ends.
+const TYPE_BEGIN_LEN: usize = 8;
+const _: () = assert!(LightType::COUNT < TYPE_BEGIN_LEN, "type_begin holds a begin per type and an end");
+
+/// Where each type's lights begin among `counts` lights in type order, and where they end.
+fn type_begin(counts: &PerType<u32>) -> [u32; TYPE_BEGIN_LEN] {
+    let mut table = [0; TYPE_BEGIN_LEN];
+    let mut at = 0;
+    for (t, n) in counts.iter() {
+        table[t as usize] = at;
+        at += n;
+    }
+    table[LightType::COUNT..].fill(at);
+    table
+}
+
 /// The uniform of one brute-force batch (`Batch` in `lighting.wgsl`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
 pub(crate) struct BatchUniform {
     pub(crate) first: u32,
     pub(crate) count: u32,
-    pub(crate) spot_begin: u32,
-    pub(crate) directional_begin: u32,
+    pub(crate) _pad: [u32; 2],
+    pub(crate) type_begin: [u32; TYPE_BEGIN_LEN],
+}
+
+/// The cluster grid (`ClusterGrid` in `clusters.wgsl`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub(crate) struct GridUniform {
+    pub(crate) dims: [u32; 4],
+    pub(crate) view: [[f32; 4]; 4],
+    pub(crate) proj: [f32; 4],
+    pub(crate) limits: [u32; 4],
+    pub(crate) type_begin: [u32; TYPE_BEGIN_LEN],
+}
+
+/// The assignment's statistics (`ClusterStats` in `light_assign.wgsl`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub(crate) struct ClusterStatsRaw {
+    pub(crate) total: u32,
+    pub(crate) max_count: u32,
+    pub(crate) overflow: u32,
+    pub(crate) capacity: u32,
+}
+
+/// What the last light assignment produced, read back from the GPU.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct ClusterStats {
+    /// Light references over all clusters (the length the index list needed).
+    pub total: u32,
+    /// Most lights in one cluster.
+    pub max_per_cluster: u32,
+    /// Whether `total` exceeded the index list's capacity (the frame was then incomplete).
+    pub overflowed: bool,
+    /// The index list's capacity when the frame was assigned.
+    pub capacity: u32,
+}
+
+/// The buffers of the clustered loop: the grid, the per-cluster counts, offsets and fill
+/// cursors (one slot per cluster and clustered light type), the statistics and the index list.
+pub(crate) struct ClusterLists {
+    pub(crate) grid: wgpu::Buffer,
+    pub(crate) counts: wgpu::Buffer,
+    pub(crate) offsets: wgpu::Buffer,
+    pub(crate) cursors: wgpu::Buffer,
+    pub(crate) stats: wgpu::Buffer,
+    pub(crate) stats_readback: wgpu::Buffer,
+    pub(crate) indices: wgpu::Buffer,
+    pub(crate) capacity: u32,
+}
+
+impl ClusterLists {
+    /// Bytes of the counts a light set uses: one slot per cluster for point lights only, one
+    /// per cluster and clustered type with other types.
+    pub(crate) fn count_bytes(&self, other_types: bool) -> u64 {
+        if other_types {
+            self.counts.size()
+        } else {
+            CLUSTER_COUNT * 4
+        }
+    }
+
+    fn new(device: &wgpu::Device, capacity: u32) -> Self {
+        let buf = |label, size: u64, usage| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        let rw = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC;
+        let slots = CLUSTER_COUNT * LightType::ALL.iter().filter(|t| t.is_clustered()).count() as u64;
+        let stats = std::mem::size_of::<ClusterStatsRaw>() as u64;
+        Self {
+            grid: buf(
+                "cluster grid",
+                std::mem::size_of::<GridUniform>() as u64,
+                wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            ),
+            counts: buf("cluster counts", slots * 4, rw),
+            offsets: buf("cluster offsets", slots * 4, rw),
+            cursors: buf("cluster cursors", slots * 4, rw),
+            stats: buf("cluster stats", stats, rw),
+            stats_readback: buf(
+                "cluster stats readback",
+                stats,
+                wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            ),
+            indices: buf("cluster light indices", u64::from(capacity) * 4, rw),
+            capacity,
+        }
+    }
 }
 
 /// A light list on the GPU: the light buffer, the per-batch uniforms of the brute-force loop,
-/// the cluster index list of the clustered loop, and the bind groups over them.
-/// [`crate::Renderer::set_lights`] rebuilds it; a resize does not touch it.
+/// the cluster grid's buffers and index list of the clustered loop, and the bind groups over
+/// them. [`crate::Renderer::set_lights`] rebuilds it; a resize does not touch it.
 ///
-/// The light buffer holds the lights in type order — point, spot, directional lights, each type
-/// in the order given — so that each loop runs over one type.
+/// The light buffer holds the lights in type order ([`LightType::ALL`]), each type in the order
+/// given, so that each loop runs over one type.
 pub struct LightSet {
     lights: Vec<Light>,
-    type_counts: [u32; 3],
-    pub(crate) buffer: wgpu::Buffer,
-    pub(crate) cones: wgpu::Buffer,
+    type_counts: PerType<u32>,
+    buffer: wgpu::Buffer,
+    cones: wgpu::Buffer,
     batches: wgpu::Buffer,
     pub(crate) batch_stride: u64,
-    pub(crate) cluster_indices: wgpu::Buffer,
-    pub(crate) cluster_capacity: u32,
+    pub(crate) clusters: ClusterLists,
     /// Group 3 of the lighting pass.
     pub(crate) lighting_group: wgpu::BindGroup,
     /// Group 0 of the light-assignment pass.
@@ -44,8 +164,8 @@ pub struct LightSet {
 }
 
 impl LightSet {
-    /// The most lights one light set can hold on a device: the light buffer is also bound whole
-    /// as a storage buffer (by the clustered loop and the light assignment).
+    /// Returns the most lights one light set can hold on a device: the light buffer is also
+    /// bound whole as a storage buffer (by the clustered loop and the light assignment).
     pub fn max_lights(device: &wgpu::Device) -> usize {
         (Self::max_bytes(device) / LIGHT_BYTES) as usize / BATCH_SIZE as usize * BATCH_SIZE as usize
     }
@@ -63,8 +183,7 @@ impl LightSet {
 
     pub(crate) fn new(
         device: &wgpu::Device,
-        lighting: &LightingPass,
-        assign: &LightAssignPass,
+        inputs: &FrameInputs,
         lights: &[Light],
         cluster_capacity: u32,
     ) -> Result<Self, RenderError> {
@@ -80,12 +199,12 @@ impl LightSet {
         }
         let batch = BATCH_SIZE as usize;
         let nbatches = lights.len().div_ceil(batch).max(1);
-        let type_counts = type_counts(lights);
+        let type_counts = count_types(lights);
         let (mut raw, mut raw_cones) = gpu_lights(lights);
         // Whole batches: each binds a full BATCH_SIZE window; the padding is never read.
         raw.resize(nbatches * batch, bytemuck::Zeroable::zeroed());
         // At least one entry: a storage binding cannot be empty.
-        raw_cones.resize(raw_cones.len().max(1), bytemuck::Zeroable::zeroed());
+        raw_cones.resize(raw_cones.len().max(1), [0.0; 4]);
         let usage = wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("lights"),
@@ -97,20 +216,20 @@ impl LightSet {
             contents: bytemuck::cast_slice(&raw_cones),
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
         });
-        let batch_stride = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
+        let batch_size = std::mem::size_of::<BatchUniform>();
+        let batch_stride =
+            u64::from(device.limits().min_uniform_buffer_offset_alignment).max(batch_size as u64);
         let mut batch_bytes = vec![0u8; nbatches * batch_stride as usize];
-        let spots_at = type_counts[0];
-        let directionals_at = type_counts[0] + type_counts[1];
+        let begin = type_begin(&type_counts);
         for b in 0..nbatches {
             let first = (b * batch) as u32;
             let count = (lights.len() as u32).saturating_sub(first).min(BATCH_SIZE);
-            let within = |at: u32| at.saturating_sub(first).min(count);
             let o = b * batch_stride as usize;
-            batch_bytes[o..o + 16].copy_from_slice(bytemuck::bytes_of(&BatchUniform {
+            batch_bytes[o..o + batch_size].copy_from_slice(bytemuck::bytes_of(&BatchUniform {
                 first,
                 count,
-                spot_begin: within(spots_at),
-                directional_begin: within(directionals_at),
+                _pad: [0; 2],
+                type_begin: begin.map(|at| at.saturating_sub(first).min(count)),
             }));
         }
         let batches = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -118,68 +237,79 @@ impl LightSet {
             contents: &batch_bytes,
             usage: wgpu::BufferUsages::UNIFORM,
         });
-        let cluster_capacity = cluster_capacity.clamp(1, Self::max_cluster_refs(device));
-        let cluster_indices = cluster_index_buffer(device, cluster_capacity);
+        let capacity = cluster_capacity.clamp(1, Self::max_cluster_refs(device));
+        let clusters = ClusterLists::new(device, capacity);
+        let (lighting_group, assign_group) = bind(device, inputs, &buffer, &cones, &batches, &clusters);
         Ok(Self {
-            lighting_group: lighting.bind_lights(device, &buffer, &cones, &batches, assign, &cluster_indices),
-            assign_group: assign.bind(device, &buffer, &cones, &cluster_indices),
+            lighting_group,
+            assign_group,
             lights: lights.to_vec(),
             type_counts,
             buffer,
             cones,
             batches,
             batch_stride,
-            cluster_indices,
-            cluster_capacity,
+            clusters,
         })
     }
 
-    /// The lights, as given.
+    /// Returns the lights, as given.
     pub fn lights(&self) -> &[Light] {
         &self.lights
     }
 
-    /// How many point, spot and directional lights the set holds.
-    pub fn type_counts(&self) -> [u32; 3] {
+    /// Counts the set's lights of each type.
+    pub fn type_counts(&self) -> PerType<u32> {
         self.type_counts
     }
 
-    /// Whether the set holds spot or directional lights (the passes then use their pipelines
-    /// for every type; a set of point lights only, those without the other types' loops).
+    /// Tells whether the set holds lights of other types than point lights (the passes then use
+    /// their pipelines for every type; a set of point lights only, those without the other
+    /// types' loops).
     pub fn has_other_types(&self) -> bool {
-        self.type_counts[1] + self.type_counts[2] > 0
+        self.type_counts.total() > self.type_counts[LightType::Point]
     }
 
-    /// Number of lights.
+    /// Where each type's lights begin in the light buffer, and where the last type's end.
+    pub(crate) fn type_begin(&self) -> [u32; TYPE_BEGIN_LEN] {
+        type_begin(&self.type_counts)
+    }
+
+    /// Counts the lights of the clustered types (they come first in the light buffer).
+    pub(crate) fn clustered_len(&self) -> u32 {
+        self.type_counts.iter().filter(|(t, _)| t.is_clustered()).map(|(_, n)| n).sum()
+    }
+
+    /// Returns the number of lights.
     pub fn len(&self) -> usize {
         self.lights.len()
     }
 
-    /// Whether there are no lights.
+    /// Tells whether there are no lights.
     pub fn is_empty(&self) -> bool {
         self.lights.is_empty()
     }
 
-    /// Dispatches the brute-force loop makes per frame (one per batch of [`BATCH_SIZE`]).
+    /// Returns the dispatches the brute-force loop makes per frame (one per batch of
+    /// [`BATCH_SIZE`]).
     pub fn batch_count(&self) -> u32 {
         (self.lights.len() as u32).div_ceil(BATCH_SIZE)
     }
 
-    /// The light buffer: [`crate::GpuLight`]s in type order (points, spots, directionals),
-    /// padded to whole batches.
+    /// Returns the light buffer: 32-byte records in type order, padded to whole batches.
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
     }
 
-    /// Light references the cluster lists hold now.
+    /// Returns the light references the cluster lists hold now.
     pub fn cluster_capacity(&self) -> u32 {
-        self.cluster_capacity
+        self.clusters.capacity
     }
 
     /// Overwrites the lights in place (one buffer write) when the count of each type is
     /// unchanged; returns `false`, changing nothing, when it is not.
     pub(crate) fn write(&mut self, queue: &wgpu::Queue, lights: &[Light]) -> bool {
-        if lights.len() != self.lights.len() || type_counts(lights) != self.type_counts {
+        if lights.len() != self.lights.len() || count_types(lights) != self.type_counts {
             return false;
         }
         let (raw, raw_cones) = gpu_lights(lights);
@@ -194,56 +324,92 @@ impl LightSet {
     pub(crate) fn grow_clusters(
         &mut self,
         device: &wgpu::Device,
-        lighting: &LightingPass,
-        assign: &LightAssignPass,
+        inputs: &FrameInputs,
         refs: u32,
     ) -> Result<(), RenderError> {
         let max = Self::max_cluster_refs(device);
         if refs > max {
             return Err(RenderError::ClusterOverflow { needed: refs, max });
         }
-        self.cluster_capacity = refs.next_power_of_two().min(max);
-        self.cluster_indices = cluster_index_buffer(device, self.cluster_capacity);
-        self.lighting_group = lighting.bind_lights(
-            device,
-            &self.buffer,
-            &self.cones,
-            &self.batches,
-            assign,
-            &self.cluster_indices,
-        );
-        self.assign_group = assign.bind(device, &self.buffer, &self.cones, &self.cluster_indices);
+        self.clusters = ClusterLists::new(device, refs.next_power_of_two().min(max));
+        (self.lighting_group, self.assign_group) =
+            bind(device, inputs, &self.buffer, &self.cones, &self.batches, &self.clusters);
         Ok(())
     }
-}
 
-/// How many lights of each type (by [`crate::LightKind::code`]).
-fn type_counts(lights: &[Light]) -> [u32; 3] {
-    let mut n = [0u32; 3];
-    for l in lights {
-        n[l.kind.code() as usize] += 1;
+    /// Reads the statistics of the last submitted light assignment (blocks until the GPU is
+    /// done).
+    pub fn read_cluster_stats(&self, device: &wgpu::Device) -> Result<ClusterStats, RenderError> {
+        let b = crate::readback::map_buffer(device, &self.clusters.stats_readback)?;
+        let s: ClusterStatsRaw = bytemuck::pod_read_unaligned(&b);
+        Ok(ClusterStats {
+            total: s.total,
+            max_per_cluster: s.max_count,
+            overflowed: s.overflow != 0,
+            capacity: s.capacity,
+        })
     }
-    n
 }
 
-/// The GPU records and their cones in type order, each type in the order given.
-fn gpu_lights(lights: &[Light]) -> (Vec<GpuLight>, Vec<GpuLightCone>) {
+/// The lighting pass's group 3 and the light assignment's group 0 over a light list.
+fn bind(
+    device: &wgpu::Device,
+    inputs: &FrameInputs,
+    lights: &wgpu::Buffer,
+    cones: &wgpu::Buffer,
+    batches: &wgpu::Buffer,
+    c: &ClusterLists,
+) -> (wgpu::BindGroup, wgpu::BindGroup) {
+    let window = |buffer, size| {
+        wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+            buffer,
+            offset: 0,
+            size: wgpu::BufferSize::new(size),
+        })
+    };
+    let lighting = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("lighting lights"),
+        layout: &inputs.lights_layout,
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: window(lights, BATCH_BYTES) },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: window(batches, std::mem::size_of::<BatchUniform>() as u64),
+            },
+            buffer_entry(2, &c.grid),
+            buffer_entry(3, lights),
+            buffer_entry(4, &c.counts),
+            buffer_entry(5, &c.offsets),
+            buffer_entry(6, &c.indices),
+            buffer_entry(7, cones),
+        ],
+    });
+    let assign = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("light assignment"),
+        layout: &inputs.assign_layout,
+        entries: &[
+            buffer_entry(0, &c.grid),
+            buffer_entry(1, lights),
+            buffer_entry(2, &c.counts),
+            buffer_entry(3, &c.offsets),
+            buffer_entry(4, &c.cursors),
+            buffer_entry(5, &c.indices),
+            buffer_entry(6, &c.stats),
+            buffer_entry(7, cones),
+        ],
+    });
+    (lighting, assign)
+}
+
+/// The GPU records and their direction entries in type order, each type in the order given.
+fn gpu_lights(lights: &[Light]) -> (Vec<GpuLight>, Vec<[f32; 4]>) {
     let mut raw = Vec::with_capacity(lights.len());
     let mut cones = Vec::with_capacity(lights.len());
-    for code in 0..3 {
-        for l in lights.iter().filter(|l| l.kind.code() == code) {
+    for t in LightType::ALL {
+        for l in lights.iter().filter(|l| l.kind.light_type() == t) {
             raw.push(GpuLight::from(l));
-            cones.push(GpuLightCone::from(l));
+            cones.push(gpu_cone(l));
         }
     }
     (raw, cones)
-}
-
-fn cluster_index_buffer(device: &wgpu::Device, capacity: u32) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("cluster light indices"),
-        size: u64::from(capacity) * 4,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    })
 }

@@ -1,8 +1,90 @@
 //! [`FrameTargets`]: everything whose size is the frame's.
 
-use super::FrameInputs;
-use crate::passes::{target, GBuffer, LightingPass, ResolvePass};
+use super::{buffer_entry, FrameInputs};
 use crate::RenderError;
+
+/// G-buffer formats, in attachment order.
+pub const NORMAL_ROUGHNESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+/// Linear base colour and metallic. Half floats, so that every reader decodes the same bits
+/// (8-bit sRGB decoding differs by ~0.1 % between drivers).
+pub const BASE_METALLIC_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+/// Emissive radiance.
+pub const EMISSIVE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+/// Distance from the camera along the pixel's ray (0: no surface), as the bits of an f32:
+/// R32Uint is renderable on every backend (R32Float is not on OpenGL ES), and keeps every bit.
+pub const DISTANCE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
+/// Depth buffer.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The G-buffer textures of one frame size (28 bytes per pixel, plus depth).
+pub struct GBuffer {
+    /// Normal (xyz, world) and perceptual roughness.
+    pub normal_roughness: (wgpu::Texture, wgpu::TextureView),
+    /// Linear base colour and metallic.
+    pub base_metallic: (wgpu::Texture, wgpu::TextureView),
+    /// Emissive radiance.
+    pub emissive: (wgpu::Texture, wgpu::TextureView),
+    /// Distance along the camera ray; 0 where nothing was drawn.
+    pub distance: (wgpu::Texture, wgpu::TextureView),
+    /// Depth.
+    pub depth: (wgpu::Texture, wgpu::TextureView),
+    /// Size in pixels.
+    pub size: (u32, u32),
+}
+
+/// A 2D render-attachment texture that passes can read and copy back, and its view.
+pub(crate) fn target(
+    device: &wgpu::Device,
+    label: &str,
+    size: (u32, u32),
+    format: wgpu::TextureFormat,
+) -> (wgpu::Texture, wgpu::TextureView) {
+    let t = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let v = t.create_view(&wgpu::TextureViewDescriptor::default());
+    (t, v)
+}
+
+impl GBuffer {
+    /// Allocates a G-buffer.
+    pub fn new(device: &wgpu::Device, size: (u32, u32)) -> Self {
+        Self {
+            normal_roughness: target(device, "gbuffer normal+roughness", size, NORMAL_ROUGHNESS_FORMAT),
+            base_metallic: target(device, "gbuffer base+metallic", size, BASE_METALLIC_FORMAT),
+            emissive: target(device, "gbuffer emissive", size, EMISSIVE_FORMAT),
+            distance: target(device, "gbuffer distance", size, DISTANCE_FORMAT),
+            depth: target(device, "gbuffer depth", size, DEPTH_FORMAT),
+            size,
+        }
+    }
+}
+
+/// Format of the HDR radiance target.
+pub const RADIANCE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+/// The radiance target's format on devices that cannot render to [`RADIANCE_FORMAT`] (OpenGL ES).
+pub const RADIANCE_FORMAT_FALLBACK: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
+/// [`RADIANCE_FORMAT`] where the device can render to it, else [`RADIANCE_FORMAT_FALLBACK`]:
+/// a device (unlike an adapter) does not say which formats it renders to, so a one-texel target
+/// is tried inside an error scope.
+pub(crate) fn radiance_format(device: &wgpu::Device) -> wgpu::TextureFormat {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    drop(target(device, "radiance format probe", (1, 1), RADIANCE_FORMAT));
+    match pollster::block_on(scope.pop()) {
+        None => RADIANCE_FORMAT,
+        Some(_) => RADIANCE_FORMAT_FALLBACK,
+    }
+}
 
 /// Bytes of per-pixel sums: a specular and a diffuse `vec4<f32>`.
 pub const SUM_BYTES_PER_PIXEL: u64 = 32;
@@ -51,14 +133,12 @@ pub(crate) fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), 
 }
 
 impl FrameTargets {
-    /// Allocates the targets of a frame size and binds them to the passes' layouts.
+    /// Allocates the targets of a frame size and binds them to the layouts of `inputs`.
     pub(crate) fn new(
         device: &wgpu::Device,
         size: (u32, u32),
         display_format: wgpu::TextureFormat,
         inputs: &FrameInputs,
-        lighting: &LightingPass,
-        resolve: &ResolvePass,
     ) -> Result<Self, RenderError> {
         check_size(device, size)?;
         let gbuffer = GBuffer::new(device, size);
@@ -68,12 +148,22 @@ impl FrameTargets {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let sums_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lighting sums"),
+            layout: &inputs.sums_layout,
+            entries: &[buffer_entry(0, &sums)],
+        });
+        let resolve_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("resolve"),
+            layout: &inputs.resolve_layout,
+            entries: &[buffer_entry(0, &inputs.resolve_uniform), buffer_entry(1, &sums)],
+        });
         Ok(Self {
             size,
             frame_group: inputs.bind(device, &gbuffer),
-            sums_group: lighting.bind_sums(device, &sums),
-            resolve_group: resolve.bind_sums(device, &sums),
-            radiance: target(device, "radiance", size, resolve.radiance_format()),
+            sums_group,
+            resolve_group,
+            radiance: target(device, "radiance", size, inputs.radiance_format()),
             display: target(device, "display", size, display_format),
             gbuffer,
             sums,
@@ -108,21 +198,5 @@ impl FrameTargets {
     /// The display target's view.
     pub fn display_view(&self) -> &wgpu::TextureView {
         &self.display.1
-    }
-
-    /// Reads the sums of the last frame back (blocks).
-    pub fn read_sums(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<Vec<PixelSums>, RenderError> {
-        let f = crate::readback::f32s(&crate::readback::read_buffer(device, queue, &self.sums)?);
-        Ok(f.chunks_exact(8)
-            .map(|c| PixelSums {
-                specular: [c[0], c[1], c[2]],
-                diffuse: [c[4], c[5], c[6]],
-                lights_tested: c[7] as u32,
-            })
-            .collect())
     }
 }

@@ -2,7 +2,7 @@
 //! how every per-frame uniform reaches the GPU *inside the command encoder*, so that frames
 //! recorded one after another into one encoder each see their own camera and settings.
 
-use crate::passes::{texture_entry, uniform_entry, GBuffer};
+use super::{storage_entry, texture_entry, uniform_entry, GBuffer};
 use crate::Camera;
 use glam::Vec3;
 use wgpu::util::DeviceExt;
@@ -43,16 +43,31 @@ impl FrameUniform {
     }
 }
 
-/// Group 0 of the lighting and resolve passes: the layout (the frame uniform and the four
-/// G-buffer textures, for compute and fragment) and the uniform buffer. Made once; a
-/// [`crate::FrameTargets`] binds its G-buffer to it.
+/// What every frame binds, made once per renderer: the bind group layouts of the frame's
+/// resources — group 0 (the frame uniform and the four G-buffer textures, for compute and
+/// fragment), the lighting pass's sums and light list, the resolve's settings and sums, the
+/// light assignment's group — and the per-frame uniform buffers. The passes build their
+/// pipelines on these layouts; [`crate::FrameTargets`] and [`crate::LightSet`] bind their
+/// resources to them.
 pub struct FrameInputs {
     pub(crate) layout: wgpu::BindGroupLayout,
     pub(crate) uniform: wgpu::Buffer,
+    /// Group 2 of the lighting pass: the sums, read-write.
+    pub(crate) sums_layout: wgpu::BindGroupLayout,
+    /// Group 3 of the lighting pass: the light list (a batch window at a dynamic offset, the
+    /// batch's uniform, the cluster grid and lists, every light and every direction entry).
+    pub(crate) lights_layout: wgpu::BindGroupLayout,
+    /// Group 0 of the light assignment.
+    pub(crate) assign_layout: wgpu::BindGroupLayout,
+    /// Group 2 of the resolve pass: its settings and the sums, read-only.
+    pub(crate) resolve_layout: wgpu::BindGroupLayout,
+    /// The resolve pass's settings.
+    pub(crate) resolve_uniform: wgpu::Buffer,
+    radiance_format: wgpu::TextureFormat,
 }
 
 impl FrameInputs {
-    /// Creates the layout and the uniform buffer.
+    /// Creates the layouts and the uniform buffers.
     pub fn new(device: &wgpu::Device) -> Self {
         let vis = wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT;
         let float = wgpu::TextureSampleType::Float { filterable: false };
@@ -66,13 +81,76 @@ impl FrameInputs {
                 texture_entry(4, vis, wgpu::TextureSampleType::Uint),
             ],
         });
-        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("frame uniform"),
-            size: std::mem::size_of::<FrameUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
+        let uniform = |label, size: usize| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: size as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let c = wgpu::ShaderStages::COMPUTE;
+        let f = wgpu::ShaderStages::FRAGMENT;
+        let sums_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lighting sums"),
+            entries: &[storage_entry(0, c, false)],
         });
-        Self { layout, uniform }
+        let dynamic_uniform = |binding, size: u64| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: c,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: true,
+                min_binding_size: wgpu::BufferSize::new(size),
+            },
+            count: None,
+        };
+        let lights_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lighting lights"),
+            entries: &[
+                dynamic_uniform(0, super::BATCH_BYTES),
+                dynamic_uniform(1, std::mem::size_of::<super::BatchUniform>() as u64),
+                storage_entry(2, c, true),
+                storage_entry(3, c, true),
+                storage_entry(4, c, true),
+                storage_entry(5, c, true),
+                storage_entry(6, c, true),
+                storage_entry(7, c, true),
+            ],
+        });
+        let assign_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("light assignment"),
+            entries: &[
+                storage_entry(0, c, true),
+                storage_entry(1, c, true),
+                storage_entry(2, c, false),
+                storage_entry(3, c, false),
+                storage_entry(4, c, false),
+                storage_entry(5, c, false),
+                storage_entry(6, c, false),
+                storage_entry(7, c, true),
+            ],
+        });
+        let resolve_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("resolve"),
+            entries: &[uniform_entry(0, f), storage_entry(1, f, true)],
+        });
+        Self {
+            layout,
+            uniform: uniform("frame uniform", std::mem::size_of::<FrameUniform>()),
+            sums_layout,
+            lights_layout,
+            assign_layout,
+            resolve_layout,
+            resolve_uniform: uniform("resolve settings", std::mem::size_of::<ResolveUniform>()),
+            radiance_format: super::radiance_format(device),
+        }
+    }
+
+    /// The HDR radiance target's format on this device: [`super::RADIANCE_FORMAT`], or
+    /// [`super::RADIANCE_FORMAT_FALLBACK`] where the device cannot render to it.
+    pub fn radiance_format(&self) -> wgpu::TextureFormat {
+        self.radiance_format
     }
 
     /// The layout of group 0.
@@ -96,6 +174,16 @@ impl FrameInputs {
             ],
         })
     }
+}
+
+/// The resolve's settings (`Resolve` in `resolve.wgsl`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub(crate) struct ResolveUniform {
+    /// Shading mode, view, tone map, 0.
+    pub(crate) flags: [u32; 4],
+    /// Exposure, heat scale, the largest radiance, 0.
+    pub(crate) params: [f32; 4],
 }
 
 /// The uniform contents of one frame, gathered by the passes and recorded into the frame's

@@ -1,51 +1,198 @@
-//! The lights of KHR_lights_punctual — point, spot and directional (intensity in candela, E = I/d²,
-//! or illuminance in lux) — and seeded random light sets.
+//! The lights: the record every type shares ([`Light`]), the table of light types
+//! ([`LightType`]: one module per type, each beside its WGSL module in `shaders/lights/`), their
+//! GPU layout and their JSON names.
+//!
+//! A light type is [`point`], [`spot`] or [`directional`]: its constructor, its GPU direction
+//! entry, its CPU twin of the shaders' geometry ([`Light::incidence`]) and its entry of the type
+//! table (name, WGSL code, whether it is clustered, its WGSL module). Everything else — the
+//! light set, the light assignment, the lighting loop, the ISA report, the CLI, the viewer and
+//! the sweep — iterates over [`LightType::ALL`].
+
+pub mod directional;
+pub mod point;
+pub mod spot;
 
 use glam::{DVec3, Vec3};
+
+pub(crate) use spot::cone_in_domain;
 
 /// The type of a light, with its type's own parameters (KHR_lights_punctual's `type` and `spot`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum LightKind {
-    /// A point light: intensity in candela, E = I/d².
+    /// A point light ([`point`]): intensity in candela, E = I/d².
     #[default]
     Point,
-    /// A spot light: a point light inside a cone around its direction, with the specification's
-    /// smooth angular attenuation between the inner and the outer cone (radians,
-    /// 0 ≤ inner ≤ outer ≤ π/2).
+    /// A spot light ([`spot`]): a point light inside a cone around its direction, with the
+    /// specification's smooth angular attenuation between the inner and the outer cone
+    /// (radians, 0 ≤ inner ≤ outer ≤ π/2).
     Spot {
         /// Angle from the axis where the falloff begins (glTF default 0).
         inner_cone_angle: f32,
         /// Angle from the axis where the light ends (glTF default π/4).
         outer_cone_angle: f32,
     },
-    /// A directional light: illuminance in lux along its direction, no distance falloff, no
-    /// range, no position.
+    /// A directional light ([`directional`]): illuminance in lux along its direction, no
+    /// distance falloff, no range, no position.
     Directional,
 }
 
-/// The WGSL codes of the light types (the order a light set keeps them in).
-pub(crate) const LIGHT_KIND_CONSTANTS: &[(&str, u32)] =
-    &[("LIGHT_POINT", 0), ("LIGHT_SPOT", 1), ("LIGHT_DIRECTIONAL", 2)];
-
 impl LightKind {
-    /// The type's place in a light set's order, as `LIGHT_POINT`, `LIGHT_SPOT` and
-    /// `LIGHT_DIRECTIONAL` in WGSL: 0, 1, 2.
-    pub fn code(self) -> u32 {
+    /// Returns the light's type, without its parameters.
+    pub fn light_type(self) -> LightType {
         match self {
-            LightKind::Point => 0,
-            LightKind::Spot { .. } => 1,
-            LightKind::Directional => 2,
+            LightKind::Point => LightType::Point,
+            LightKind::Spot { .. } => LightType::Spot,
+            LightKind::Directional => LightType::Directional,
         }
+    }
+}
+
+/// A light type: the index of [`PerType`] and the order a light set keeps its lights in.
+///
+/// ```
+/// use ltc_render::LightType;
+/// let names: Vec<&str> = LightType::ALL.iter().map(|t| t.name()).collect();
+/// assert_eq!(names, ["point", "spot", "directional"]);
+/// assert!(LightType::Spot.is_clustered() && !LightType::Directional.is_clustered());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum LightType {
+    /// [`point`].
+    Point = 0,
+    /// [`spot`].
+    Spot = 1,
+    /// [`directional`].
+    Directional = 2,
+}
+
+/// What the renderer knows of a light type: the one table that every layer iterates over.
+pub(crate) struct LightTypeInfo {
+    /// The KHR_lights_punctual name.
+    pub(crate) name: &'static str,
+    /// The WGSL constant of the type's code.
+    pub(crate) wgsl_code: &'static str,
+    /// Whether the clustered loop finds the type's lights through the cluster lists (the
+    /// clustered types come first in the type order); the others are in every pixel's loop.
+    pub(crate) clustered: bool,
+    /// The type's naga_oil module: import path, file in `shaders/` and source.
+    pub(crate) wgsl_module: (&'static str, &'static str, &'static str),
+    /// The command-line flag of the count of random lights of the type, its default and its
+    /// help (`cli::LightArgs`, feature `clap`).
+    #[cfg_attr(not(feature = "clap"), allow(dead_code))]
+    pub(crate) cli: (&'static str, &'static str, &'static str),
+}
+
+/// The type table, in [`LightType`] order.
+const TYPES: [LightTypeInfo; LightType::COUNT] = [point::TYPE, spot::TYPE, directional::TYPE];
+
+impl LightType {
+    /// Every light type, in the order a light set keeps them.
+    pub const ALL: [LightType; 3] = [LightType::Point, LightType::Spot, LightType::Directional];
+
+    /// The number of light types.
+    pub const COUNT: usize = Self::ALL.len();
+
+    /// Returns the type's place in the order, as its WGSL constant (`LIGHT_POINT`, ...).
+    pub fn code(self) -> u32 {
+        self as u32
     }
 
-    /// The KHR_lights_punctual name of the type: `point`, `spot` or `directional`.
+    /// Returns the KHR_lights_punctual name of the type: `point`, `spot` or `directional`.
     pub fn name(self) -> &'static str {
-        match self {
-            LightKind::Point => "point",
-            LightKind::Spot { .. } => "spot",
-            LightKind::Directional => "directional",
-        }
+        self.info().name
     }
+
+    /// Finds a type by its KHR_lights_punctual name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|t| t.name() == name)
+    }
+
+    /// Tells whether the clustered loop finds the type's lights through the cluster lists;
+    /// the others (directional lights) are in every pixel's loop.
+    pub fn is_clustered(self) -> bool {
+        self.info().clustered
+    }
+
+    pub(crate) fn info(self) -> &'static LightTypeInfo {
+        &TYPES[self as usize]
+    }
+}
+
+/// The WGSL codes of the light types (`LIGHT_POINT` = 0, ...), for the generated constants.
+pub(crate) fn wgsl_constants() -> impl Iterator<Item = (&'static str, u32)> {
+    LightType::ALL.into_iter().map(|t| (t.info().wgsl_code, t.code()))
+}
+
+/// One value per light type, indexed by [`LightType`].
+///
+/// ```
+/// use ltc_render::{LightType, PerType};
+/// let mix = PerType::of(LightType::Point, 10).with(LightType::Spot, 5);
+/// assert_eq!((mix[LightType::Spot], mix.total()), (5, 15));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct PerType<T>([T; LightType::COUNT]);
+
+impl<T: Copy + Default> PerType<T> {
+    /// Makes a value for one type, the default for the others.
+    pub fn of(light_type: LightType, value: T) -> Self {
+        Self::default().with(light_type, value)
+    }
+
+    /// Returns the same values with one type's replaced.
+    pub fn with(mut self, light_type: LightType, value: T) -> Self {
+        self[light_type] = value;
+        self
+    }
+
+    /// Makes the values from a function of the type.
+    pub fn from_fn(f: impl FnMut(LightType) -> T) -> Self {
+        Self(LightType::ALL.map(f))
+    }
+
+    /// Iterates over the types and their values, in type order.
+    pub fn iter(&self) -> impl Iterator<Item = (LightType, T)> + '_ {
+        LightType::ALL.into_iter().zip(self.0.iter().copied())
+    }
+}
+
+impl<T> std::ops::Index<LightType> for PerType<T> {
+    type Output = T;
+    fn index(&self, t: LightType) -> &T {
+        &self.0[t as usize]
+    }
+}
+
+impl<T> std::ops::IndexMut<LightType> for PerType<T> {
+    fn index_mut(&mut self, t: LightType) -> &mut T {
+        &mut self.0[t as usize]
+    }
+}
+
+impl<T: Copy + Default + std::iter::Sum> PerType<T> {
+    /// Sums the values of every type.
+    pub fn total(&self) -> T {
+        self.0.iter().copied().sum()
+    }
+}
+
+/// How many lights of each type a random light set has ([`crate::Scene::random_lights`]); a
+/// plain count is that many point lights.
+pub type LightMix = PerType<usize>;
+
+impl From<usize> for PerType<usize> {
+    fn from(points: usize) -> Self {
+        Self::of(LightType::Point, points)
+    }
+}
+
+/// Counts the lights of each type.
+pub(crate) fn count_types<'a>(lights: impl IntoIterator<Item = &'a Light>) -> PerType<u32> {
+    let mut n = PerType::default();
+    for l in lights {
+        n[l.kind.light_type()] += 1;
+    }
+    n
 }
 
 /// A light of any KHR_lights_punctual type.
@@ -82,42 +229,6 @@ pub struct Light {
 }
 
 impl Light {
-    /// A point light without a range.
-    pub fn point(position: Vec3, color: Vec3, intensity: f32) -> Self {
-        Self { kind: LightKind::Point, position, direction: Vec3::NEG_Z, color, intensity, range: 0.0 }
-    }
-
-    /// A spot light without a range, pointing along `direction` (normalised here), with its
-    /// cone angles in radians (clamped to 0 ≤ inner ≤ outer ≤ π/2; a NaN angle is kept, and
-    /// [`Light::validate`] refuses it).
-    pub fn spot(
-        position: Vec3,
-        direction: Vec3,
-        color: Vec3,
-        intensity: f32,
-        inner: f32,
-        outer: f32,
-    ) -> Self {
-        // A NaN angle stays NaN (clamp passes it through), for validate to name.
-        let outer = outer.clamp(0.0, std::f32::consts::FRAC_PI_2);
-        let inner = if outer.is_nan() { inner } else { inner.clamp(0.0, outer) };
-        let kind = LightKind::Spot { inner_cone_angle: inner, outer_cone_angle: outer };
-        Self { kind, position, direction: direction.normalize_or(Vec3::NEG_Z), color, intensity, range: 0.0 }
-    }
-
-    /// A directional light shining along `direction` (normalised here), of `illuminance` lux.
-    pub fn directional(direction: Vec3, color: Vec3, illuminance: f32) -> Self {
-        let direction = direction.normalize_or(Vec3::NEG_Y);
-        Self {
-            kind: LightKind::Directional,
-            position: Vec3::ZERO,
-            direction,
-            color,
-            intensity: illuminance,
-            range: 0.0,
-        }
-    }
-
     /// The same light with a range in metres (ignored by a directional light).
     pub fn with_range(self, range: f32) -> Self {
         Self { range, ..self }
@@ -127,12 +238,6 @@ impl Light {
     pub fn is_directional(&self) -> bool {
         self.kind == LightKind::Directional
     }
-}
-
-/// Whether spot cone angles (radians) lie in KHR_lights_punctual's domain,
-/// 0 ≤ inner ≤ outer ≤ π/2 (NaN and infinities do not).
-pub(crate) fn cone_in_domain(inner: f32, outer: f32) -> bool {
-    0.0 <= inner && inner <= outer && outer <= std::f32::consts::FRAC_PI_2
 }
 
 /// A light value outside the domain the renderer shades: which quantity, its value, and what
@@ -179,7 +284,7 @@ impl Light {
         if !(self.range.is_finite() && self.range >= 0.0) {
             return bad("range", self.range.to_string(), "a finite number ≥ 0 (0: unbounded)");
         }
-        if !self.is_directional() && !crate::scene::within(self.position, crate::scene::MAX_COORDINATE) {
+        if !self.is_directional() && !crate::domain::within(self.position, crate::domain::MAX_COORDINATE) {
             return bad("position", vector(self.position), "coordinates within ±1e12 m");
         }
         if self.kind != LightKind::Point
@@ -187,39 +292,11 @@ impl Light {
         {
             return bad("direction", vector(self.direction), "finite and non-zero");
         }
-        if let LightKind::Spot { inner_cone_angle: inner, outer_cone_angle: outer } = self.kind {
-            if !cone_in_domain(inner, outer) {
-                return bad(
-                    "cone (inner, outer)",
-                    format!("({inner}, {outer})"),
-                    "0 ≤ inner ≤ outer ≤ π/2 radians",
-                );
-            }
+        if let LightKind::Spot { inner_cone_angle, outer_cone_angle } = self.kind {
+            spot::validate_cone(inner_cone_angle, outer_cone_angle)?;
         }
         Ok(())
     }
-}
-
-/// The KHR_lights_punctual angular attenuation of a spot light (the specification's
-/// implementation note): with s = 1 / max(0.001, cos inner − cos outer) and o = −cos outer · s,
-/// clamp(cos θ · s + o, 0, 1)², θ the angle between the light's direction and the direction from
-/// the light to the point. The GPU stores s·direction and o (`Light.spot` in `lights.wgsl`).
-///
-/// ```
-/// let (s, o) = ltc_render::spot_scale_offset(0.2, 0.4);
-/// assert_eq!(ltc_render::spot_attenuation(1.0, s, o), 1.0);
-/// assert_eq!(ltc_render::spot_attenuation(0.4f64.cos() - 1e-6, s, o), 0.0);
-/// ```
-pub fn spot_attenuation(cos_theta: f64, scale: f64, offset: f64) -> f64 {
-    let a = (cos_theta * scale + offset).clamp(0.0, 1.0);
-    a * a
-}
-
-/// The cone scale s and offset o of [`spot_attenuation`] for cone angles in radians.
-pub fn spot_scale_offset(inner: f32, outer: f32) -> (f64, f64) {
-    let (ci, co) = (f64::from(inner).cos(), f64::from(outer).cos());
-    let scale = 1.0 / (ci - co).max(0.001);
-    (scale, -co * scale)
 }
 
 /// Irradiance below which a light without a range is taken to end (in the units of E = I / d²,
@@ -227,12 +304,15 @@ pub fn spot_scale_offset(inner: f32, outer: f32) -> (f64, f64) {
 /// brightest channel of colour × intensity.
 pub const DEFAULT_IRRADIANCE_CUTOFF: f32 = 1e-3;
 
-/// KHR_lights_punctual's recommended range window, clamp(1 − (d/range)⁴, 0, 1)²; 1 for range 0.
+/// Computes KHR_lights_punctual's recommended range window, clamp(1 − (d/range)⁴, 0, 1)²; 1 for range 0.
+///
+/// The CPU twin of `range_window` in `lights.wgsl`.
 ///
 /// ```
-/// assert_eq!(ltc_render::range_window(4.0, 0.0), 1.0);
-/// assert_eq!(ltc_render::range_window(4.0, 2.0), 0.0);
-/// assert!((ltc_render::range_window(1.0, 2.0) - (15.0f64 / 16.0).powi(2)).abs() < 1e-12);
+/// use ltc_render::lights::range_window;
+/// assert_eq!(range_window(4.0, 0.0), 1.0);
+/// assert_eq!(range_window(4.0, 2.0), 0.0);
+/// assert!((range_window(1.0, 2.0) - (15.0f64 / 16.0).powi(2)).abs() < 1e-12);
 /// ```
 pub fn range_window(d2: f64, range: f64) -> f64 {
     if range <= 0.0 {
@@ -275,23 +355,13 @@ impl Light {
     /// channel): I/d² times the range window and, for a spot light, the cone's attenuation; the
     /// illuminance for a directional light.
     pub fn incidence(&self, p: DVec3) -> (DVec3, f64) {
-        let intensity = f64::from(self.intensity);
-        if self.is_directional() {
-            return (-self.direction.as_dvec3().normalize_or_zero(), intensity);
+        match self.kind {
+            LightKind::Point => point::incidence(self, p),
+            LightKind::Spot { inner_cone_angle, outer_cone_angle } => {
+                spot::incidence(self, p, inner_cone_angle, outer_cone_angle)
+            }
+            LightKind::Directional => directional::incidence(self),
         }
-        let d = self.position.as_dvec3() - p;
-        let d2 = d.length_squared();
-        if d2 <= 0.0 {
-            // At the light itself: no direction, and no surface faces it (the shaders skip it).
-            return (DVec3::ZERO, 0.0);
-        }
-        let w = d / d2.sqrt();
-        let mut e = intensity / d2 * range_window(d2, f64::from(self.range));
-        if let LightKind::Spot { inner_cone_angle, outer_cone_angle } = self.kind {
-            let (scale, offset) = spot_scale_offset(inner_cone_angle, outer_cone_angle);
-            e *= spot_attenuation(-w.dot(self.direction.as_dvec3().normalize_or_zero()), scale, offset);
-        }
-        (w, e)
     }
 
     /// Irradiance at a point for a white light (scale by `color` per channel): see
@@ -343,7 +413,7 @@ impl From<Light> for KhrLight {
         };
         let directional = l.is_directional();
         KhrLight {
-            kind: l.kind.name().to_string(),
+            kind: l.kind.light_type().name().to_string(),
             color: l.color.to_array(),
             intensity: l.intensity,
             range: (l.range > 0.0 && !directional).then_some(l.range),
@@ -360,16 +430,19 @@ impl TryFrom<KhrLight> for Light {
         let position = Vec3::from(k.position.unwrap_or_default());
         let direction = Vec3::from(k.direction.unwrap_or([0.0, 0.0, -1.0]));
         let color = Vec3::from(k.color);
-        let light = match k.kind.as_str() {
-            "point" => Light::point(position, color, k.intensity),
-            "spot" => {
+        let Some(light_type) = LightType::from_name(&k.kind) else {
+            let names: Vec<&str> = LightType::ALL.iter().map(|t| t.name()).collect();
+            return Err(format!("unknown light type `{}` ({})", k.kind, names.join(", ")));
+        };
+        let light = match light_type {
+            LightType::Point => Light::point(position, color, k.intensity),
+            LightType::Spot => {
                 let s = k
                     .spot
                     .unwrap_or(KhrSpot { inner_cone_angle: 0.0, outer_cone_angle: default_outer_cone() });
                 Light::spot(position, direction, color, k.intensity, s.inner_cone_angle, s.outer_cone_angle)
             }
-            "directional" => return Ok(Light::directional(direction, color, k.intensity)),
-            other => return Err(format!("unknown light type `{other}` (point, spot or directional)")),
+            LightType::Directional => return Ok(Light::directional(direction, color, k.intensity)),
         };
         Ok(light.with_range(k.range.unwrap_or(0.0)))
     }
@@ -422,26 +495,17 @@ impl LightRange {
 }
 
 /// The GPU layout of a light: 32 bytes (`Light` in `lights.wgsl`). The type is not stored: a
-/// light set keeps its lights in type order (points, spots, directionals) and the loops know
-/// where each type begins. Direction and cone are a second array ([`GpuLightCone`]), which the
-/// point lights' loop never reads.
+/// light set keeps its lights in type order ([`LightType::ALL`]) and the loops know where each
+/// type begins. Direction and cone are a second array ([`gpu_cone`]), which the point lights'
+/// loop never reads.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct GpuLight {
+pub(crate) struct GpuLight {
     /// xyz position, w range (0: unbounded).
-    pub position_range: [f32; 4],
+    pub(crate) position_range: [f32; 4],
     /// xyz colour × intensity (candela, or lux for a directional light), w 1 / range² (0:
     /// unbounded), so the range window needs no division and no branch.
-    pub intensity: [f32; 4],
-}
-
-/// The direction and cone of a light, beside its [`GpuLight`] (16 bytes).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct GpuLightCone {
-    /// Spot: xyz the direction times the cone scale s, w the cone offset o
-    /// ([`spot_attenuation`]); directional: xyz the unit direction; point: zero.
-    pub cone: [f32; 4],
+    pub(crate) intensity: [f32; 4],
 }
 
 impl From<&Light> for GpuLight {
@@ -459,113 +523,22 @@ impl From<&Light> for GpuLight {
     }
 }
 
-impl From<&Light> for GpuLightCone {
-    fn from(l: &Light) -> Self {
-        let d = l.direction.normalize_or_zero();
-        let cone = match l.kind {
-            LightKind::Point => [0.0; 4],
-            LightKind::Spot { inner_cone_angle, outer_cone_angle } => {
-                let (scale, offset) = spot_scale_offset(inner_cone_angle, outer_cone_angle);
-                let s = d * scale as f32;
-                [s.x, s.y, s.z, offset as f32]
-            }
-            LightKind::Directional => [d.x, d.y, d.z, 0.0],
-        };
-        Self { cone }
+/// The direction entry of a light, beside its [`GpuLight`] (one vec4, the same index): the
+/// type's own ([`spot`]: the scaled axis and the cone offset; [`directional`]: the unit
+/// direction); zero for a point light.
+pub(crate) fn gpu_cone(l: &Light) -> [f32; 4] {
+    match l.kind {
+        LightKind::Point => [0.0; 4],
+        LightKind::Spot { inner_cone_angle, outer_cone_angle } => {
+            spot::gpu_cone(l.direction, inner_cone_angle, outer_cone_angle)
+        }
+        LightKind::Directional => directional::gpu_cone(l.direction),
     }
-}
-
-/// A small, fast, seeded generator (SplitMix64), so light sets are the same on every machine.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// A generator from a seed.
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    /// A float in [0, 1).
-    pub fn next_f32(&mut self) -> f32 {
-        (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
-
-/// `count` lights at uniform random positions in the box `[min, max]`, with saturated random
-/// hues, each of `intensity` candela; the same seed gives the same lights.
-///
-/// ```
-/// let a = ltc_render::random_lights(7, 100, glam::Vec3::ZERO, glam::Vec3::ONE, 5.0);
-/// assert_eq!(a.len(), 100);
-/// assert_eq!(a, ltc_render::random_lights(7, 100, glam::Vec3::ZERO, glam::Vec3::ONE, 5.0));
-/// ```
-pub fn random_lights(seed: u64, count: usize, min: Vec3, max: Vec3, intensity: f32) -> Vec<Light> {
-    let mut rng = SplitMix64::new(seed);
-    (0..count)
-        .map(|_| {
-            let t = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
-            let hue = rng.next_f32() * 6.0;
-            let color = Vec3::new(
-                ((hue - 3.0).abs() - 1.0).clamp(0.0, 1.0),
-                (2.0 - (hue - 2.0).abs()).clamp(0.0, 1.0),
-                (2.0 - (hue - 4.0).abs()).clamp(0.0, 1.0),
-            );
-            // Keep every light bright: mix a quarter of white into the hue.
-            let color = color * 0.75 + Vec3::splat(0.25);
-            Light::point(min + (max - min) * t, color, intensity)
-        })
-        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn the_spot_cone_follows_the_specification_at_its_edges() {
-        let spot =
-            |inner: f32, outer: f32| Light::spot(Vec3::ZERO, Vec3::NEG_Y, Vec3::ONE, 1.0, inner, outer);
-        let at = |l: &Light, angle: f64| l.incidence(DVec3::new(angle.sin(), -angle.cos(), 0.0)).1;
-        let s = spot(0.2, 0.4);
-        // Full inside the inner cone, zero outside the outer one, smooth and squared between.
-        assert_eq!(at(&s, 0.0), 1.0);
-        assert_eq!(at(&s, 0.19), 1.0);
-        assert_eq!(at(&s, 0.41), 0.0);
-        let (scale, offset) = spot_scale_offset(0.2, 0.4);
-        let mid = ((0.3f64.cos() * scale + offset).clamp(0.0, 1.0)).powi(2);
-        assert!((at(&s, 0.3) - mid).abs() < 1e-12 && mid > 0.0 && mid < 1.0);
-        // inner = outer: a hard edge (the specification's 0.001 floor on cos inner - cos outer).
-        let hard = spot(0.3, 0.3);
-        assert_eq!(at(&hard, 0.29), 1.0);
-        assert_eq!(at(&hard, 0.31), 0.0);
-        // inner > outer is clamped to inner = outer.
-        assert_eq!(spot(0.5, 0.3).kind, LightKind::Spot { inner_cone_angle: 0.3, outer_cone_angle: 0.3 });
-        // At the apex: no direction, no light, and no NaN.
-        assert_eq!(s.incidence(DVec3::ZERO), (DVec3::ZERO, 0.0));
-        // Behind the light: nothing.
-        assert_eq!(s.incidence(DVec3::new(0.0, 1.0, 0.0)).1, 0.0);
-    }
-
-    #[test]
-    fn a_directional_light_has_no_falloff_no_range_and_shines_along_its_direction() {
-        let sun = Light::directional(Vec3::new(0.0, -2.0, 0.0), Vec3::ONE, 4.0).with_range(3.0);
-        for p in [DVec3::ZERO, DVec3::new(100.0, -50.0, 7.0)] {
-            assert_eq!(sun.incidence(p), (DVec3::Y, 4.0));
-        }
-        let gpu = GpuLight::from(&sun);
-        assert_eq!(gpu.position_range[3], 0.0, "no range on the GPU either");
-        assert_eq!(gpu.intensity[3], 0.0);
-        assert_eq!(GpuLightCone::from(&sun).cone, [0.0, -1.0, 0.0, 0.0]);
-        assert_eq!(LightRange::Fixed(2.0).apply(sun, crate::LightLoop::Clustered), sun);
-        assert_eq!(sun.effective_range(1e-3), 0.0);
-    }
 
     #[test]
     fn lights_round_trip_through_their_khr_json() {

@@ -1,72 +1,9 @@
-use crate::frame::{FrameTargets, Uploads};
+use crate::frame::{
+    FrameTargets, Uploads, BASE_METALLIC_FORMAT, DEPTH_FORMAT, DISTANCE_FORMAT, EMISSIVE_FORMAT,
+    NORMAL_ROUGHNESS_FORMAT,
+};
 use crate::scene::{material_layout, GpuScene, InstanceRaw, MaterialVariant, Vertex};
 use crate::{Camera, RenderError};
-
-/// G-buffer formats, in attachment order.
-pub const NORMAL_ROUGHNESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
-/// Linear base colour and metallic. Half floats, so that every reader decodes the same bits
-/// (8-bit sRGB decoding differs by ~0.1 % between drivers).
-pub const BASE_METALLIC_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
-/// Emissive radiance.
-pub const EMISSIVE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
-/// Distance from the camera along the pixel's ray (0: no surface), as the bits of an f32:
-/// R32Uint is renderable on every backend (R32Float is not on OpenGL ES), and keeps every bit.
-pub const DISTANCE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
-/// Depth buffer.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-
-/// The G-buffer textures of one frame size (28 bytes per pixel, plus depth).
-pub struct GBuffer {
-    /// Normal (xyz, world) and perceptual roughness.
-    pub normal_roughness: (wgpu::Texture, wgpu::TextureView),
-    /// Linear base colour and metallic.
-    pub base_metallic: (wgpu::Texture, wgpu::TextureView),
-    /// Emissive radiance.
-    pub emissive: (wgpu::Texture, wgpu::TextureView),
-    /// Distance along the camera ray; 0 where nothing was drawn.
-    pub distance: (wgpu::Texture, wgpu::TextureView),
-    /// Depth.
-    pub depth: (wgpu::Texture, wgpu::TextureView),
-    /// Size in pixels.
-    pub size: (u32, u32),
-}
-
-/// A 2D render-attachment texture that passes can read and copy back, and its view.
-pub fn target(
-    device: &wgpu::Device,
-    label: &str,
-    size: (u32, u32),
-    format: wgpu::TextureFormat,
-) -> (wgpu::Texture, wgpu::TextureView) {
-    let t = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-            | wgpu::TextureUsages::TEXTURE_BINDING
-            | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    let v = t.create_view(&wgpu::TextureViewDescriptor::default());
-    (t, v)
-}
-
-impl GBuffer {
-    /// Allocates a G-buffer.
-    pub fn new(device: &wgpu::Device, size: (u32, u32)) -> Self {
-        Self {
-            normal_roughness: target(device, "gbuffer normal+roughness", size, NORMAL_ROUGHNESS_FORMAT),
-            base_metallic: target(device, "gbuffer base+metallic", size, BASE_METALLIC_FORMAT),
-            emissive: target(device, "gbuffer emissive", size, EMISSIVE_FORMAT),
-            distance: target(device, "gbuffer distance", size, DISTANCE_FORMAT),
-            depth: target(device, "gbuffer depth", size, DEPTH_FORMAT),
-            size,
-        }
-    }
-}
 
 /// The G-buffer's camera (`Camera` in `gbuffer.wgsl`).
 #[repr(C)]
@@ -89,10 +26,13 @@ pub struct GBufferPass {
 impl GBufferPass {
     /// Builds the pipeline.
     pub fn new(device: &wgpu::Device) -> Result<Self, RenderError> {
-        let module = crate::shaders::module(device, crate::shaders::GBUFFER)?;
+        let module = crate::shaders::module(device, crate::shaders::Entry::GBuffer, &[]);
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("gbuffer camera"),
-            entries: &[super::uniform_entry(0, wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT)],
+            entries: &[crate::frame::uniform_entry(
+                0,
+                wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+            )],
         });
         let camera = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("gbuffer camera"),

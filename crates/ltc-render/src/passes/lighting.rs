@@ -1,13 +1,17 @@
-use super::{buffer_entry, compute_pipeline, storage_entry, LightAssignPass};
+use super::compute_pipeline;
 use crate::frame::{Frame, FrameInputs, BATCH_BYTES};
 use crate::settings::{LightLoop, ShadingMode};
+use crate::shaders::{Entry, LIGHT_LANES, SHADING_MODE_KEY};
 use crate::{LtcGpuTables, RenderError};
 
-/// Lights one brute-force dispatch adds (`BATCH_SIZE` in the shaders): one 32 KiB uniform
-/// binding. Bounded batches also keep every dispatch short.
-pub const BATCH_SIZE: u32 = 1024;
-
-/// How the brute-force loop fetches its lights: which suits the adapter.
+/// How the brute-force loop fetches its lights: the renderer picks the one that suits the
+/// adapter ([`LightFetch::for_device`]). Not part of the API: the hook of the tests and the
+/// benchmark that compare both.
+///
+/// The lane fetch is a workaround for one driver's behaviour: Mesa's lavapipe (llvmpipe, seen
+/// on Mesa 22.3 and later) runs a subgroup as the SIMD lanes of one CPU core, and loads a value
+/// that every invocation reads at the same address once per lane, where a GPU loads it once per
+/// wave.
 ///
 /// ```
 /// use ltc_render::LightFetch;
@@ -17,6 +21,7 @@ pub const BATCH_SIZE: u32 = 1024;
 /// assert_eq!(LightFetch::for_adapter(wgpu::DeviceType::Cpu, true, (8, 8)), LightFetch::Lanes);
 /// assert_eq!(LightFetch::for_adapter(wgpu::DeviceType::Cpu, false, (8, 8)), LightFetch::Uniform);
 /// ```
+#[doc(hidden)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LightFetch {
     /// Every invocation loads the same light at the same index: on a GPU one scalar load per
@@ -30,7 +35,7 @@ pub enum LightFetch {
 
 impl LightFetch {
     /// Lanes per subgroup that [`LightFetch::Lanes`] needs (the shaders' `LANE_COUNT`).
-    pub const LANES: u32 = 8;
+    pub const LANES: u32 = crate::shaders::LANE_COUNT;
 
     /// The fetch for an adapter of this type, with or without `wgpu::Features::SUBGROUP`, and
     /// with these (smallest, largest) subgroup sizes: [`LightFetch::Lanes`] on a CPU whose
@@ -57,11 +62,9 @@ impl LightFetch {
 /// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`, each twice: for light sets
 /// of point lights only, and with the spot and directional loops (`OTHER_LIGHT_TYPES`).
 ///
-/// Bind groups: 0 frame + G-buffer ([`FrameInputs`]), 1 LTC tables, 2 the sums
-/// ([`crate::FrameTargets`]), 3 the light list ([`crate::LightSet`]).
+/// Bind groups: 0 frame + G-buffer, 1 LTC tables, 2 the sums ([`crate::FrameTargets`]), 3 the
+/// light list ([`crate::LightSet`]), all on the layouts of [`FrameInputs`].
 pub struct LightingPass {
-    sums_layout: wgpu::BindGroupLayout,
-    lights_layout: wgpu::BindGroupLayout,
     /// One per [`LightingPass::KERNELS`] entry, in its order, for point lights only; then the
     /// same for light sets with other types.
     pipelines: Vec<wgpu::ComputePipeline>,
@@ -91,6 +94,7 @@ impl LightingPass {
 
     /// Builds the pipelines with a given light fetch; [`LightFetch::Lanes`] is refused on a
     /// device without `wgpu::Features::SUBGROUP`.
+    #[doc(hidden)]
     pub fn with_fetch(
         device: &wgpu::Device,
         inputs: &FrameInputs,
@@ -99,49 +103,21 @@ impl LightingPass {
     ) -> Result<Self, RenderError> {
         let defs: &[&str] = match fetch {
             LightFetch::Uniform => &[],
-            LightFetch::Lanes if device.features().contains(wgpu::Features::SUBGROUP) => &[crate::shaders::LIGHT_LANES],
+            LightFetch::Lanes if device.features().contains(wgpu::Features::SUBGROUP) => &[LIGHT_LANES],
             LightFetch::Lanes => {
                 return Err(RenderError::Unsupported {
                     reason: "the lane fetch needs subgroup operations (wgpu::Features::SUBGROUP), which this device was not created with".into(),
                 })
             }
         };
-        let module = crate::shaders::module_with(device, crate::shaders::LIGHTING, defs)?;
-        let c = wgpu::ShaderStages::COMPUTE;
-        let sums_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("lighting sums"),
-            entries: &[storage_entry(0, c, false)],
-        });
-        let dynamic_uniform = |binding, size: u64| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: c,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: true,
-                min_binding_size: wgpu::BufferSize::new(size),
-            },
-            count: None,
-        };
-        let lights_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("lighting lights"),
-            entries: &[
-                dynamic_uniform(0, BATCH_BYTES),
-                dynamic_uniform(1, 16),
-                storage_entry(2, c, true),
-                storage_entry(3, c, true),
-                storage_entry(4, c, true),
-                storage_entry(5, c, true),
-                storage_entry(6, c, true),
-                storage_entry(7, c, true),
-            ],
-        });
+        let module = crate::shaders::module(device, Entry::Lighting, defs);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("lighting"),
             bind_group_layouts: &[
                 Some(&inputs.layout),
                 Some(&tables.layout),
-                Some(&sums_layout),
-                Some(&lights_layout),
+                Some(&inputs.sums_layout),
+                Some(&inputs.lights_layout),
             ],
             immediate_size: 0,
         });
@@ -150,17 +126,18 @@ impl LightingPass {
             .flat_map(|&others| Self::KERNELS.iter().map(move |k| (others, k)))
             .map(|(others, (mode, light_loop))| {
                 let constants = [
-                    ("SHADING_MODE", f64::from(mode.code())),
+                    (SHADING_MODE_KEY, f64::from(mode.code())),
                     ("LIGHT_LOOP", f64::from(light_loop.code())),
                     ("OTHER_LIGHT_TYPES", f64::from(u8::from(others))),
                 ];
                 compute_pipeline(device, &layout, &module, "lighting", &constants)
             })
             .collect();
-        Ok(Self { sums_layout, lights_layout, pipelines, fetch })
+        Ok(Self { pipelines, fetch })
     }
 
     /// The light fetch its pipelines were built with.
+    #[doc(hidden)]
     pub fn fetch(&self) -> LightFetch {
         self.fetch
     }
@@ -175,51 +152,8 @@ impl LightingPass {
         &self.pipelines[i + usize::from(other_types) * Self::KERNELS.len()]
     }
 
-    /// Group 2 over a frame's sums.
-    pub(crate) fn bind_sums(&self, device: &wgpu::Device, sums: &wgpu::Buffer) -> wgpu::BindGroup {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("lighting sums"),
-            layout: &self.sums_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: sums.as_entire_binding() }],
-        })
-    }
-
-    /// Group 3 over a light list: its buffer (a batch window, and whole), its batches, and the
-    /// cluster grid and lists.
-    pub(crate) fn bind_lights(
-        &self,
-        device: &wgpu::Device,
-        lights: &wgpu::Buffer,
-        cones: &wgpu::Buffer,
-        batches: &wgpu::Buffer,
-        assign: &LightAssignPass,
-        cluster_indices: &wgpu::Buffer,
-    ) -> wgpu::BindGroup {
-        let window = |buffer, size| {
-            wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                buffer,
-                offset: 0,
-                size: wgpu::BufferSize::new(size),
-            })
-        };
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("lighting lights"),
-            layout: &self.lights_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: window(lights, BATCH_BYTES) },
-                wgpu::BindGroupEntry { binding: 1, resource: window(batches, 16) },
-                buffer_entry(2, &assign.grid),
-                buffer_entry(3, lights),
-                buffer_entry(4, &assign.counts),
-                buffer_entry(5, &assign.offsets),
-                buffer_entry(6, cluster_indices),
-                buffer_entry(7, cones),
-            ],
-        })
-    }
-
     /// Clears the sums and adds the lights: one dispatch per batch for the brute-force loop, one
-    /// for the clustered loop (whose cluster lists [`LightAssignPass::encode`] must have built
+    /// for the clustered loop (whose cluster lists [`super::LightAssignPass::encode`] must have built
     /// earlier in the same frame).
     pub fn encode(
         &self,

@@ -1,5 +1,6 @@
-//! The four passes of a frame, in order. Each owns its pipelines and bind group layouts, is
-//! created once and encoded per frame into any command encoder.
+//! The four passes of a frame, in order. Each owns its pipelines, built once on the layouts of
+//! [`crate::frame::FrameInputs`], and is encoded per frame into any command encoder over a
+//! [`crate::frame::Frame`]. The passes know the frame's resources; the frame knows no pass.
 //!
 //! 1. [`GBufferPass`] (fragment): instanced meshes → normal + roughness, base colour +
 //!    metallic, emissive + occlusion, distance along the camera ray.
@@ -17,70 +18,14 @@ mod light_assign;
 mod lighting;
 mod resolve;
 
-pub use gbuffer::{
-    target, GBuffer, GBufferPass, BASE_METALLIC_FORMAT, DEPTH_FORMAT, DISTANCE_FORMAT, EMISSIVE_FORMAT,
-    NORMAL_ROUGHNESS_FORMAT,
-};
-pub use light_assign::{ClusterStats, LightAssignPass, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
-pub use lighting::{LightFetch, LightingPass, BATCH_SIZE};
-pub use resolve::{ResolvePass, RADIANCE_FORMAT, RADIANCE_FORMAT_FALLBACK};
-// The structs that mirror WGSL structs, for the layout test in `shaders.rs`.
 #[cfg(test)]
-pub(crate) use {
-    gbuffer::CameraUniform, light_assign::ClusterStatsRaw, light_assign::GridUniform, resolve::ResolveUniform,
-};
-
-pub(crate) fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
-pub(crate) fn storage_entry(
-    binding: u32,
-    visibility: wgpu::ShaderStages,
-    read_only: bool,
-) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
-pub(crate) fn texture_entry(
-    binding: u32,
-    visibility: wgpu::ShaderStages,
-    sample_type: wgpu::TextureSampleType,
-) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Texture {
-            sample_type,
-            view_dimension: wgpu::TextureViewDimension::D2,
-            multisampled: false,
-        },
-        count: None,
-    }
-}
-
-/// A bind group entry over a whole buffer.
-pub(crate) fn buffer_entry(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
-    wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
-}
+pub(crate) use gbuffer::CameraUniform;
+pub use gbuffer::GBufferPass;
+pub use light_assign::LightAssignPass;
+#[doc(hidden)]
+pub use lighting::LightFetch;
+pub use lighting::LightingPass;
+pub use resolve::ResolvePass;
 
 /// A compute pipeline of an entry point, with pipeline-overridable constants.
 pub(crate) fn compute_pipeline(

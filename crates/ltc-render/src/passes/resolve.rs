@@ -1,64 +1,28 @@
-use super::{storage_entry, uniform_entry};
-use crate::frame::{Frame, FrameInputs, Uploads};
+use crate::frame::{Frame, FrameInputs, ResolveUniform, Uploads, RADIANCE_FORMAT};
 use crate::settings::{Output, ShadingMode};
 use crate::{LtcGpuTables, RenderError};
 
-/// Format of the HDR radiance target.
-pub const RADIANCE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
-/// The radiance target's format on devices that cannot render to [`RADIANCE_FORMAT`] (OpenGL ES).
-pub const RADIANCE_FORMAT_FALLBACK: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
-
-/// [`RADIANCE_FORMAT`] where the device can render to it, else [`RADIANCE_FORMAT_FALLBACK`]:
-/// a device (unlike an adapter) does not say which formats it renders to, so a one-texel target
-/// is tried inside an error scope.
-pub(crate) fn radiance_format(device: &wgpu::Device) -> wgpu::TextureFormat {
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    drop(super::target(device, "radiance format probe", (1, 1), RADIANCE_FORMAT));
-    match pollster::block_on(scope.pop()) {
-        None => RADIANCE_FORMAT,
-        Some(_) => RADIANCE_FORMAT_FALLBACK,
-    }
-}
-
-/// The resolve's settings (`Resolve` in `resolve.wgsl`).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-pub(crate) struct ResolveUniform {
-    /// Shading mode, view, tone map, 0.
-    pub(crate) flags: [u32; 4],
-    /// Exposure, heat scale, the largest radiance the target holds, 0.
-    pub(crate) params: [f32; 4],
-}
-
 /// The resolve pass: a full-screen triangle writing the radiance and display targets.
 pub struct ResolvePass {
-    layout: wgpu::BindGroupLayout,
     pipeline: wgpu::RenderPipeline,
-    uniform: wgpu::Buffer,
     display_format: wgpu::TextureFormat,
     radiance_format: wgpu::TextureFormat,
 }
 
 impl ResolvePass {
-    /// Builds the pipeline for a display format (e.g. `Rgba8UnormSrgb`, or a surface's format);
-    /// the radiance target is [`RADIANCE_FORMAT`], or [`RADIANCE_FORMAT_FALLBACK`] where the
-    /// device cannot render to it.
+    /// Builds the pipeline for a display format (e.g. `Rgba8UnormSrgb`, or a surface's format)
+    /// and the radiance format of `inputs` ([`FrameInputs::radiance_format`]).
     pub fn new(
         device: &wgpu::Device,
         inputs: &FrameInputs,
         tables: &LtcGpuTables,
         display_format: wgpu::TextureFormat,
     ) -> Result<Self, RenderError> {
-        let radiance_format = radiance_format(device);
-        let module = crate::shaders::module(device, crate::shaders::RESOLVE)?;
-        let f = wgpu::ShaderStages::FRAGMENT;
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("resolve"),
-            entries: &[uniform_entry(0, f), storage_entry(1, f, true)],
-        });
+        let radiance_format = inputs.radiance_format();
+        let module = crate::shaders::module(device, crate::shaders::Entry::Resolve, &[]);
         let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("resolve"),
-            bind_group_layouts: &[Some(&inputs.layout), Some(&tables.layout), Some(&layout)],
+            bind_group_layouts: &[Some(&inputs.layout), Some(&tables.layout), Some(&inputs.resolve_layout)],
             immediate_size: 0,
         });
         let target =
@@ -84,13 +48,7 @@ impl ResolvePass {
             multiview_mask: None,
             cache: None,
         });
-        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("resolve settings"),
-            size: std::mem::size_of::<ResolveUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        Ok(Self { layout, pipeline, uniform, display_format, radiance_format })
+        Ok(Self { pipeline, display_format, radiance_format })
     }
 
     /// The display target's format.
@@ -113,20 +71,14 @@ impl ResolvePass {
         self.radiance_format
     }
 
-    /// Group 2 over a frame's sums.
-    pub(crate) fn bind_sums(&self, device: &wgpu::Device, sums: &wgpu::Buffer) -> wgpu::BindGroup {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("resolve"),
-            layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: self.uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: sums.as_entire_binding() },
-            ],
-        })
-    }
-
     /// Queues this frame's settings: how the sums were made and what to write.
-    pub(crate) fn upload<'a>(&'a self, uploads: &mut Uploads<'a>, mode: ShadingMode, output: &Output) {
+    pub(crate) fn upload<'a>(
+        &self,
+        uploads: &mut Uploads<'a>,
+        inputs: &'a FrameInputs,
+        mode: ShadingMode,
+        output: &Output,
+    ) {
         let u = ResolveUniform {
             flags: [mode.code(), output.view.code(), output.tone_map.code(), 0],
             params: [
@@ -142,7 +94,7 @@ impl ResolvePass {
                 0.0,
             ],
         };
-        uploads.write(&self.uniform, bytemuck::bytes_of(&u));
+        uploads.write(&inputs.resolve_uniform, bytemuck::bytes_of(&u));
     }
 
     /// Draws the full-screen resolve into the frame's radiance and display targets.

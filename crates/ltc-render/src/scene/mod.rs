@@ -7,6 +7,7 @@
 
 mod bounds;
 mod gpu;
+mod random;
 mod texture;
 
 pub use bounds::Bounds;
@@ -14,6 +15,7 @@ pub use gpu::GpuScene;
 #[cfg(test)]
 pub(crate) use gpu::MaterialUniform;
 pub(crate) use gpu::{material_layout, InstanceRaw, MaterialVariant};
+pub use random::SplitMix64;
 pub use texture::{ColorSpace, Filter, Sampler, Texture, Wrap};
 
 use glam::{Mat4, Vec3, Vec4};
@@ -298,20 +300,8 @@ pub struct Instance {
 /// half floats, whose largest finite value this is (the G-buffer pass clamps to it).
 pub const MAX_EMISSIVE: f32 = HALF_MAX;
 
-/// The largest finite half float, 65504: what the G-buffer's emission and the radiance
-/// fallback target hold (`HALF_MAX` in WGSL, generated from this).
-pub const HALF_MAX: f32 = half::f16::MAX.to_f32_const();
-
-/// The largest world coordinate, in metres, of what the renderer shades: lights and surfaces
-/// within ±1e12 m of the origin. Beyond it squared distances and the LTC's |M⁻¹ L|² leave what
-/// an f32 holds; the glTF loader drops what lies beyond, with a warning, and
-/// [`crate::Light::validate`] refuses a light there.
-pub const MAX_COORDINATE: f32 = 1e12;
-
-/// Whether every coordinate of `p` is finite and within ±`max`.
-pub(crate) fn within(p: Vec3, max: f32) -> bool {
-    p.is_finite() && p.abs().max_element() <= max
-}
+pub(crate) use crate::domain::within;
+pub use crate::domain::{HALF_MAX, MAX_COORDINATE};
 
 /// How a [`Camera`] projects.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -471,32 +461,9 @@ pub struct Scene {
     pub lights: Vec<crate::Light>,
     /// Box (min, max) random lights are placed in.
     pub light_bounds: (Vec3, Vec3),
-    /// Total intensity in candela shared by [`Scene::random_lights`], scaled with the scene so
+    /// Total intensity in candela shared by the point and spot lights of [`Scene::random_lights`], scaled with the scene so
     /// that a scene ten times larger gets a hundred times the intensity and looks alike.
     pub light_intensity: f32,
-}
-
-/// How many lights of each type a random light set has ([`Scene::random_light_mix`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct LightMix {
-    /// Point lights.
-    pub points: usize,
-    /// Spot lights.
-    pub spots: usize,
-    /// Directional lights.
-    pub directionals: usize,
-}
-
-impl LightMix {
-    /// Point lights only.
-    pub fn points(count: usize) -> Self {
-        Self { points: count, ..Self::default() }
-    }
-
-    /// All the lights.
-    pub fn total(&self) -> usize {
-        self.points + self.spots + self.directionals
-    }
 }
 
 /// Roughness values of the sphere grid's columns.
@@ -588,83 +555,5 @@ impl Scene {
         self.light_bounds = ((b.min - grow).max(-max), (b.max + grow).min(max));
         self.light_intensity = SPHERE_GRID_LIGHT_INTENSITY * (b.radius() / SPHERE_GRID_RADIUS).powi(2);
         Some(b)
-    }
-
-    /// `count` seeded random lights in [`Scene::light_bounds`], each of `intensity` candela with
-    /// a range of `range` metres (KHR_lights_punctual window): with a small range each light
-    /// reaches a small part of the view (the clustered-culling benchmark scene).
-    ///
-    /// ```
-    /// let s = ltc_render::Scene::sphere_grid();
-    /// assert!(s.random_local_lights(1, 10, 0.35, 0.2).iter().all(|l| l.range == 0.35));
-    /// ```
-    pub fn random_local_lights(
-        &self,
-        seed: u64,
-        count: usize,
-        range: f32,
-        intensity: f32,
-    ) -> Vec<crate::Light> {
-        crate::random_lights(seed, count, self.light_bounds.0, self.light_bounds.1, intensity)
-            .into_iter()
-            .map(|l| crate::Light { range, ..l })
-            .collect()
-    }
-
-    /// A seeded random light set of each type: point and spot lights in
-    /// [`Scene::light_bounds`] sharing [`Scene::light_intensity`] (candela), each spot pointed at
-    /// a random point of the scene's bounds with an outer cone of 20°–50° and an inner cone of
-    /// 0–80 % of it; directional lights from above (30°–75° elevation) sharing an illuminance of
-    /// light_intensity / (half the light box's diagonal)² lux. The point lights are
-    /// [`Scene::random_lights`]'s when there are no spots.
-    ///
-    /// ```
-    /// use ltc_render::{LightKind, LightMix, Scene};
-    /// let s = Scene::sphere_grid();
-    /// let l = s.random_light_mix(3, LightMix { points: 10, spots: 5, directionals: 1 });
-    /// assert_eq!(l.iter().filter(|l| matches!(l.kind, LightKind::Spot { .. })).count(), 5);
-    /// assert_eq!(s.random_light_mix(3, LightMix::points(8)), s.random_lights(3, 8));
-    /// ```
-    pub fn random_light_mix(&self, seed: u64, mix: LightMix) -> Vec<crate::Light> {
-        let (min, max) = self.light_bounds;
-        let local = mix.points + mix.spots;
-        let per = if local == 0 { 0.0 } else { self.light_intensity / local as f32 };
-        let mut lights = crate::random_lights(seed, mix.points, min, max, per);
-        let target = self.bounds().unwrap_or(Bounds { min, max });
-        let mut rng = crate::SplitMix64::new(seed ^ 0x5b07_11c4_7a3e_9d21);
-        for l in crate::random_lights(seed ^ 0x0005_b075, mix.spots, min, max, per) {
-            let t = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
-            let aim = target.min + (target.max - target.min) * t;
-            let outer = (20.0 + 30.0 * rng.next_f32()).to_radians();
-            let inner = outer * 0.8 * rng.next_f32();
-            let dir = (aim - l.position).try_normalize().unwrap_or(Vec3::NEG_Y);
-            lights.push(crate::Light::spot(l.position, dir, l.color, l.intensity, inner, outer));
-        }
-        let half_diagonal2 = ((max - min) * 0.5).length_squared().max(1e-12);
-        let sun = if mix.directionals == 0 {
-            0.0
-        } else {
-            self.light_intensity / half_diagonal2 / mix.directionals as f32
-        };
-        for l in crate::random_lights(seed ^ 0x00d1_7ec7, mix.directionals, min, max, sun) {
-            let elevation = (30.0 + 45.0 * rng.next_f32()).to_radians();
-            let azimuth = std::f32::consts::TAU * rng.next_f32();
-            let towards =
-                Vec3::new(elevation.cos() * azimuth.cos(), elevation.sin(), elevation.cos() * azimuth.sin());
-            lights.push(crate::Light::directional(-towards, l.color, l.intensity));
-        }
-        lights
-    }
-
-    /// `count` seeded random lights in [`Scene::light_bounds`], with a total intensity of
-    /// [`Scene::light_intensity`] shared among them (so images stay exposed alike at every count).
-    ///
-    /// ```
-    /// let s = ltc_render::Scene::sphere_grid();
-    /// assert_eq!(s.random_lights(1, 500).len(), 500);
-    /// ```
-    pub fn random_lights(&self, seed: u64, count: usize) -> Vec<crate::Light> {
-        let per = if count == 0 { 0.0 } else { self.light_intensity / count as f32 };
-        crate::random_lights(seed, count, self.light_bounds.0, self.light_bounds.1, per)
     }
 }

@@ -41,7 +41,7 @@ pub fn assert_clustered_equals_brute_force(
             &FrameSettings { mode, light_loop, ..Default::default() },
         )
         .expect("render");
-        r.read_radiance(&gpu.device, &gpu.queue).expect("radiance")
+        r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
     };
     let brute = image(LightLoop::BruteForce);
     let culled = image(LightLoop::Clustered);

@@ -52,8 +52,8 @@ pub fn check_twin(
         let mut s = FrameSettings { mode, light_loop, ..Default::default() };
         s.output.view = view;
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
-        let got = r.read_radiance(&gpu.device, &gpu.queue).expect("radiance");
-        let g = r.read_gbuffer(&gpu.device, &gpu.queue).expect("gbuffer");
+        let got = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
+        let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
         let (spec, diff) = (
             ltc_fit::embedded_table(ltc_fit::Lobe::Specular),
             ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse),

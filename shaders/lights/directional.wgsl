@@ -1,0 +1,21 @@
+// The directional light of KHR_lights_punctual: colour x illuminance in lux along a direction,
+// no falloff, no range (docs/method.md, §4). Its geometry at a shading point in each mode; not
+// clustered, so it has no volume. CPU twin: crates/ltc-render/src/lights/directional.rs.
+//
+// Its direction entry ("cone"): xyz the unit direction it shines along.
+#define_import_path ltc_render::lights::directional
+
+#import ltc_render::lights::{Light, LightSample}
+#import ltc_render::shading::{ShadingPoint, direction_sample}
+#import ltc_render::ltc::LTC_HORIZON_MIN
+
+// The light at the shading point: its direction as a light at distance 1, so that the point
+// light's terms give E = illuminance; its window is 1.
+fn directional_light_sample(px: ShadingPoint, cone: vec4<f32>) -> LightSample {
+    return direction_sample(px, cone.xyz);
+}
+
+// Whether the light reaches the point: in front of its horizon.
+fn directional_light_reaches(s: LightSample) -> bool {
+    return s.n_dot_l > LTC_HORIZON_MIN;
+}

@@ -1,0 +1,63 @@
+// The light types, listed once for the shaders (Rust: LightType in crates/ltc-render/src/lights):
+// each function hands a light to its type's module in lights/ by its LIGHT_* code. The loops call
+// them with a constant code, so each type's loop compiles to its own module's code only.
+#define_import_path ltc_render::lights::types
+
+#import ltc_render::constants::{LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL}
+#import ltc_render::lights::{Light, LightSample}
+#import ltc_render::shading::ShadingPoint
+#import ltc_render::clusters::{ClusterGrid, FroxelBox, LightVolume}
+#import ltc_render::lights::point::{point_light_sample, point_light_reaches, point_light_window, point_light_volume}
+#import ltc_render::lights::spot::{spot_light_sample, spot_light_reaches, spot_light_window, spot_light_volume, spot_light_touches_froxel}
+#import ltc_render::lights::directional::{directional_light_sample, directional_light_reaches}
+
+// Whether lights of the type read their direction entry (the array beside the lights).
+fn light_reads_cone(kind: u32) -> bool {
+    return kind != LIGHT_POINT;
+}
+
+// A light at the shading point, as the shading mode needs it: for the types with a cone, its
+// attenuation is the window so far.
+fn light_at_point(kind: u32, px: ShadingPoint, light: Light, cone: vec4<f32>) -> LightSample {
+    switch kind {
+        case LIGHT_SPOT: { return spot_light_sample(px, light, cone); }
+        case LIGHT_DIRECTIONAL: { return directional_light_sample(px, cone); }
+        case LIGHT_POINT, default: { return point_light_sample(px, light); }
+    }
+}
+
+// Whether a light reaches the shading point.
+fn light_reaches(kind: u32, s: LightSample, light: Light) -> bool {
+    switch kind {
+        case LIGHT_SPOT: { return spot_light_reaches(s, light); }
+        case LIGHT_DIRECTIONAL: { return directional_light_reaches(s); }
+        case LIGHT_POINT, default: { return point_light_reaches(s, light); }
+    }
+}
+
+// A reaching light's sample with its final window.
+fn light_windowed(kind: u32, s: LightSample, light: Light) -> LightSample {
+    var w = s;
+    switch kind {
+        case LIGHT_SPOT: { w.window = spot_light_window(s, light); }
+        case LIGHT_DIRECTIONAL: {}
+        case LIGHT_POINT, default: { w.window = point_light_window(s, light); }
+    }
+    return w;
+}
+
+// A clustered light's volume for the light assignment.
+fn light_volume(kind: u32, g: ClusterGrid, light: Light, cone: vec4<f32>) -> LightVolume {
+    switch kind {
+        case LIGHT_SPOT: { return spot_light_volume(g, light, cone); }
+        case LIGHT_POINT, default: { return point_light_volume(light); }
+    }
+}
+
+// Whether a clustered light's own shape, inside its bounding sphere, can reach a froxel.
+fn light_touches_froxel(kind: u32, f: FroxelBox, v: LightVolume) -> bool {
+    switch kind {
+        case LIGHT_SPOT: { return spot_light_touches_froxel(f, v); }
+        case LIGHT_POINT, default: { return true; }
+    }
+}
