@@ -4,7 +4,7 @@
 #define_import_path ltc_render::clusters
 
 struct ClusterGrid {
-    // nx, ny, nz, number of lights
+    // nx, ny, nz, number of clustered lights (those of the clustered types, first in the list)
     dims: vec4<u32>,
     // world to view (right-handed, the camera looks down -z)
     view: mat4x4<f32>,

@@ -22,7 +22,8 @@ override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
 override OTHER_LIGHT_TYPES: bool = true;
 
 // Group 2, the frame's sums, two vec4 per pixel:
-// [specular sum (rgb, 0), diffuse sum (rgb, lights in the pixel's cluster, or 0)].
+// [specular sum (rgb, 0), diffuse sum (rgb, the lights the clustered loop went through: its
+// cluster's list and every unclustered light; 0 for brute force)].
 @group(2) @binding(0) var<storage, read_write> sums: array<vec4<f32>>;
 
 // Group 3, the light list. The brute-force loop reads one batch per dispatch, bound as a
@@ -159,7 +160,8 @@ fn test_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> Lig
 // Gets entry `i` of a range of lights of type `kind` and tests it.
 fn get_light(px: ShadingPoint, i: u32, kind: u32) -> LightAtPoint {
     let index = light_index(i, kind);
-    return test_light(px, light_record(index), light_cone(index, kind), kind);
+    let cone = light_cone(index, kind);
+    return test_light(px, light_record(index), cone, kind);
 }
 
 // Adds the term of a light that reaches the point, with its window.
@@ -292,12 +294,6 @@ fn light_pixel(p: vec2<u32>) {
     lane_shades = s.covered;
 #endif
     let lights = pixel_lights(p, s);
-    // The number of lights the clustered loop goes through, for the light-count view (counted
-    // here, so that only the count stays live through the loops).
-    var looped = 0u;
-    for (var k = 0u; k < LIGHT_TYPE_COUNT; k++) {
-        looped += lights.ranges[k].end - lights.ranges[k].first;
-    }
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
     // Each type's loop, by its constant code (the list of lights/types.wgsl).
@@ -311,8 +307,15 @@ fn light_pixel(p: vec2<u32>) {
         return;
     }
 #endif
-    // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums.
+    // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums,
+    // with the number of lights it went through for the light-count view: the cluster's list
+    // (its clustered types' ranges follow each other) and every unclustered light.
     let o = pixel_index(p);
+    let listed = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
+    var looped = lights.ranges[listed - 1u].end - lights.ranges[0].first;
+    for (var k = listed; k < LIGHT_TYPE_COUNT; k++) {
+        looped += lights.ranges[k].end - lights.ranges[k].first;
+    }
     let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED);
     sums[o] += vec4<f32>(acc.spec, 0.0);
     sums[o + 1u] += vec4<f32>(acc.diff, tested);

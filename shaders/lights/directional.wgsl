@@ -5,7 +5,7 @@
 // Its direction entry ("cone"): xyz the unit direction it shines along.
 #define_import_path ltc_render::lights::directional
 
-#import ltc_render::lights::{Light, LightSample}
+#import ltc_render::lights::{Light, LightSample, out_of_range}
 #import ltc_render::shading::{ShadingPoint, direction_sample}
 #import ltc_render::ltc::LTC_HORIZON_MIN
 
@@ -15,7 +15,11 @@ fn directional_light_sample(px: ShadingPoint, cone: vec4<f32>) -> LightSample {
     return direction_sample(px, cone.xyz);
 }
 
-// Whether the light reaches the point: in front of its horizon.
-fn directional_light_reaches(s: LightSample) -> bool {
-    return s.n_dot_l > LTC_HORIZON_MIN;
+// Whether the light reaches the point: in front of its horizon. Its range test always passes
+// (a directional light has none: 1 / range^2 is 0), and is kept for what it reads: with the
+// record's intensity read before the branch, a group's four records load together, one wait per
+// group; without it the compiler moves that load into each light's branch, one wait per light
+// (the ISA report's scalar-memory waits), for one VALU instruction saved.
+fn directional_light_reaches(s: LightSample, light: Light) -> bool {
+    return s.n_dot_l > LTC_HORIZON_MIN && !out_of_range(s.dist_sq, light.intensity.w);
 }

@@ -19,29 +19,33 @@ fn light_reads_cone(kind: u32) -> bool {
 // A light at the shading point, as the shading mode needs it: for the types with a cone, its
 // attenuation is the window so far.
 fn light_at_point(kind: u32, px: ShadingPoint, light: Light, cone: vec4<f32>) -> LightSample {
-    switch kind {
-        case LIGHT_SPOT: { return spot_light_sample(px, light, cone); }
-        case LIGHT_DIRECTIONAL: { return directional_light_sample(px, cone); }
-        case LIGHT_POINT, default: { return point_light_sample(px, light); }
+    if kind == LIGHT_SPOT {
+        return spot_light_sample(px, light, cone);
     }
+    if kind == LIGHT_DIRECTIONAL {
+        return directional_light_sample(px, cone);
+    }
+    return point_light_sample(px, light);
 }
 
 // Whether a light reaches the shading point.
 fn light_reaches(kind: u32, s: LightSample, light: Light) -> bool {
-    switch kind {
-        case LIGHT_SPOT: { return spot_light_reaches(s, light); }
-        case LIGHT_DIRECTIONAL: { return directional_light_reaches(s); }
-        case LIGHT_POINT, default: { return point_light_reaches(s, light); }
+    if kind == LIGHT_SPOT {
+        return spot_light_reaches(s, light);
     }
+    if kind == LIGHT_DIRECTIONAL {
+        return directional_light_reaches(s, light);
+    }
+    return point_light_reaches(s, light);
 }
 
 // A reaching light's sample with its final window.
 fn light_windowed(kind: u32, s: LightSample, light: Light) -> LightSample {
     var w = s;
-    switch kind {
-        case LIGHT_SPOT: { w.window = spot_light_window(s, light); }
-        case LIGHT_DIRECTIONAL: {}
-        case LIGHT_POINT, default: { w.window = point_light_window(s, light); }
+    if kind == LIGHT_SPOT {
+        w.window = spot_light_window(s, light);
+    } else if kind == LIGHT_POINT {
+        w.window = point_light_window(s, light);
     }
     return w;
 }

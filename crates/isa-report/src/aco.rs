@@ -351,8 +351,8 @@ pub struct KernelCost {
     pub waves_per_simd: u64,
 }
 
-/// Measures the costs of a kernel that loops over one or more light types in turn (points, then
-/// spots, then directional lights), one per type in program order: each type has one top-level
+/// Measures the costs of a kernel that loops over one or more light types in turn (in type
+/// order, `ltc_render::LightType::ALL`), one per type in program order: each type has one top-level
 /// loop, which fetches [`KernelCost::lights_per_iteration`] lights per iteration (the lights that do not fill a
 /// group are shaded before it, outside any loop, and count as set-up). `None` without a loop.
 pub fn typed_kernel_costs(shader: &Shader) -> Option<Vec<KernelCost>> {

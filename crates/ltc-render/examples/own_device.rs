@@ -38,7 +38,7 @@ fn main() -> anyhow::Result<()> {
     println!("LTC radiance at the centre: {:?}", &centre[..3]);
 
     // 3. Lighting only, over a G-buffer your own pass filled: write `renderer.gbuffer()`'s
-    //    textures (their formats are in `ltc_render::passes`) in your render pass, then record
+    //    textures (their formats are in `ltc_render::frame`) in your render pass, then record
     //    the lighting. Here the G-buffer still holds the frame above; it is lit again with the
     //    exact BRDF and the clustered light loop, over lights of range 0.6 m. A clustered frame
     //    you submit yourself may overflow the cluster lists: read the stats, grow, record again

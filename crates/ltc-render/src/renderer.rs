@@ -203,8 +203,8 @@ impl Renderer {
         Ok(())
     }
 
-    /// Updates the light list: in place (one buffer write) when the count is unchanged, else as
-    /// [`Renderer::set_lights`]. For animated lights.
+    /// Updates the light list: in place (one buffer write) when the count of each type is
+    /// unchanged, else as [`Renderer::set_lights`]. For animated lights.
     pub fn update_lights(
         &mut self,
         device: &wgpu::Device,

@@ -132,3 +132,52 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
     assert!(heat.iter().any(|p| p[0] > 0.5), "the light-count view is black");
     gpu.check().expect("no validation error");
 }
+
+/// The light-count view's figure per pixel (`PixelSums::lights_tested`) lies between the lights
+/// whose range reaches the pixel's surface and every light of the set, for a set of point
+/// lights only (one list slot per cluster) and for a set of every type.
+#[test]
+fn the_lights_tested_per_pixel_are_bounded_by_the_lights_in_reach_and_the_whole_set() {
+    use ltc_render::{LightMix, LightType};
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = common::renderer(&gpu, (96, 64));
+    let local = |l: Light| l.with_range(0.8);
+    let points: Vec<Light> = scene.random_lights(5, 200).into_iter().map(local).collect();
+    let mix = LightMix::of(LightType::Point, 120).with(LightType::Spot, 60).with(LightType::Directional, 2);
+    let mixed: Vec<Light> = scene.random_lights(6, mix).into_iter().map(local).collect();
+    for (name, lights) in [("point lights only", points), ("every type", mixed)] {
+        r.set_lights(&gpu.device, &lights).expect("lights");
+        let s = settings(ShadingMode::Floor, LightLoop::Clustered);
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
+        let sums = r.read(&gpu.device, &gpu.queue, ltc_render::frame::SumsBuffer).expect("sums");
+        let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("g-buffer");
+        let suns = lights.iter().filter(|l| l.is_directional()).count();
+        let mut covered = 0;
+        for y in 0..g.height {
+            for x in 0..g.width {
+                let tested = sums[(x + y * g.width) as usize].lights_tested as usize;
+                assert!(
+                    tested <= lights.len(),
+                    "{name}: pixel ({x}, {y}) tested {tested} of {}",
+                    lights.len()
+                );
+                let Some(p) = g.surface(x, y, &scene.camera) else { continue };
+                covered += 1;
+                // Point lights in reach are in the list (a spot light's cone may exclude it).
+                let in_reach = lights
+                    .iter()
+                    .filter(|l| l.kind.light_type() == LightType::Point)
+                    .filter(|l| (l.position.as_dvec3() - p.position).length() < 0.99 * f64::from(l.range))
+                    .count();
+                assert!(
+                    tested >= in_reach + suns,
+                    "{name}: pixel ({x}, {y}) tested {tested}, {in_reach} in reach"
+                );
+            }
+        }
+        assert!(covered > 1000, "{name}: {covered} pixels covered");
+    }
+    gpu.check().expect("no validation error");
+}

@@ -85,6 +85,20 @@ pub(crate) struct LightTypeInfo {
 /// The type table, in [`LightType`] order.
 const TYPES: [LightTypeInfo; LightType::COUNT] = [point::TYPE, spot::TYPE, directional::TYPE];
 
+// The clustered types come first in the type order: the cluster lists hold the lights at the
+// start of the light list, and the shaders tell a clustered type by its code
+// (`kind < LIGHT_CLUSTERED_TYPES`).
+const _: () = {
+    let mut i = 1;
+    while i < TYPES.len() {
+        assert!(
+            TYPES[i - 1].clustered || !TYPES[i].clustered,
+            "a clustered light type after one that is not"
+        );
+        i += 1;
+    }
+};
+
 impl LightType {
     /// Every light type, in the order a light set keeps them.
     pub const ALL: [LightType; 3] = [LightType::Point, LightType::Spot, LightType::Directional];

@@ -84,7 +84,7 @@ pub fn scale_offset(inner: f32, outer: f32) -> (f64, f64) {
     (scale, -co * scale)
 }
 
-/// The GPU cone of a spot light (`Light`'s direction entry in `lights.wgsl`): xyz the
+/// The GPU cone of a spot light (its direction entry, `lights/spot.wgsl`): xyz the
 /// direction times the cone scale s, w the cone offset o.
 pub(super) fn gpu_cone(direction: Vec3, inner: f32, outer: f32) -> [f32; 4] {
     let (scale, offset) = scale_offset(inner, outer);

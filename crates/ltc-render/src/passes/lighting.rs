@@ -82,8 +82,7 @@ impl LightingPass {
         (ShadingMode::Floor, LightLoop::Clustered),
     ];
 
-    /// Builds the pipelines, with the light fetch that suits the device
-    /// ([`LightFetch::for_device`]).
+    /// Builds the pipelines, with the light fetch that suits the device.
     pub fn new(
         device: &wgpu::Device,
         inputs: &FrameInputs,
