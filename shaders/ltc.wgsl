@@ -184,6 +184,88 @@ fn ltc_point_light(px: LtcPixel, light_position: vec3<f32>) -> vec2<f32> {
     return ltc_light_weights(px, l, length(l));
 }
 
+// ---- Polygons (area lights): Heitz et al. 2016, the LTC's integral over a polygon ----
+
+// A polygon of at most six vertices: a quad clipped by two planes.
+struct LtcPolygon {
+    v: array<vec3<f32>, 6>,
+    n: u32,
+}
+
+// The part z >= 0 of a polygon (Sutherland-Hodgman against the plane z = 0), in order. CPU
+// twin: ltc_fit::ltc::clip_to_upper_half_space.
+fn ltc_clip_upper(p: LtcPolygon) -> LtcPolygon {
+    var out: LtcPolygon;
+    out.n = 0u;
+    for (var i = 0u; i < p.n; i++) {
+        let a = p.v[i];
+        let b = p.v[select(i + 1u, 0u, i + 1u == p.n)];
+        if a.z >= 0.0 {
+            out.v[out.n] = a;
+            out.n += 1u;
+        }
+        if (a.z >= 0.0) != (b.z >= 0.0) {
+            var x = mix(a, b, a.z / (a.z - b.z));
+            x.z = 0.0;
+            out.v[out.n] = x;
+            out.n += 1u;
+        }
+    }
+    return out;
+}
+
+// The clamped cosine's integral over a polygon above z = 0: Lambert's
+// 1/(2 pi) sum theta_ij (v_i x v_j / |v_i x v_j|).z, theta_ij = atan2(|v_i x v_j|, v_i.v_j) for
+// unit v (accurate for short edges), signed by the polygon's orientation. CPU twin:
+// ltc_fit::ltc::lambert_edge_sum.
+fn ltc_edge_sum(p: LtcPolygon) -> f32 {
+    if p.n < 3u {
+        return 0.0;
+    }
+    var sum = 0.0;
+    for (var i = 0u; i < p.n; i++) {
+        let a = normalize(p.v[i]);
+        let b = normalize(p.v[select(i + 1u, 0u, i + 1u == p.n)]);
+        let c = cross(a, b);
+        let len = length(c);
+        // theta / sin(theta) -> 1 as the edge shrinks.
+        sum += select(1.0, atan2(len, dot(a, b)) / len, len > 1e-7) * c.z;
+    }
+    return sum / (2.0 * LTC_PI);
+}
+
+// The integral of one LTC lobe (M^-1 in interpolation form m: rows [[m.x, 0, m.y], [0, 1, 0],
+// [m.z, 0, m.w]]) over a quad seen from the shading point: its corners relative to the point in
+// the pixel's local frame, counter-clockwise about the light's own +Z (it emits along -Z). The
+// quad is clipped to the surface's horizon, transformed by M^-1 and clipped to the clamped
+// cosine's support; a point behind the quad's plane gets 0 (a one-sided light). CPU twin:
+// ltc_fit::Ltc::integrate_polygon.
+fn ltc_quad_integral(m: vec4<f32>, quad: array<vec3<f32>, 4>) -> f32 {
+    var p: LtcPolygon;
+    p.n = 4u;
+    for (var i = 0u; i < 4u; i++) {
+        p.v[i] = quad[i];
+    }
+    var t = ltc_clip_upper(p);
+    for (var i = 0u; i < t.n; i++) {
+        let v = t.v[i];
+        t.v[i] = vec3<f32>(m.x * v.x + m.y * v.z, v.y, m.z * v.x + m.w * v.z);
+    }
+    return max(ltc_edge_sum(ltc_clip_upper(t)), 0.0);
+}
+
+// A quad light's (specular, diffuse) integrals at the pixel, for corners in world space: each
+// lobe's form factor, which times the light's luminance (cd/m^2) and the lobe's magnitude and
+// Fresnel factors is its radiance (the point lights' |M^-1|/pi does not apply: the integral is
+// already over the lobe itself).
+fn ltc_quad_weights(px: LtcPixel, corners: array<vec3<f32>, 4>) -> vec2<f32> {
+    var local: array<vec3<f32>, 4>;
+    for (var i = 0u; i < 4u; i++) {
+        local[i] = ltc_light_local(px, corners[i]);
+    }
+    return vec2<f32>(ltc_quad_integral(px.spec, local), ltc_quad_integral(px.diff, local));
+}
+
 // What turns the two sums of weights x intensity into radiance: radiance =
 // specular x S_spec + diffuse_color x diffuse x S_diff, with diffuse_color the base colour x
 // (1 - metallic). specular = (F0 n_D + (1 - F0) f_D) |M_s^-1| / pi, diffuse = n_d |M_d^-1| / pi.

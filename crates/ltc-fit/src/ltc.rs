@@ -93,9 +93,83 @@ impl Ltc {
         DVec3::new(x, wc.y, z).normalize_or_zero()
     }
 
+    /// Integrates the lobe over a planar polygon seen from the shading point (Heitz et al. 2016,
+    /// §5; the chapter's Eq. 18 with the lobe's support): ∫ D_o(ω) dω over the directions towards
+    /// the polygon that lie above the surface (z > 0). `vertices` are the polygon's corners
+    /// relative to the shading point, in the lobe's frame (t1, t2, n), ordered counter-clockwise
+    /// about the light's own +Z, the side it does not emit towards (`EXT_lights_area` lights
+    /// emit along −Z): its local corners (+x, +y), (−x, +y), (−x, −y), (+x, −y). The polygon is
+    /// clipped to the surface's
+    /// horizon, transformed by M⁻¹ (so the integral is the clamped cosine's over the transformed
+    /// polygon) and clipped to that cosine's support, and the clamped cosine's integral is
+    /// Lambert's edge sum, 1/(2π) Σ acos(v̂ᵢ·v̂ⱼ) (vᵢ × vⱼ / |vᵢ × vⱼ|)·ẑ. A point behind the
+    /// polygon's plane (where the sum is negative) gets 0: the light is one-sided.
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use ltc_fit::Ltc;
+    /// // A large square above the point: nearly all of the clamped cosine's hemisphere.
+    /// let h = 1e-3;
+    /// let square = [DVec3::new(1.0, 1.0, h), DVec3::new(-1.0, 1.0, h), DVec3::new(-1.0, -1.0, h), DVec3::new(1.0, -1.0, h)];
+    /// assert!((Ltc::IDENTITY.integrate_polygon(&square) - 1.0).abs() < 1e-2);
+    /// // Below the horizon: nothing.
+    /// let below = square.map(|v| DVec3::new(v.x, v.y, -1.0));
+    /// assert_eq!(Ltc::IDENTITY.integrate_polygon(&below), 0.0);
+    /// ```
+    pub fn integrate_polygon(&self, vertices: &[DVec3]) -> f64 {
+        let above = clip_to_upper_half_space(vertices.iter().copied());
+        let transformed = above.into_iter().map(|v| self.transform_inverse(v));
+        let clipped = clip_to_upper_half_space(transformed);
+        lambert_edge_sum(&clipped).max(0.0)
+    }
+
     /// Max of `eval` over directions in the plane of incidence (y = 0), by a grid and a
     /// golden-section refinement: the peak of the lobe, used by the accuracy report.
     pub fn peak_in_plane(&self) -> f64 {
         crate::optimize::peak_in_plane(|l| self.eval(l))
     }
+}
+
+/// The part z ≥ 0 of a planar polygon (Sutherland–Hodgman against the plane z = 0): at most one
+/// vertex more than it had, in the same order.
+pub fn clip_to_upper_half_space(vertices: impl IntoIterator<Item = DVec3>) -> Vec<DVec3> {
+    let v: Vec<DVec3> = vertices.into_iter().collect();
+    let mut out = Vec::with_capacity(v.len() + 1);
+    for (i, &a) in v.iter().enumerate() {
+        let b = v[(i + 1) % v.len()];
+        if a.z >= 0.0 {
+            out.push(a);
+        }
+        if (a.z >= 0.0) != (b.z >= 0.0) {
+            // The edge crosses the plane: where z = 0.
+            let t = a.z / (a.z - b.z);
+            let mut x = a + (b - a) * t;
+            x.z = 0.0;
+            out.push(x);
+        }
+    }
+    out
+}
+
+/// The clamped cosine's integral over a polygon above the plane z = 0 (all its vertices z ≥ 0):
+/// Lambert's 1/(2π) Σ θᵢⱼ (vᵢ × vⱼ / |vᵢ × vⱼ|)·ẑ over its edges, θᵢⱼ the angle between v̂ᵢ
+/// and v̂ⱼ, taken as atan2(|v̂ᵢ × v̂ⱼ|, v̂ᵢ·v̂ⱼ) (accurate for the short edges of a small or
+/// distant light, where an arccosine of the dot product is not); signed by the polygon's
+/// orientation (positive counter-clockwise about +z seen from above). The CPU twin of
+/// `ltc_edge_sum` in `ltc.wgsl`.
+pub fn lambert_edge_sum(vertices: &[DVec3]) -> f64 {
+    if vertices.len() < 3 {
+        return 0.0;
+    }
+    let mut sum = 0.0;
+    for (i, a) in vertices.iter().enumerate() {
+        let b = vertices[(i + 1) % vertices.len()];
+        let (a, b) = (a.normalize_or_zero(), b.normalize_or_zero());
+        let c = a.cross(b);
+        let len = c.length();
+        // θ / sin θ → 1 as the edge shrinks.
+        let theta_over_sin = if len > 1e-12 { len.atan2(a.dot(b)) / len } else { 1.0 };
+        sum += theta_over_sin * c.z;
+    }
+    sum / (2.0 * PI)
 }
