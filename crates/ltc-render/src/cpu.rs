@@ -181,3 +181,99 @@ pub fn shade_image(
     }
     out
 }
+
+/// A rectangle (or any planar quad) light as the area-light functions take it: its corners in
+/// world space, counter-clockwise about its own +Z (it emits along −Z, as `EXT_lights_area`
+/// lights do), and its luminance in cd/m² (colour × intensity).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QuadLight {
+    /// The corners, counter-clockwise about the light's +Z.
+    pub corners: [DVec3; 4],
+    /// Luminance, cd/m², per channel.
+    pub luminance: DVec3,
+}
+
+impl QuadLight {
+    /// Makes a `width` × `height` rectangle at `centre` with its width along `x_axis` and its
+    /// emitting side towards −`z_axis` (both unit, perpendicular).
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// let q = ltc_render::cpu::QuadLight::rectangle(DVec3::Y, DVec3::X, DVec3::Y, 2.0, 1.0, DVec3::ONE);
+    /// assert_eq!(q.corners[0], DVec3::new(1.0, 1.0, -0.5));
+    /// ```
+    pub fn rectangle(
+        centre: DVec3,
+        x_axis: DVec3,
+        z_axis: DVec3,
+        width: f64,
+        height: f64,
+        luminance: DVec3,
+    ) -> Self {
+        let x = x_axis * (0.5 * width);
+        let y = z_axis.cross(x_axis) * (0.5 * height);
+        Self { corners: [centre + x + y, centre - x + y, centre - x - y, centre + x - y], luminance }
+    }
+}
+
+/// Specular and diffuse radiance of a quad light at a surface point by LTC (`docs/method.md`
+/// §9): each lobe's integral over the quad ([`ltc_fit::Ltc::integrate_polygon`]), with the
+/// magnitudes and Fresnel factors of the point lights.
+pub fn shade_quad_ltc(
+    s: &SurfacePoint,
+    q: &QuadLight,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> (DVec3, DVec3) {
+    let (n, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
+    let t1 = tangent_t1(n, s.view);
+    let t2 = n.cross(t1);
+    let local = q.corners.map(|p| {
+        let d = p - s.position;
+        DVec3::new(t1.dot(d), t2.dot(d), n.dot(d))
+    });
+    let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
+    let f0 = m.f0();
+    let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
+    let spec = q.luminance * scale * ls.ltc.integrate_polygon(&local);
+    let diff = q.luminance * m.diffuse_color() * ld.magnitude * ld.ltc.integrate_polygon(&local);
+    (spec, diff)
+}
+
+/// Specular and diffuse radiance of a quad light at a surface point by the exact BRDF of Eq. 28
+/// integrated over the quad's area: the midpoint rule on `n` × `n` cells, each a direction l
+/// with solid angle dA cos θ′ / d² (θ′ at the light's emitting side; nothing from its back),
+/// above the surface's horizon only. The reference the LTC is measured against.
+pub fn shade_quad_brdf(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
+    // Corner 2 is the origin of the grid; the edges from it.
+    let [_, b, o, d] = q.corners;
+    let (ex, ey) = (d - o, b - o);
+    let emit = -ex.cross(ey).normalize_or_zero();
+    let cell = ex.cross(ey).length() / f64::from(n * n);
+    let (nrm, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
+    let alpha = alpha_from_roughness(m.roughness);
+    let (mut spec, mut diff) = (DVec3::ZERO, DVec3::ZERO);
+    for i in 0..n {
+        for j in 0..n {
+            let p =
+                o + ex * ((f64::from(i) + 0.5) / f64::from(n)) + ey * ((f64::from(j) + 0.5) / f64::from(n));
+            let to = p - s.position;
+            let d2 = to.length_squared();
+            if d2 <= 0.0 {
+                continue;
+            }
+            let l = to / d2.sqrt();
+            let (nl, facing) = (nrm.dot(l), emit.dot(-l));
+            if nl <= 0.0 || facing <= 0.0 {
+                continue;
+            }
+            let dw = cell * facing / d2;
+            let h = (s.view + l).normalize();
+            let (nh, lh) = (nrm.dot(h).clamp(0.0, 1.0), l.dot(h).clamp(0.0, 1.0));
+            let dv = d_ggx(nh, alpha) * visibility_smith_ggx_correlated(nv, nl, alpha);
+            spec += fresnel_schlick(m.f0(), lh) * (dv * nl * dw);
+            diff += DVec3::splat(diffuse_burley(nv, nl, lh, m.roughness) * nl * dw);
+        }
+    }
+    (q.luminance * spec, q.luminance * m.diffuse_color() * diff)
+}
