@@ -94,6 +94,45 @@ fn brdf_light(px: BrdfPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<func
     (*acc).diff += irradiance * diffuse_burley(px.nv, nl, lh, px.roughness);
 }
 
+// A quad light of luminance `luminance` (cd/m^2) by the exact BRDF (Eq. 28) integrated over its
+// area, the reference of the LTC's closed form (ltc_quad_weights): the midpoint rule on n x n
+// cells, each a direction l with solid angle dA cos(theta') / d^2 from the light's emitting
+// side (corners counter-clockwise about its own +Z; it emits along -Z), above the surface's
+// horizon only. Adds the specular sum and the diffuse sum / c, as brdf_light does. CPU twin:
+// ltc_render::cpu::shade_quad_brdf.
+fn brdf_quad_light(px: BrdfPixel, corners: array<vec3<f32>, 4>, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
+    let o = corners[2];
+    let ex = corners[3] - o;
+    let ey = corners[1] - o;
+    let normal = cross(ex, ey);
+    let emit = -normalize(normal);
+    let cell = length(normal) / f32(n * n);
+    var spec = vec3<f32>(0.0);
+    var diff = 0.0;
+    for (var i = 0u; i < n; i++) {
+        for (var j = 0u; j < n; j++) {
+            let q = o + ex * ((f32(i) + 0.5) / f32(n)) + ey * ((f32(j) + 0.5) / f32(n));
+            let to = q - px.position;
+            let d2 = max(dot(to, to), BRDF_MIN_D2);
+            let l = to * inverseSqrt(d2);
+            let nl = dot(px.n, l);
+            let facing = dot(emit, -l);
+            if nl <= 0.0 || facing <= 0.0 {
+                continue;
+            }
+            let dw = cell * facing / d2;
+            let h = normalize(px.v + l);
+            let nh = clamp(dot(px.n, h), 0.0, 1.0);
+            let lh = clamp(dot(l, h), 0.0, 1.0);
+            let dv = d_ggx(nh, cross(px.n, h), px.alpha) * v_smith_ggx_correlated(px.nv, nl, px.alpha);
+            spec += fresnel_schlick(px.f0_rgb, lh) * (dv * nl * dw);
+            diff += diffuse_burley(px.nv, nl, lh, px.roughness) * nl * dw;
+        }
+    }
+    (*acc).spec += luminance * spec;
+    (*acc).diff += luminance * diff;
+}
+
 // A light as the floor sees it: L and n.L, unnormalized.
 fn floor_light_sample(position: vec3<f32>, n: vec3<f32>, light_position: vec3<f32>) -> LightSample {
     let l = light_position - position;

@@ -1,0 +1,220 @@
+//! The quad-light functions of the WGSL modules on the GPU, imported through naga_oil as any
+//! renderer would, against their CPU twins: the LTC integral over a quad (`ltc_quad_integral`,
+//! twin `ltc_fit::Ltc::integrate_polygon`) for fitted lobes across roughness and view angle and
+//! quads above, across and below the horizon, seen from behind, tiny and large; and the exact
+//! BRDF integrated over a quad (`brdf_quad_light`, twin `ltc_render::cpu::shade_quad_brdf`).
+
+use glam::DVec3;
+use ltc_fit::{embedded_table, Lobe};
+use ltc_render::composable::{
+    self,
+    naga_oil::compose::{Composer, NagaModuleDescriptor},
+};
+use ltc_render::{GpuContext, TableSlot};
+
+const SHADER: &str = "
+#import ltc_render::ltc::ltc_quad_integral
+struct Case { m: vec4<f32>, q0: vec4<f32>, q1: vec4<f32>, q2: vec4<f32>, q3: vec4<f32> }
+@group(0) @binding(0) var<storage, read> cases: array<Case>;
+@group(0) @binding(1) var<storage, read_write> results: array<f32>;
+@compute @workgroup_size(1)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let c = cases[id.x];
+    results[id.x] = ltc_quad_integral(c.m, array<vec3<f32>, 4>(c.q0.xyz, c.q1.xyz, c.q2.xyz, c.q3.xyz));
+}";
+
+/// A quad's corners, counter-clockwise about its own +Z (`z`, which it does not emit towards).
+fn quad(centre: DVec3, z: DVec3, half_w: f64, half_h: f64) -> [DVec3; 4] {
+    let z = z.normalize();
+    let x = DVec3::Y.cross(z).normalize_or(DVec3::X);
+    let y = z.cross(x);
+    let (x, y) = (x * half_w, y * half_h);
+    [centre + x + y, centre - x + y, centre - x - y, centre + x - y]
+}
+
+/// Runs `main` of `source` (composed with every module of the crate) once per case: binding 0
+/// the cases, binding 1 `per_case` f32 results each.
+fn dispatch(gpu: &GpuContext, source: &str, cases: &[u8], count: usize, per_case: usize) -> Vec<f32> {
+    let mut composer = Composer::default();
+    composable::add_to(&mut composer, TableSlot { group: 1, binding: 0 }).expect("modules");
+    let module = composer
+        .make_naga_module(NagaModuleDescriptor { source, file_path: "test.wgsl", ..Default::default() })
+        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&composer)));
+    let shader = gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("quad light test"),
+        source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
+    });
+    let pipeline = gpu.device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some("quad light test"),
+        layout: None,
+        module: &shader,
+        entry_point: Some("main"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    use wgpu::util::DeviceExt;
+    let input = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("cases"),
+        contents: cases,
+        usage: wgpu::BufferUsages::STORAGE,
+    });
+    let output = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("results"),
+        size: (4 * per_case * count) as u64,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[
+            wgpu::BindGroupEntry { binding: 0, resource: input.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: output.as_entire_binding() },
+        ],
+    });
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &group, &[]);
+        pass.dispatch_workgroups(count as u32, 1, 1);
+    }
+    gpu.queue.submit([encoder.finish()]);
+    let bytes = ltc_render::readback::read_buffer(&gpu.device, &gpu.queue, &output).expect("read");
+    ltc_render::readback::f32s(&bytes)
+}
+
+#[test]
+fn the_gpu_quad_integral_equals_its_cpu_twin() {
+    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let quads = [
+        quad(DVec3::new(0.3, -0.2, 1.5), DVec3::new(0.1, 0.0, 1.0), 0.5, 0.3),
+        quad(DVec3::new(1.4, 0.5, 0.8), DVec3::new(1.0, 0.2, 0.3), 0.4, 0.4),
+        quad(DVec3::new(0.8, 0.1, 0.05), DVec3::new(1.0, 0.0, 0.4), 0.3, 0.5),
+        quad(DVec3::new(0.0, 0.0, 0.3), DVec3::Z, 1.0, 1.0),
+        quad(DVec3::new(0.2, 0.1, -0.5), DVec3::Z, 0.4, 0.4),
+        quad(DVec3::new(0.0, 0.0, 1.0), DVec3::NEG_Z, 0.5, 0.5),
+        quad(DVec3::new(2.0, -1.0, 3.0), DVec3::new(2.0, -1.0, 3.0), 0.01, 0.02),
+        quad(DVec3::new(0.5, 0.0, 0.0), DVec3::Z, 0.3, 0.3),
+    ];
+    let (spec, diff) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
+    let mut cases: Vec<[f32; 20]> = vec![];
+    let mut expected = vec![];
+    for (roughness, cos_theta) in [(0.05, 0.9), (0.3, 0.9), (0.5, 0.5), (0.8, 0.2), (1.0, 0.95)] {
+        for table in [&spec, &diff] {
+            let ltc = table.lookup(roughness, cos_theta).ltc;
+            for q in &quads {
+                let mut c = [0.0f32; 20];
+                c[..4].copy_from_slice(&[ltc.m00 as f32, ltc.m02 as f32, ltc.m20 as f32, ltc.m22 as f32]);
+                for (k, v) in q.iter().enumerate() {
+                    c[4 + 4 * k..7 + 4 * k].copy_from_slice(&v.as_vec3().to_array());
+                }
+                cases.push(c);
+                // The twin from the same f32 inputs the GPU gets.
+                let q32 = q.map(|v| v.as_vec3().as_dvec3());
+                let ltc32 = ltc_fit::Ltc {
+                    m00: f64::from(ltc.m00 as f32),
+                    m02: f64::from(ltc.m02 as f32),
+                    m20: f64::from(ltc.m20 as f32),
+                    m22: f64::from(ltc.m22 as f32),
+                };
+                expected.push(ltc32.integrate_polygon(&q32));
+            }
+        }
+    }
+    let got = dispatch(&gpu, SHADER, bytemuck::cast_slice(&cases), cases.len(), 1);
+    let mut nonzero = 0;
+    for (i, (g, e)) in got.iter().zip(&expected).enumerate() {
+        let (g, e) = (f64::from(*g), *e);
+        assert!(g.is_finite() && g >= 0.0, "case {i}: {g}");
+        assert!((g - e).abs() <= 1e-5 + 2e-3 * e, "case {i}: GPU {g}, CPU {e}");
+        nonzero += usize::from(e > 1e-3);
+    }
+    // Three of the eight quads are below the horizon, behind the point or in its tangent plane.
+    assert!(nonzero > cases.len() / 3, "{nonzero} of {} cases see the quad", cases.len());
+    gpu.check().expect("no validation error");
+}
+
+const BRDF_SHADER: &str = "
+#import ltc_render::shading::{BrdfPixel, brdf_quad_light}
+#import ltc_render::brdf::alpha_from_roughness
+#import ltc_render::lights::Sums
+struct Case { n_r: vec4<f32>, v_m: vec4<f32>, base: vec4<f32>, q0: vec4<f32>, q1: vec4<f32>, q2: vec4<f32>, q3: vec4<f32> }
+@group(0) @binding(0) var<storage, read> cases: array<Case>;
+@group(0) @binding(1) var<storage, read_write> results: array<vec4<f32>>;
+@compute @workgroup_size(1)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let c = cases[id.x];
+    let n = c.n_r.xyz;
+    let v = c.v_m.xyz;
+    let f0 = mix(vec3<f32>(0.04), c.base.xyz, c.v_m.w);
+    let px = BrdfPixel(vec3<f32>(0.0), n, v, clamp(dot(n, v), 1e-4, 1.0), c.n_r.w, alpha_from_roughness(c.n_r.w), f0);
+    var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
+    brdf_quad_light(px, array<vec3<f32>, 4>(c.q0.xyz, c.q1.xyz, c.q2.xyz, c.q3.xyz), vec3<f32>(1.0), 48u, &acc);
+    results[id.x] = vec4<f32>(acc.spec, acc.diff.x);
+}";
+
+#[test]
+fn the_gpu_quad_brdf_equals_its_cpu_twin() {
+    use ltc_fit::brdf::Material;
+    use ltc_render::cpu::{shade_quad_brdf, QuadLight, SurfacePoint};
+    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let quads = [
+        quad(DVec3::new(0.3, -0.2, 1.5), DVec3::new(0.1, 0.0, 1.0), 0.5, 0.3),
+        quad(DVec3::new(1.4, 0.5, 0.8), DVec3::new(1.0, 0.2, 0.3), 0.4, 0.4),
+        quad(DVec3::new(0.8, 0.1, 0.05), DVec3::new(1.0, 0.0, 0.4), 0.3, 0.5),
+        quad(DVec3::new(0.0, 0.0, 1.0), DVec3::NEG_Z, 0.5, 0.5),
+    ];
+    let base = DVec3::new(0.8, 0.6, 0.4);
+    let mut cases: Vec<[f32; 28]> = vec![];
+    let mut expected = vec![];
+    for (roughness, metallic, view_deg) in
+        [(0.25, 0.0, 0.0), (0.5, 1.0, 45.0), (1.0, 0.0, 75.0), (0.75, 1.0, 30.0)]
+    {
+        let t: f64 = f64::to_radians(view_deg);
+        let v = DVec3::new(t.sin(), 0.0, t.cos());
+        for q in &quads {
+            let mut c = [0.0f32; 28];
+            c[..4].copy_from_slice(&[0.0, 0.0, 1.0, roughness as f32]);
+            c[4..8].copy_from_slice(&[v.x as f32, v.y as f32, v.z as f32, metallic as f32]);
+            c[8..11].copy_from_slice(&base.as_vec3().to_array());
+            for (k, p) in q.iter().enumerate() {
+                c[12 + 4 * k..15 + 4 * k].copy_from_slice(&p.as_vec3().to_array());
+            }
+            cases.push(c);
+            let s = SurfacePoint {
+                position: DVec3::ZERO,
+                normal: DVec3::Z,
+                view: v,
+                material: Material { base_color: base, metallic, roughness },
+                emissive: DVec3::ZERO,
+            };
+            let light = QuadLight { corners: q.map(|p| p.as_vec3().as_dvec3()), luminance: DVec3::ONE };
+            let (spec, diff) = shade_quad_brdf(&s, &light, 48);
+            // The GPU's diffuse sum is before the diffuse colour (the resolve applies it).
+            let c_diff = s.material.diffuse_color();
+            let diff_over_c = if c_diff.x > 0.0 { diff.x / c_diff.x } else { f64::NAN };
+            expected.push((spec, diff_over_c));
+        }
+    }
+    let got = dispatch(&gpu, BRDF_SHADER, bytemuck::cast_slice(&cases), cases.len(), 4);
+    let mut lit = 0;
+    for (i, (g, (spec, diff))) in got.chunks_exact(4).zip(&expected).enumerate() {
+        let gs = DVec3::new(f64::from(g[0]), f64::from(g[1]), f64::from(g[2]));
+        assert!(gs.is_finite() && gs.min_element() >= 0.0 && g[3] >= 0.0, "case {i}: {g:?}");
+        assert!(
+            (gs - *spec).abs().max_element() <= 1e-6 + 1e-3 * spec.max_element(),
+            "case {i}: GPU {gs:?}, CPU {spec:?}"
+        );
+        if diff.is_finite() {
+            assert!(
+                (f64::from(g[3]) - diff).abs() <= 1e-6 + 1e-3 * diff,
+                "case {i}: GPU {}, CPU {diff}",
+                g[3]
+            );
+        }
+        lit += usize::from(spec.max_element() > 1e-4);
+    }
+    assert!(lit >= cases.len() / 2, "{lit} of {} cases lit", cases.len());
+    gpu.check().expect("no validation error");
+}
