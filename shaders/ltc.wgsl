@@ -186,7 +186,7 @@ fn ltc_point_light(px: LtcPixel, light_position: vec3<f32>) -> vec2<f32> {
 
 // ---- Polygons (area lights): Heitz et al. 2016, the LTC's integral over a polygon ----
 
-// A polygon of at most six vertices: a quad clipped by two planes.
+// A polygon of at most six vertices: a convex quad clipped by two planes.
 struct LtcPolygon {
     v: array<vec3<f32>, 6>,
     n: u32,
@@ -224,8 +224,11 @@ fn ltc_edge_sum(p: LtcPolygon) -> f32 {
     }
     var sum = 0.0;
     for (var i = 0u; i < p.n; i++) {
-        let a = normalize(p.v[i]);
-        let b = normalize(p.v[select(i + 1u, 0u, i + 1u == p.n)]);
+        // A vertex at the shading point (length 0) normalises to 0 and adds nothing.
+        let va = p.v[i];
+        let vb = p.v[select(i + 1u, 0u, i + 1u == p.n)];
+        let a = va * inverseSqrt(max(dot(va, va), 1e-30));
+        let b = vb * inverseSqrt(max(dot(vb, vb), 1e-30));
         let c = cross(a, b);
         let len = length(c);
         // theta / sin(theta) -> 1 as the edge shrinks.
@@ -234,9 +237,10 @@ fn ltc_edge_sum(p: LtcPolygon) -> f32 {
     return sum / (2.0 * LTC_PI);
 }
 
-// The integral of one LTC lobe (M^-1 in interpolation form m: rows [[m.x, 0, m.y], [0, 1, 0],
-// [m.z, 0, m.w]]) over a quad seen from the shading point: its corners relative to the point in
-// the pixel's local frame, counter-clockwise about the light's own +Z (it emits along -Z). The
+// The integral of one LTC lobe (M^-1 as LtcPixel holds it, row 2 multiplied back by alpha:
+// rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]) over a convex planar quad seen from the
+// shading point: its corners relative to the point in the pixel's local frame,
+// counter-clockwise about the light's own +Z (it emits along -Z). The
 // quad is clipped to the surface's horizon, transformed by M^-1 and clipped to the clamped
 // cosine's support; a point behind the quad's plane gets 0 (a one-sided light). CPU twin:
 // ltc_fit::Ltc::integrate_polygon.
@@ -254,16 +258,20 @@ fn ltc_quad_integral(m: vec4<f32>, quad: array<vec3<f32>, 4>) -> f32 {
     return max(ltc_edge_sum(ltc_clip_upper(t)), 0.0);
 }
 
-// A quad light's (specular, diffuse) integrals at the pixel, for corners in world space: each
-// lobe's form factor, which times the light's luminance (cd/m^2) and the lobe's magnitude and
-// Fresnel factors is its radiance (the point lights' |M^-1|/pi does not apply: the integral is
-// already over the lobe itself).
+// A quad light's (specular, diffuse) weights at the pixel, for corners in world space, in the
+// units of the point lights' (ltc_light_weights): times the light's luminance (cd/m^2) they add
+// into the same two sums, which ltc_resolve turns into radiance. Each lobe's integral I over the
+// quad is already over the lobe itself, so the weight is I pi / |M^-1|, undoing the resolve's
+// |M^-1| / pi (docs/method.md, §9).
 fn ltc_quad_weights(px: LtcPixel, corners: array<vec3<f32>, 4>) -> vec2<f32> {
     var local: array<vec3<f32>, 4>;
     for (var i = 0u; i < 4u; i++) {
         local[i] = ltc_light_local(px, corners[i]);
     }
-    return vec2<f32>(ltc_quad_integral(px.spec, local), ltc_quad_integral(px.diff, local));
+    let det_spec = px.spec.x * px.spec.w - px.spec.y * px.spec.z;
+    let det_diff = px.diff.x * px.diff.w - px.diff.y * px.diff.z;
+    let integrals = vec2<f32>(ltc_quad_integral(px.spec, local), ltc_quad_integral(px.diff, local));
+    return integrals * LTC_PI / vec2<f32>(det_spec, det_diff);
 }
 
 // What turns the two sums of weights x intensity into radiance: radiance =

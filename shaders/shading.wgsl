@@ -94,9 +94,9 @@ fn brdf_light(px: BrdfPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<func
     (*acc).diff += irradiance * diffuse_burley(px.nv, nl, lh, px.roughness);
 }
 
-// A quad light of luminance `luminance` (cd/m^2) by the exact BRDF (Eq. 28) integrated over its
-// area, the reference of the LTC's closed form (ltc_quad_weights): the midpoint rule on n x n
-// cells, each a direction l with solid angle dA cos(theta') / d^2 from the light's emitting
+// A parallelogram light (corners 1, 2 and 3 span it) of luminance `luminance` (cd/m^2) by the
+// exact BRDF (Eq. 28) integrated over its area, the reference of the LTC's closed form
+// (ltc_quad_weights): the midpoint rule on n x n cells, each a direction l with solid angle dA cos(theta') / d^2 from the light's emitting
 // side (corners counter-clockwise about its own +Z; it emits along -Z), above the surface's
 // horizon only. Adds the specular sum and the diffuse sum / c, as brdf_light does. CPU twin:
 // ltc_render::cpu::shade_quad_brdf.
@@ -105,8 +105,12 @@ fn brdf_quad_light(px: BrdfPixel, corners: array<vec3<f32>, 4>, luminance: vec3<
     let ex = corners[3] - o;
     let ey = corners[1] - o;
     let normal = cross(ex, ey);
-    let emit = -normalize(normal);
-    let cell = length(normal) / f32(n * n);
+    let area = length(normal);
+    if area <= 0.0 {
+        return;
+    }
+    let emit = -normal / area;
+    let cell = area / f32(n * n);
     var spec = vec3<f32>(0.0);
     var diff = 0.0;
     for (var i = 0u; i < n; i++) {

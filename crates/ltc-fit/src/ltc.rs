@@ -93,7 +93,7 @@ impl Ltc {
         DVec3::new(x, wc.y, z).normalize_or_zero()
     }
 
-    /// Integrates the lobe over a planar polygon seen from the shading point (Heitz et al. 2016,
+    /// Integrates the lobe over a convex planar polygon seen from the shading point (Heitz et al. 2016,
     /// §5; the chapter's Eq. 18 with the lobe's support): ∫ D_o(ω) dω over the directions towards
     /// the polygon that lie above the surface (z > 0). `vertices` are the polygon's corners
     /// relative to the shading point, in the lobe's frame (t1, t2, n), ordered counter-clockwise
@@ -102,7 +102,7 @@ impl Ltc {
     /// clipped to the surface's
     /// horizon, transformed by M⁻¹ (so the integral is the clamped cosine's over the transformed
     /// polygon) and clipped to that cosine's support, and the clamped cosine's integral is
-    /// Lambert's edge sum, 1/(2π) Σ acos(v̂ᵢ·v̂ⱼ) (vᵢ × vⱼ / |vᵢ × vⱼ|)·ẑ. A point behind the
+    /// Lambert's edge sum ([`lambert_edge_sum`]). A point behind the
     /// polygon's plane (where the sum is negative) gets 0: the light is one-sided.
     ///
     /// ```

@@ -52,6 +52,7 @@ fn the_closed_form_equals_the_numerical_integral_of_fitted_lobes() {
         ("off to the side", DVec3::new(1.4, 0.5, 0.8), DVec3::new(1.0, 0.2, 0.3), 0.4, 0.4),
         ("across the horizon", DVec3::new(0.8, 0.1, 0.05), DVec3::new(1.0, 0.0, 0.4), 0.3, 0.5),
         ("large and near", DVec3::new(0.0, 0.0, 0.3), DVec3::Z, 1.0, 1.0),
+        ("one corner below the horizon", DVec3::new(0.6, 0.2, 0.3), DVec3::new(1.0, 0.3, 0.5), 0.35, 0.35),
     ];
     let mut worst: f64 = 0.0;
     for (roughness, cos_theta) in [(0.3, 0.9), (0.5, 0.5), (0.8, 0.2), (1.0, 0.95)] {
@@ -72,6 +73,18 @@ fn the_closed_form_equals_the_numerical_integral_of_fitted_lobes() {
         }
     }
     assert!(worst > 0.0, "the comparison compared nothing");
+    if std::env::var_os("LTC_POLYGON_VERBOSE").is_some() {
+        eprintln!("worst relative error {worst:.2e}");
+    }
+}
+
+/// The first clip of a quad with one corner below the horizon leaves a pentagon.
+#[test]
+fn a_quad_with_one_corner_below_the_horizon_clips_to_a_pentagon() {
+    let (x, y) = frame(DVec3::new(1.0, 0.3, 0.5));
+    let r = rect(DVec3::new(0.6, 0.2, 0.3), x, y, 0.35, 0.35);
+    assert_eq!(r.iter().filter(|v| v.z < 0.0).count(), 1, "{r:?}");
+    assert_eq!(ltc_fit::ltc::clip_to_upper_half_space(r).len(), 5);
 }
 
 #[test]

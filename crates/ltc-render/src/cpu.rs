@@ -182,7 +182,7 @@ pub fn shade_image(
     out
 }
 
-/// A rectangle (or any planar quad) light as the area-light functions take it: its corners in
+/// A rectangle (or any parallelogram) light as the area-light functions take it: its corners in
 /// world space, counter-clockwise about its own +Z (it emits along −Z, as `EXT_lights_area`
 /// lights do), and its luminance in cd/m² (colour × intensity).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -240,8 +240,8 @@ pub fn shade_quad_ltc(
     (spec, diff)
 }
 
-/// Specular and diffuse radiance of a quad light at a surface point by the exact BRDF of Eq. 28
-/// integrated over the quad's area: the midpoint rule on `n` × `n` cells, each a direction l
+/// Specular and diffuse radiance of a parallelogram light (corners 1, 2 and 3 span it) at a
+/// surface point by the exact BRDF of Eq. 28 integrated over its area: the midpoint rule on `n` × `n` cells, each a direction l
 /// with solid angle dA cos θ′ / d² (θ′ at the light's emitting side; nothing from its back),
 /// above the surface's horizon only. The reference the LTC is measured against.
 pub fn shade_quad_brdf(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {

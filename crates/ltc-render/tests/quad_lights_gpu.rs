@@ -32,8 +32,9 @@ fn quad(centre: DVec3, z: DVec3, half_w: f64, half_h: f64) -> [DVec3; 4] {
     [centre + x + y, centre - x + y, centre - x - y, centre + x - y]
 }
 
-/// Runs `main` of `source` (composed with every module of the crate) once per case: binding 0
-/// the cases, binding 1 `per_case` f32 results each.
+/// Runs `main` of `source` (composed with every module of the crate, the LTC tables at group 1
+/// binding 0 where it reads them) once per case: binding 0 the cases, binding 1 `per_case` f32
+/// results each.
 fn dispatch(gpu: &GpuContext, source: &str, cases: &[u8], count: usize, per_case: usize) -> Vec<f32> {
     let mut composer = Composer::default();
     composable::add_to(&mut composer, TableSlot { group: 1, binding: 0 }).expect("modules");
@@ -72,11 +73,22 @@ fn dispatch(gpu: &GpuContext, source: &str, cases: &[u8], count: usize, per_case
             wgpu::BindGroupEntry { binding: 1, resource: output.as_entire_binding() },
         ],
     });
+    let tables = source.contains("ltc_pixel").then(|| {
+        let g = ltc_render::LtcGpuTables::embedded(&gpu.device);
+        gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("tables"),
+            layout: &pipeline.get_bind_group_layout(1),
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: g.buffer().as_entire_binding() }],
+        })
+    });
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     {
         let mut pass = encoder.begin_compute_pass(&Default::default());
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &group, &[]);
+        if let Some(t) = &tables {
+            pass.set_bind_group(1, t, &[]);
+        }
         pass.dispatch_workgroups(count as u32, 1, 1);
     }
     gpu.queue.submit([encoder.finish()]);
@@ -96,6 +108,8 @@ fn the_gpu_quad_integral_equals_its_cpu_twin() {
         quad(DVec3::new(0.0, 0.0, 1.0), DVec3::NEG_Z, 0.5, 0.5),
         quad(DVec3::new(2.0, -1.0, 3.0), DVec3::new(2.0, -1.0, 3.0), 0.01, 0.02),
         quad(DVec3::new(0.5, 0.0, 0.0), DVec3::Z, 0.3, 0.3),
+        // One corner below the horizon: the first clip makes it a pentagon.
+        quad(DVec3::new(0.6, 0.2, 0.3), DVec3::new(1.0, 0.3, 0.5), 0.35, 0.35),
     ];
     let (spec, diff) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
     let mut cases: Vec<[f32; 20]> = vec![];
@@ -123,14 +137,22 @@ fn the_gpu_quad_integral_equals_its_cpu_twin() {
         }
     }
     let got = dispatch(&gpu, SHADER, bytemuck::cast_slice(&cases), cases.len(), 1);
-    let mut nonzero = 0;
+    let (mut nonzero, mut clipped_lit) = (0, 0);
     for (i, (g, e)) in got.iter().zip(&expected).enumerate() {
         let (g, e) = (f64::from(*g), *e);
         assert!(g.is_finite() && g >= 0.0, "case {i}: {g}");
-        assert!((g - e).abs() <= 1e-5 + 2e-3 * e, "case {i}: GPU {g}, CPU {e}");
+        if i % quads.len() == quads.len() - 1 {
+            clipped_lit += usize::from(e > 1e-3);
+        }
+        // An absolute floor far below the tiny quad's values (~1e-5), so that its short edges
+        // count; f32's own error is ~3 % in the far tail of a roughness-0.05 lobe (~2e-5).
+        let tolerance = 1e-6 + 2e-3 * e;
+        assert!((g - e).abs() <= tolerance, "case {i}: GPU {g}, CPU {e}");
         nonzero += usize::from(e > 1e-3);
     }
-    // Three of the eight quads are below the horizon, behind the point or in its tangent plane.
+    // The quad the first clip makes a pentagon is seen by most lobes (not by the sharpest).
+    assert!(clipped_lit >= 5, "the clipped quad is lit in {clipped_lit} of 10 cases");
+    // Three of the nine quads are below the horizon, behind the point or in its tangent plane.
     assert!(nonzero > cases.len() / 3, "{nonzero} of {} cases see the quad", cases.len());
     gpu.check().expect("no validation error");
 }
@@ -214,6 +236,86 @@ fn the_gpu_quad_brdf_equals_its_cpu_twin() {
             );
         }
         lit += usize::from(spec.max_element() > 1e-4);
+    }
+    assert!(lit >= cases.len() / 2, "{lit} of {} cases lit", cases.len());
+    gpu.check().expect("no validation error");
+}
+
+const WEIGHTS_SHADER: &str = "
+#import ltc_render::ltc::{ltc_pixel, ltc_quad_weights, ltc_resolve}
+struct Case { n_r: vec4<f32>, v_m: vec4<f32>, base: vec4<f32>, q0: vec4<f32>, q1: vec4<f32>, q2: vec4<f32>, q3: vec4<f32> }
+@group(0) @binding(0) var<storage, read> cases: array<Case>;
+@group(0) @binding(1) var<storage, read_write> results: array<vec4<f32>>;
+@compute @workgroup_size(1)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let c = cases[id.x];
+    let n = c.n_r.xyz;
+    let v = c.v_m.xyz;
+    let px = ltc_pixel(vec3<f32>(0.0), n, v, c.n_r.w);
+    let w = ltc_quad_weights(px, array<vec3<f32>, 4>(c.q0.xyz, c.q1.xyz, c.q2.xyz, c.q3.xyz));
+    let r = ltc_resolve(n, v, c.n_r.w, mix(vec3<f32>(0.04), c.base.xyz, c.v_m.w));
+    // Radiance of a quad of luminance 1: specular, and diffuse before the diffuse colour.
+    results[id.x] = vec4<f32>(r.specular * w.x, r.diffuse * w.y);
+}";
+
+/// `ltc_quad_weights` adds into the point lights' sums: resolved by `ltc_resolve`, a quad of
+/// luminance 1 gives the radiance of the CPU twin `cpu::shade_quad_ltc`.
+#[test]
+fn the_gpu_quad_weights_resolve_to_the_cpu_twin() {
+    use ltc_fit::brdf::Material;
+    use ltc_render::cpu::{shade_quad_ltc, QuadLight, SurfacePoint};
+    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let (spec_t, diff_t) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
+    let quads = [
+        quad(DVec3::new(0.3, -0.2, 1.5), DVec3::new(0.1, 0.0, 1.0), 0.5, 0.3),
+        quad(DVec3::new(1.4, 0.5, 0.8), DVec3::new(1.0, 0.2, 0.3), 0.4, 0.4),
+        quad(DVec3::new(0.6, 0.2, 0.3), DVec3::new(1.0, 0.3, 0.5), 0.35, 0.35),
+    ];
+    let base = DVec3::new(0.8, 0.6, 0.4);
+    let mut cases: Vec<[f32; 28]> = vec![];
+    let mut expected = vec![];
+    for (roughness, metallic, view_deg) in [(0.2, 0.0, 10.0), (0.5, 1.0, 45.0), (0.9, 0.0, 70.0)] {
+        let t: f64 = f64::to_radians(view_deg);
+        let v = DVec3::new(t.sin(), 0.0, t.cos());
+        for q in &quads {
+            let mut c = [0.0f32; 28];
+            c[..4].copy_from_slice(&[0.0, 0.0, 1.0, roughness as f32]);
+            c[4..8].copy_from_slice(&[v.x as f32, v.y as f32, v.z as f32, metallic as f32]);
+            c[8..11].copy_from_slice(&base.as_vec3().to_array());
+            for (k, p) in q.iter().enumerate() {
+                c[12 + 4 * k..15 + 4 * k].copy_from_slice(&p.as_vec3().to_array());
+            }
+            cases.push(c);
+            let s = SurfacePoint {
+                position: DVec3::ZERO,
+                normal: DVec3::Z,
+                view: v.as_vec3().as_dvec3(),
+                material: Material { base_color: base, metallic, roughness: f64::from(roughness as f32) },
+                emissive: DVec3::ZERO,
+            };
+            let light = QuadLight { corners: q.map(|p| p.as_vec3().as_dvec3()), luminance: DVec3::ONE };
+            let (spec, diff) = shade_quad_ltc(&s, &light, &spec_t, &diff_t);
+            let c_diff = s.material.diffuse_color();
+            expected.push((spec, if c_diff.x > 0.0 { diff.x / c_diff.x } else { f64::NAN }));
+        }
+    }
+    let got = dispatch(&gpu, WEIGHTS_SHADER, bytemuck::cast_slice(&cases), cases.len(), 4);
+    let mut lit = 0;
+    for (i, (g, (spec, diff))) in got.chunks_exact(4).zip(&expected).enumerate() {
+        let gs = DVec3::new(f64::from(g[0]), f64::from(g[1]), f64::from(g[2]));
+        assert!(gs.is_finite() && gs.min_element() >= 0.0 && g[3] >= 0.0, "case {i}: {g:?}");
+        lit += usize::from(spec.max_element() > 1e-3);
+        assert!(
+            (gs - *spec).abs().max_element() <= 1e-6 + 5e-3 * spec.max_element(),
+            "case {i}: GPU {gs:?}, CPU {spec:?}"
+        );
+        if diff.is_finite() {
+            assert!(
+                (f64::from(g[3]) - diff).abs() <= 1e-6 + 5e-3 * diff,
+                "case {i}: GPU {}, CPU {diff}",
+                g[3]
+            );
+        }
     }
     assert!(lit >= cases.len() / 2, "{lit} of {} cases lit", cases.len());
     gpu.check().expect("no validation error");
