@@ -5,11 +5,13 @@
 //! BRDF integrated over a quad (`brdf_quad_light`, twin `ltc_render::cpu::shade_quad_brdf`).
 
 use glam::DVec3;
+use ltc_fit::brdf::Material;
 use ltc_fit::{embedded_table, Lobe};
 use ltc_render::composable::{
     self,
     naga_oil::compose::{Composer, NagaModuleDescriptor},
 };
+use ltc_render::cpu::{QuadLight, SurfacePoint};
 use ltc_render::{GpuContext, TableSlot};
 
 const SHADER: &str = "
@@ -157,10 +159,56 @@ fn the_gpu_quad_integral_equals_its_cpu_twin() {
     gpu.check().expect("no validation error");
 }
 
-const BRDF_SHADER: &str = "
-#import ltc_render::shading::{BrdfPixel, brdf_quad_light}
-#import ltc_render::brdf::alpha_from_roughness
-#import ltc_render::lights::Sums
+/// The base colour of the material cases.
+const BASE: DVec3 = DVec3::new(0.8, 0.6, 0.4);
+
+/// One case of the material shaders below — normal +z and roughness, view and metallic, base
+/// colour, the quad's corners, as the WGSL `Case` holds them — with the surface point and the
+/// light of luminance 1 its CPU twin takes, from the same f32 values.
+fn material_case(
+    roughness: f64,
+    metallic: f64,
+    view_deg: f64,
+    q: &[DVec3; 4],
+) -> ([f32; 28], SurfacePoint, QuadLight) {
+    let t = view_deg.to_radians();
+    let v = DVec3::new(t.sin(), 0.0, t.cos()).as_vec3();
+    let mut c = [0.0f32; 28];
+    c[..4].copy_from_slice(&[0.0, 0.0, 1.0, roughness as f32]);
+    c[4..8].copy_from_slice(&[v.x, v.y, v.z, metallic as f32]);
+    c[8..11].copy_from_slice(&BASE.as_vec3().to_array());
+    for (k, p) in q.iter().enumerate() {
+        c[12 + 4 * k..15 + 4 * k].copy_from_slice(&p.as_vec3().to_array());
+    }
+    let s = SurfacePoint {
+        position: DVec3::ZERO,
+        normal: DVec3::Z,
+        view: v.as_dvec3(),
+        material: Material { base_color: BASE, metallic, roughness: f64::from(roughness as f32) },
+        emissive: DVec3::ZERO,
+    };
+    (c, s, QuadLight { corners: q.map(|p| p.as_vec3().as_dvec3()), luminance: DVec3::ONE })
+}
+
+/// The diffuse sum before the diffuse colour (what the GPU's sums hold; the resolve applies the
+/// colour), or NaN for a metal, which has none.
+fn diffuse_over_colour(s: &SurfacePoint, diff: DVec3) -> f64 {
+    let c = s.material.diffuse_color();
+    if c.x > 0.0 {
+        diff.x / c.x
+    } else {
+        f64::NAN
+    }
+}
+
+/// A material shader: its imports, then the `Case` the cases hold (normal +z and roughness,
+/// view and metallic, base colour, the quad's corners) and an entry point that reads the case's
+/// `n` and `v` and runs `body`, which writes `results[id.x]`.
+macro_rules! material_shader {
+    ($imports:literal, $body:literal) => {
+        concat!(
+            $imports,
+            "
 struct Case { n_r: vec4<f32>, v_m: vec4<f32>, base: vec4<f32>, q0: vec4<f32>, q1: vec4<f32>, q2: vec4<f32>, q3: vec4<f32> }
 @group(0) @binding(0) var<storage, read> cases: array<Case>;
 @group(0) @binding(1) var<storage, read_write> results: array<vec4<f32>>;
@@ -169,17 +217,29 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let c = cases[id.x];
     let n = c.n_r.xyz;
     let v = c.v_m.xyz;
-    let f0 = mix(vec3<f32>(0.04), c.base.xyz, c.v_m.w);
+    let quad = array<vec3<f32>, 4>(c.q0.xyz, c.q1.xyz, c.q2.xyz, c.q3.xyz);
+",
+            $body,
+            "}\n"
+        )
+    };
+}
+
+const BRDF_SHADER: &str = material_shader!(
+    "#import ltc_render::shading::{BrdfPixel, brdf_quad_light}
+#import ltc_render::brdf::alpha_from_roughness
+#import ltc_render::lights::Sums",
+    "    let f0 = mix(vec3<f32>(0.04), c.base.xyz, c.v_m.w);
     let px = BrdfPixel(vec3<f32>(0.0), n, v, clamp(dot(n, v), 1e-4, 1.0), c.n_r.w, alpha_from_roughness(c.n_r.w), f0);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
-    brdf_quad_light(px, array<vec3<f32>, 4>(c.q0.xyz, c.q1.xyz, c.q2.xyz, c.q3.xyz), vec3<f32>(1.0), 48u, &acc);
+    brdf_quad_light(px, quad, vec3<f32>(1.0), 48u, &acc);
     results[id.x] = vec4<f32>(acc.spec, acc.diff.x);
-}";
+"
+);
 
 #[test]
 fn the_gpu_quad_brdf_equals_its_cpu_twin() {
-    use ltc_fit::brdf::Material;
-    use ltc_render::cpu::{shade_quad_brdf, QuadLight, SurfacePoint};
+    use ltc_render::cpu::shade_quad_brdf;
     let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
     let quads = [
         quad(DVec3::new(0.3, -0.2, 1.5), DVec3::new(0.1, 0.0, 1.0), 0.5, 0.3),
@@ -187,36 +247,16 @@ fn the_gpu_quad_brdf_equals_its_cpu_twin() {
         quad(DVec3::new(0.8, 0.1, 0.05), DVec3::new(1.0, 0.0, 0.4), 0.3, 0.5),
         quad(DVec3::new(0.0, 0.0, 1.0), DVec3::NEG_Z, 0.5, 0.5),
     ];
-    let base = DVec3::new(0.8, 0.6, 0.4);
     let mut cases: Vec<[f32; 28]> = vec![];
     let mut expected = vec![];
     for (roughness, metallic, view_deg) in
         [(0.25, 0.0, 0.0), (0.5, 1.0, 45.0), (1.0, 0.0, 75.0), (0.75, 1.0, 30.0)]
     {
-        let t: f64 = f64::to_radians(view_deg);
-        let v = DVec3::new(t.sin(), 0.0, t.cos());
         for q in &quads {
-            let mut c = [0.0f32; 28];
-            c[..4].copy_from_slice(&[0.0, 0.0, 1.0, roughness as f32]);
-            c[4..8].copy_from_slice(&[v.x as f32, v.y as f32, v.z as f32, metallic as f32]);
-            c[8..11].copy_from_slice(&base.as_vec3().to_array());
-            for (k, p) in q.iter().enumerate() {
-                c[12 + 4 * k..15 + 4 * k].copy_from_slice(&p.as_vec3().to_array());
-            }
+            let (c, s, light) = material_case(roughness, metallic, view_deg, q);
             cases.push(c);
-            let s = SurfacePoint {
-                position: DVec3::ZERO,
-                normal: DVec3::Z,
-                view: v,
-                material: Material { base_color: base, metallic, roughness },
-                emissive: DVec3::ZERO,
-            };
-            let light = QuadLight { corners: q.map(|p| p.as_vec3().as_dvec3()), luminance: DVec3::ONE };
             let (spec, diff) = shade_quad_brdf(&s, &light, 48);
-            // The GPU's diffuse sum is before the diffuse colour (the resolve applies it).
-            let c_diff = s.material.diffuse_color();
-            let diff_over_c = if c_diff.x > 0.0 { diff.x / c_diff.x } else { f64::NAN };
-            expected.push((spec, diff_over_c));
+            expected.push((spec, diffuse_over_colour(&s, diff)));
         }
     }
     let got = dispatch(&gpu, BRDF_SHADER, bytemuck::cast_slice(&cases), cases.len(), 4);
@@ -241,29 +281,21 @@ fn the_gpu_quad_brdf_equals_its_cpu_twin() {
     gpu.check().expect("no validation error");
 }
 
-const WEIGHTS_SHADER: &str = "
-#import ltc_render::ltc::{ltc_pixel, ltc_quad_weights, ltc_resolve}
-struct Case { n_r: vec4<f32>, v_m: vec4<f32>, base: vec4<f32>, q0: vec4<f32>, q1: vec4<f32>, q2: vec4<f32>, q3: vec4<f32> }
-@group(0) @binding(0) var<storage, read> cases: array<Case>;
-@group(0) @binding(1) var<storage, read_write> results: array<vec4<f32>>;
-@compute @workgroup_size(1)
-fn main(@builtin(global_invocation_id) id: vec3<u32>) {
-    let c = cases[id.x];
-    let n = c.n_r.xyz;
-    let v = c.v_m.xyz;
-    let px = ltc_pixel(vec3<f32>(0.0), n, v, c.n_r.w);
-    let w = ltc_quad_weights(px, array<vec3<f32>, 4>(c.q0.xyz, c.q1.xyz, c.q2.xyz, c.q3.xyz));
+const WEIGHTS_SHADER: &str = material_shader!(
+    "#import ltc_render::ltc::{ltc_pixel, ltc_quad_weights, ltc_resolve}",
+    "    let px = ltc_pixel(vec3<f32>(0.0), n, v, c.n_r.w);
+    let w = ltc_quad_weights(px, quad);
     let r = ltc_resolve(n, v, c.n_r.w, mix(vec3<f32>(0.04), c.base.xyz, c.v_m.w));
     // Radiance of a quad of luminance 1: specular, and diffuse before the diffuse colour.
     results[id.x] = vec4<f32>(r.specular * w.x, r.diffuse * w.y);
-}";
+"
+);
 
 /// `ltc_quad_weights` adds into the point lights' sums: resolved by `ltc_resolve`, a quad of
 /// luminance 1 gives the radiance of the CPU twin `cpu::shade_quad_ltc`.
 #[test]
 fn the_gpu_quad_weights_resolve_to_the_cpu_twin() {
-    use ltc_fit::brdf::Material;
-    use ltc_render::cpu::{shade_quad_ltc, QuadLight, SurfacePoint};
+    use ltc_render::cpu::shade_quad_ltc;
     let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
     let (spec_t, diff_t) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
     let quads = [
@@ -271,32 +303,14 @@ fn the_gpu_quad_weights_resolve_to_the_cpu_twin() {
         quad(DVec3::new(1.4, 0.5, 0.8), DVec3::new(1.0, 0.2, 0.3), 0.4, 0.4),
         quad(DVec3::new(0.6, 0.2, 0.3), DVec3::new(1.0, 0.3, 0.5), 0.35, 0.35),
     ];
-    let base = DVec3::new(0.8, 0.6, 0.4);
     let mut cases: Vec<[f32; 28]> = vec![];
     let mut expected = vec![];
     for (roughness, metallic, view_deg) in [(0.2, 0.0, 10.0), (0.5, 1.0, 45.0), (0.9, 0.0, 70.0)] {
-        let t: f64 = f64::to_radians(view_deg);
-        let v = DVec3::new(t.sin(), 0.0, t.cos());
         for q in &quads {
-            let mut c = [0.0f32; 28];
-            c[..4].copy_from_slice(&[0.0, 0.0, 1.0, roughness as f32]);
-            c[4..8].copy_from_slice(&[v.x as f32, v.y as f32, v.z as f32, metallic as f32]);
-            c[8..11].copy_from_slice(&base.as_vec3().to_array());
-            for (k, p) in q.iter().enumerate() {
-                c[12 + 4 * k..15 + 4 * k].copy_from_slice(&p.as_vec3().to_array());
-            }
+            let (c, s, light) = material_case(roughness, metallic, view_deg, q);
             cases.push(c);
-            let s = SurfacePoint {
-                position: DVec3::ZERO,
-                normal: DVec3::Z,
-                view: v.as_vec3().as_dvec3(),
-                material: Material { base_color: base, metallic, roughness: f64::from(roughness as f32) },
-                emissive: DVec3::ZERO,
-            };
-            let light = QuadLight { corners: q.map(|p| p.as_vec3().as_dvec3()), luminance: DVec3::ONE };
             let (spec, diff) = shade_quad_ltc(&s, &light, &spec_t, &diff_t);
-            let c_diff = s.material.diffuse_color();
-            expected.push((spec, if c_diff.x > 0.0 { diff.x / c_diff.x } else { f64::NAN }));
+            expected.push((spec, diffuse_over_colour(&s, diff)));
         }
     }
     let got = dispatch(&gpu, WEIGHTS_SHADER, bytemuck::cast_slice(&cases), cases.len(), 4);
