@@ -12,7 +12,8 @@ use std::f64::consts::PI;
 /// peak of D at 1/(πα²) ≈ 3.2e7, well inside f32 range on the GPU.
 pub const ALPHA_MIN: f64 = 1e-4;
 
-/// α = max(r², `ALPHA_MIN`): the perceptual-to-linear roughness remapping (docs/method.md, §1).
+/// Returns α = max(r², `ALPHA_MIN`): the perceptual-to-linear roughness remapping
+/// (docs/method.md, §1).
 ///
 /// ```
 /// assert_eq!(ltc_fit::brdf::alpha_from_roughness(0.5), 0.25);
@@ -23,15 +24,15 @@ pub fn alpha_from_roughness(roughness: f64) -> f64 {
     (r * r).max(ALPHA_MIN)
 }
 
-/// (1 − x)⁵, written out so that it rounds the same way in every build.
+/// Returns (1 − x)⁵, written out so that it rounds the same way in every build.
 pub fn pow5_one_minus(x: f64) -> f64 {
     let m = (1.0 - x).clamp(0.0, 1.0);
     let m2 = m * m;
     m2 * m2 * m
 }
 
-/// GGX / Trowbridge-Reitz normal distribution — Walter et al. 2007; chapter Eq. 4 (χ⁺ of Eq. 5).
-/// D(h) = α² / (π ((n·h)²(α² − 1) + 1)²).
+/// Returns the GGX / Trowbridge-Reitz normal distribution — Walter et al. 2007; chapter Eq. 4
+/// (χ⁺ of Eq. 5). D(h) = α² / (π ((n·h)²(α² − 1) + 1)²).
 ///
 /// ```
 /// use ltc_fit::brdf::d_ggx;
@@ -48,7 +49,7 @@ pub fn d_ggx(n_dot_h: f64, alpha: f64) -> f64 {
     a2 / (PI * k * k)
 }
 
-/// Smith Λ for GGX — chapter Eq. 8: Λ(m) = (−1 + √(1 + α² tan²θm)) / 2.
+/// Computes Smith Λ for GGX — chapter Eq. 8: Λ(m) = (−1 + √(1 + α² tan²θm)) / 2.
 /// Returns +∞ on the horizon (θm = 90°), where G2 goes to 0.
 ///
 /// ```
@@ -65,7 +66,7 @@ pub fn smith_lambda(cos_theta: f64, alpha: f64) -> f64 {
     ((c2 + a2 * (1.0 - c2)).sqrt() / c - 1.0) * 0.5
 }
 
-/// Height-correlated Smith masking-shadowing — Heitz 2014; chapter Eq. 7:
+/// Computes the height-correlated Smith masking-shadowing — Heitz 2014; chapter Eq. 7:
 /// G2 = χ⁺(v·h) χ⁺(l·h) / (1 + Λ(v) + Λ(l)), evaluated in the form
 /// 2 (n·v)(n·l) / ((n·l)√((n·v)² + α²(1−(n·v)²)) + (n·v)√((n·l)² + α²(1−(n·l)²))),
 /// which is algebraically the same and has no 0·∞ on the horizon.
@@ -85,7 +86,8 @@ pub fn smith_g2_height_correlated(n_dot_v: f64, n_dot_l: f64, alpha: f64) -> f64
     (2.0 * cv * cl / (cl * sv + cv * sl)).min(1.0)
 }
 
-/// The visibility term V = G2 / (4 (n·v)(n·l)) of Eq. 2 (Filament's `V_SmithGGXCorrelated`):
+/// Returns the visibility term V = G2 / (4 (n·v)(n·l)) of Eq. 2
+/// (Filament's `V_SmithGGXCorrelated`):
 /// 0.5 / ((n·l)√((n·v)² + α²(1−(n·v)²)) + (n·v)√((n·l)² + α²(1−(n·l)²))).
 ///
 /// ```
@@ -105,7 +107,7 @@ pub fn visibility_smith_ggx_correlated(n_dot_v: f64, n_dot_l: f64, alpha: f64) -
     0.5 / (cl * sv + cv * sl)
 }
 
-/// Schlick's Fresnel approximation — Schlick 1994; chapter Eq. 6 (with the 5th power on
+/// Returns Schlick's Fresnel approximation — Schlick 1994; chapter Eq. 6 (with the 5th power on
 /// (1 − v·h); docs/method.md, §6): F = F0 + (1 − F0)(1 − v·h)⁵.
 ///
 /// ```
@@ -117,8 +119,9 @@ pub fn fresnel_schlick(f0: DVec3, v_dot_h: f64) -> DVec3 {
     f0 + (DVec3::ONE - f0) * pow5_one_minus(v_dot_h)
 }
 
-/// Burley's retro-reflection term — Burley 2012; chapter Eq. 10 with the perceptual roughness r
-/// (as Burley and Unity use it; the chapter's α is an erratum): F_D90 = 0.5 + 2 r (l·h)².
+/// Returns Burley's retro-reflection term — Burley 2012; chapter Eq. 10 with the perceptual
+/// roughness r (as Burley and Unity use it; the chapter's α is an erratum):
+/// F_D90 = 0.5 + 2 r (l·h)².
 ///
 /// ```
 /// assert_eq!(ltc_fit::brdf::burley_f90(1.0, 1.0), 2.5);
@@ -127,7 +130,7 @@ pub fn burley_f90(roughness: f64, l_dot_h: f64) -> f64 {
     0.5 + 2.0 * roughness.clamp(0.0, 1.0) * l_dot_h * l_dot_h
 }
 
-/// Burley ("Disney") diffuse divided by the diffuse colour c — chapter Eq. 9:
+/// Returns Burley ("Disney") diffuse divided by the diffuse colour c — chapter Eq. 9:
 /// f_d / c = (1/π)(1 + (F_D90 − 1)(1 − n·l)⁵)(1 + (F_D90 − 1)(1 − n·v)⁵).
 ///
 /// ```
@@ -157,7 +160,7 @@ pub struct Material {
 }
 
 impl Material {
-    /// Diffuse colour c = baseColor · (1 − metallic) (docs/method.md, §1).
+    /// Returns the diffuse colour c = baseColor · (1 − metallic) (docs/method.md, §1).
     ///
     /// ```
     /// use glam::DVec3;
@@ -168,7 +171,7 @@ impl Material {
         self.base_color * (1.0 - self.metallic.clamp(0.0, 1.0))
     }
 
-    /// Reflectance at normal incidence F0 = mix(0.04, baseColor, metallic).
+    /// Returns the reflectance at normal incidence F0 = mix(0.04, baseColor, metallic).
     ///
     /// ```
     /// use glam::DVec3;
@@ -179,13 +182,14 @@ impl Material {
         DVec3::splat(0.04).lerp(self.base_color, self.metallic.clamp(0.0, 1.0))
     }
 
-    /// α of this material's roughness.
+    /// Returns α of this material's roughness.
     pub fn alpha(&self) -> f64 {
         alpha_from_roughness(self.roughness)
     }
 }
 
-/// The specular microfacet term of Eq. 2, D·F·G2 / (4 (n·v)(n·l)), as RGB. `n`, `v`, `l` are unit.
+/// Returns the specular microfacet term of Eq. 2, D·F·G2 / (4 (n·v)(n·l)), as RGB.
+/// `n`, `v`, `l` are unit.
 ///
 /// ```
 /// use glam::DVec3;
@@ -206,7 +210,7 @@ pub fn specular_microfacet(n: DVec3, v: DVec3, l: DVec3, material: &Material) ->
     fresnel_schlick(material.f0(), v.dot(h).max(0.0)) * (d * vis)
 }
 
-/// The full BRDF of Eq. 2: f_r = c·(f_d/c) + D·F·G2 / (4 (n·v)(n·l)), as RGB.
+/// Evaluates the full BRDF of Eq. 2: f_r = c·(f_d/c) + D·F·G2 / (4 (n·v)(n·l)), as RGB.
 ///
 /// ```
 /// use glam::DVec3;
@@ -226,7 +230,7 @@ pub fn brdf(n: DVec3, v: DVec3, l: DVec3, material: &Material) -> DVec3 {
     material.diffuse_color() * fd + specular_microfacet(n, v, l, material)
 }
 
-/// The cosine-weighted specular lobe with F = 1 — chapter Eq. 11 with F = 1:
+/// Returns the cosine-weighted specular lobe with F = 1 — chapter Eq. 11 with F = 1:
 /// B_s(l) = D·G2 / (4 (n·v)(n·l)) · (n·l) = D·G2 / (4 n·v), in the local frame n = +z.
 /// This is the function the specular LTC is fitted to.
 ///
@@ -244,8 +248,8 @@ pub fn specular_lobe(v: DVec3, l: DVec3, alpha: f64) -> f64 {
     d_ggx(h.z, alpha) * smith_g2_height_correlated(v.z, l.z, alpha) / (4.0 * v.z)
 }
 
-/// The cosine-weighted Burley lobe divided by c: (f_d / c)·(n·l), in the local frame n = +z.
-/// This is the function the diffuse LTC is fitted to.
+/// Returns the cosine-weighted Burley lobe divided by c: (f_d / c)·(n·l), in the local frame
+/// n = +z. This is the function the diffuse LTC is fitted to.
 ///
 /// ```
 /// use glam::DVec3;
@@ -260,7 +264,8 @@ pub fn diffuse_lobe(v: DVec3, l: DVec3, roughness: f64) -> f64 {
     diffuse_burley(v.z, l.z, l.dot(h).max(0.0), roughness) * l.z
 }
 
-/// The view direction of the local frame for a view cosine: v = (sinθ, 0, cosθ) (docs/method.md, §3).
+/// Returns the view direction of the local frame for a view cosine: v = (sinθ, 0, cosθ)
+/// (docs/method.md, §3).
 ///
 /// ```
 /// let v = ltc_fit::brdf::local_view(1.0);

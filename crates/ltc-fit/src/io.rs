@@ -358,7 +358,7 @@ pub fn read_exr(path: &Path) -> Result<Vec<LtcTable>, TableError> {
     Ok(out)
 }
 
-/// The CSV export: one row per node, columns
+/// Returns the CSV export: one row per node, columns
 /// `a_idx,t_idx,roughness,cos_theta,m00,m01,m02,m10,m11,m12,m20,m21,m22,magnitude,fresnel`,
 /// where m_rc is row r, column c of M⁻¹ (middle-normalized) acting on column vectors in the frame
 /// n = +z, v = (sinθ, 0, cosθ).

@@ -44,7 +44,7 @@ pub const SPECULAR_TABLE_BYTES: &[u8] = include_bytes!("../tables/ggx_specular.l
 /// The committed diffuse table in binary form (`tables/burley_diffuse.ltcb`).
 pub const DIFFUSE_TABLE_BYTES: &[u8] = include_bytes!("../tables/burley_diffuse.ltcb");
 
-/// The table the renderer embeds for a lobe.
+/// Returns the table the renderer embeds for a lobe.
 ///
 /// ```
 /// let t = ltc_fit::embedded_table(ltc_fit::Lobe::Specular);

@@ -23,13 +23,13 @@ pub struct Target {
 }
 
 impl Target {
-    /// The target at a roughness and view cosine.
+    /// Makes the target at a roughness and view cosine.
     pub fn new(lobe: Lobe, roughness: f64, cos_theta: f64, alpha_min: f64) -> Self {
         let r = roughness.clamp(0.0, 1.0);
         Self { lobe, roughness: r, alpha: (r * r).max(alpha_min), view: local_view(cos_theta) }
     }
 
-    /// The lobe's value in direction `l` (0 below the horizon).
+    /// Returns the lobe's value in direction `l` (0 below the horizon).
     pub fn eval(&self, l: DVec3) -> f64 {
         match self.lobe {
             Lobe::Specular => specular_lobe(self.view, l, self.alpha),
@@ -37,7 +37,7 @@ impl Target {
         }
     }
 
-    /// A direction drawn by importance sampling of the lobe (GGX reflection or cosine).
+    /// Draws a direction by importance sampling of the lobe (GGX reflection or cosine).
     pub fn sample(&self, u: (f64, f64)) -> DVec3 {
         match self.lobe {
             Lobe::Specular => sample_ggx_reflection(self.view, self.alpha, u),
@@ -45,7 +45,7 @@ impl Target {
         }
     }
 
-    /// Density of [`Target::sample`].
+    /// Returns the density of [`Target::sample`].
     pub fn pdf(&self, l: DVec3) -> f64 {
         match self.lobe {
             Lobe::Specular => pdf_ggx_reflection(self.view, l, self.alpha),
@@ -62,10 +62,10 @@ impl Target {
         }
     }
 
-    /// Magnitude and Fresnel integrals over the upper hemisphere, by importance sampling of the
-    /// lobe mixed with uniform directions (which keep the estimate converging at grazing views,
-    /// where reflected directions pile up at the horizon): (∫B, ∫B·(1 − v·h)⁵) for specular,
-    /// (∫(f_d/c)(n·l), 0) for diffuse.
+    /// Estimates the magnitude and Fresnel integrals over the upper hemisphere, by importance
+    /// sampling of the lobe mixed with uniform directions (which keep the estimate converging at
+    /// grazing views, where reflected directions pile up at the horizon): (∫B, ∫B·(1 − v·h)⁵) for
+    /// specular, (∫(f_d/c)(n·l), 0) for diffuse.
     pub fn magnitudes(&self, n: u32) -> (f64, f64) {
         let set = SampleSet::new(self, n);
         let (mut m, mut f) = (0.0, 0.0);

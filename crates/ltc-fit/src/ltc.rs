@@ -37,7 +37,7 @@ impl Ltc {
     /// M⁻¹ = I: the clamped cosine itself.
     pub const IDENTITY: Ltc = Ltc { m00: 1.0, m02: 0.0, m20: 0.0, m22: 1.0 };
 
-    /// The nine entries of M⁻¹, row-major: `[m00, m01, m02, m10, m11, m12, m20, m21, m22]`.
+    /// Returns the nine entries of M⁻¹, row-major: `[m00, m01, m02, m10, m11, m12, m20, m21, m22]`.
     ///
     /// ```
     /// assert_eq!(ltc_fit::Ltc::IDENTITY.inverse_rows()[4], 1.0);
@@ -46,7 +46,7 @@ impl Ltc {
         [self.m00, 0.0, self.m02, 0.0, 1.0, 0.0, self.m20, 0.0, self.m22]
     }
 
-    /// |M⁻¹|, the Jacobian factor of Eq. 18.
+    /// Returns |M⁻¹|, the Jacobian factor of Eq. 18.
     ///
     /// ```
     /// assert_eq!(ltc_fit::Ltc::IDENTITY.det_inverse(), 1.0);
@@ -55,18 +55,19 @@ impl Ltc {
         self.m00 * self.m22 - self.m02 * self.m20
     }
 
-    /// Whether M⁻¹ is a valid, orientation-preserving, finite transform.
+    /// Tells whether M⁻¹ is a valid, orientation-preserving, finite transform.
     pub fn is_valid(&self) -> bool {
         let d = self.det_inverse();
         d.is_finite() && d > 0.0 && [self.m00, self.m02, self.m20, self.m22].iter().all(|x| x.is_finite())
     }
 
-    /// w = M⁻¹ ω.
+    /// Returns w = M⁻¹ ω.
     pub fn transform_inverse(&self, w: DVec3) -> DVec3 {
         DVec3::new(self.m00 * w.x + self.m02 * w.z, w.y, self.m20 * w.x + self.m22 * w.z)
     }
 
-    /// The point-light LTC lobe of Eq. 25 with the 1/π that Eq. 23 drops (docs/method.md, §6):
+    /// Evaluates the point-light LTC lobe of Eq. 25 with the 1/π that Eq. 23 drops
+    /// (docs/method.md, §6):
     /// D_o(ω) = max(0, w.z) · |M⁻¹| / (π (w·w)²), w = M⁻¹ω, for a unit direction ω.
     /// It integrates to 1 over the sphere.
     ///
@@ -84,7 +85,7 @@ impl Ltc {
         w.z * self.det_inverse() / (PI * ww * ww)
     }
 
-    /// ω = normalize(M ω_c): maps a direction of the clamped cosine to the lobe (Eq. 16).
+    /// Maps a direction of the clamped cosine to the lobe (Eq. 16): ω = normalize(M ω_c).
     pub fn transform_forward(&self, wc: DVec3) -> DVec3 {
         let det = self.det_inverse();
         // Inverse of the xz block [[m00, m02], [m20, m22]]; the y row of M is 1.
@@ -123,15 +124,15 @@ impl Ltc {
         lambert_edge_sum(&clipped).max(0.0)
     }
 
-    /// Max of `eval` over directions in the plane of incidence (y = 0), by a grid and a
+    /// Finds the max of `eval` over directions in the plane of incidence (y = 0), by a grid and a
     /// golden-section refinement: the peak of the lobe, used by the accuracy report.
     pub fn peak_in_plane(&self) -> f64 {
         crate::optimize::peak_in_plane(|l| self.eval(l))
     }
 }
 
-/// The part z ≥ 0 of a planar polygon (Sutherland–Hodgman against the plane z = 0): at most one
-/// vertex more than it had, in the same order.
+/// Returns the part z ≥ 0 of a planar polygon (Sutherland–Hodgman against the plane z = 0): at most
+/// one vertex more than it had, in the same order.
 pub fn clip_to_upper_half_space(vertices: impl IntoIterator<Item = DVec3>) -> Vec<DVec3> {
     let v: Vec<DVec3> = vertices.into_iter().collect();
     let mut out = Vec::with_capacity(v.len() + 1);
@@ -151,10 +152,10 @@ pub fn clip_to_upper_half_space(vertices: impl IntoIterator<Item = DVec3>) -> Ve
     out
 }
 
-/// The clamped cosine's integral over a polygon above the plane z = 0 (all its vertices z ≥ 0):
-/// Lambert's 1/(2π) Σ θᵢⱼ (vᵢ × vⱼ / |vᵢ × vⱼ|)·ẑ over its edges, θᵢⱼ the angle between v̂ᵢ
-/// and v̂ⱼ, taken as atan2(|v̂ᵢ × v̂ⱼ|, v̂ᵢ·v̂ⱼ) (accurate for the short edges of a small or
-/// distant light, where an arccosine of the dot product is not); signed by the polygon's
+/// Returns the clamped cosine's integral over a polygon above the plane z = 0 (all its vertices
+/// z ≥ 0): Lambert's 1/(2π) Σ θᵢⱼ (vᵢ × vⱼ / |vᵢ × vⱼ|)·ẑ over its edges, θᵢⱼ the angle
+/// between v̂ᵢ and v̂ⱼ, taken as atan2(|v̂ᵢ × v̂ⱼ|, v̂ᵢ·v̂ⱼ) (accurate for the short edges of a
+/// small or distant light, where an arccosine of the dot product is not); signed by the polygon's
 /// orientation (positive counter-clockwise about +z seen from above). The CPU twin of
 /// `ltc_edge_sum` in `ltc.wgsl`.
 pub fn lambert_edge_sum(vertices: &[DVec3]) -> f64 {

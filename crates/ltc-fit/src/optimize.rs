@@ -91,8 +91,9 @@ pub fn nelder_mead<const N: usize>(
     (pts[0].0, pts[0].1)
 }
 
-/// Max of `f` over directions l = (sin t, 0, cos t) of the plane of incidence, t in (−90°, 90°):
-/// a grid of 8192 angles, then a golden-section search between the best one's neighbours.
+/// Finds the max of `f` over directions l = (sin t, 0, cos t) of the plane of incidence, t in
+/// (−90°, 90°): a grid of 8192 angles, then a golden-section search between the best one's
+/// neighbours.
 pub fn peak_in_plane(f: impl Fn(DVec3) -> f64) -> f64 {
     let n = 8192;
     let h = PI / n as f64;

@@ -5,7 +5,7 @@ use crate::table::{Interpolation, Lobe, LtcTable};
 use crate::TableError;
 use std::path::{Path, PathBuf};
 
-/// Where the reference CSV sits in this crate's source tree.
+/// Returns where the reference CSV sits in this crate's source tree.
 pub fn ltc_code_csv_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("reference/ltc_code/ltc_code_ggx.csv")
 }

@@ -8,9 +8,9 @@ use crate::table::{Lobe, LtcSample, LtcTable};
 use glam::DVec3;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// relL1 = ∫|n·D_LTC − B| / ∫B over the upper hemisphere, estimated with multiple importance
-/// sampling of the target lobe, the LTC lobe and uniform directions (`n` of each), with point
-/// sets independent of the fitter's.
+/// Returns relL1 = ∫|n·D_LTC − B| / ∫B over the upper hemisphere, estimated with multiple
+/// importance sampling of the target lobe, the LTC lobe and uniform directions (`n` of each), with
+/// point sets independent of the fitter's.
 ///
 /// ```
 /// use ltc_fit::{lobe::Target, report::rel_l1, Lobe, Ltc, LtcSample};
@@ -52,7 +52,7 @@ pub fn rel_l1(target: &Target, sample: &LtcSample, n: u32) -> f64 {
     }
 }
 
-/// Peak of n·D_LTC over the peak of the exact lobe, in the plane of incidence.
+/// Returns the peak of n·D_LTC over the peak of the exact lobe, in the plane of incidence.
 pub fn peak_ratio(target: &Target, sample: &LtcSample) -> f64 {
     let ltc = sample.ltc;
     let g = sample.magnitude * peak_in_plane(|l| ltc.eval(l));
@@ -60,9 +60,9 @@ pub fn peak_ratio(target: &Target, sample: &LtcSample) -> f64 {
     g / b
 }
 
-/// The magnitude integrals by a quadrature that shares nothing with the fitter's estimator:
-/// a midpoint rule over the half vector's spherical coordinates (specular, with the polar angle
-/// remapped by θh = atan(α tan(sπ/2)) so the grid follows the lobe) or over the light
+/// Computes the magnitude integrals by a quadrature that shares nothing with the fitter's
+/// estimator: a midpoint rule over the half vector's spherical coordinates (specular, with the
+/// polar angle remapped by θh = atan(α tan(sπ/2)) so the grid follows the lobe) or over the light
 /// direction's (μ = cosθ, φ) (diffuse), `n × n` points.
 pub fn magnitudes_by_quadrature(target: &Target, n: usize) -> (f64, f64) {
     let v = target.view;
@@ -122,7 +122,7 @@ pub struct PointError {
     pub peak_ratio: f64,
 }
 
-/// Points on the nodes and half-way between them (in table coordinates), restricted to a
+/// Lists points on the nodes and half-way between them (in table coordinates), restricted to a
 /// roughness range and a maximum view angle in degrees.
 pub fn evaluation_points(
     table: &LtcTable,
@@ -181,7 +181,7 @@ pub struct Summary {
     pub max: f64,
 }
 
-/// Summary statistics; NaN in the input is treated as +∞.
+/// Computes summary statistics; NaN in the input is treated as +∞.
 ///
 /// ```
 /// let s = ltc_fit::report::summarize(&[1.0, 2.0, 3.0, 4.0]);

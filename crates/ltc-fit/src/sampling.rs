@@ -8,12 +8,12 @@ use crate::brdf::d_ggx;
 use glam::DVec3;
 use std::f64::consts::PI;
 
-/// Van der Corput radical inverse in base 2.
+/// Returns the Van der Corput radical inverse in base 2.
 pub fn radical_inverse_2(i: u32) -> f64 {
     f64::from(i.reverse_bits()) * (1.0 / 4_294_967_296.0)
 }
 
-/// The i-th point of an n-point Hammersley set, shifted by `offset` (a Cranley–Patterson
+/// Returns the i-th point of an n-point Hammersley set, shifted by `offset` (a Cranley–Patterson
 /// rotation, so that independent sets can be drawn).
 pub fn hammersley(i: u32, n: u32, offset: (f64, f64)) -> (f64, f64) {
     let u = ((f64::from(i) + 0.5) / f64::from(n) + offset.0).fract();
@@ -27,19 +27,19 @@ fn azimuth(u: f64) -> (f64, f64) {
     (phi.cos(), phi.sin())
 }
 
-/// Cosine-weighted hemisphere sample; density cosθ/π.
+/// Draws a cosine-weighted hemisphere sample; density cosθ/π.
 pub fn sample_cosine(u: (f64, f64)) -> DVec3 {
     let r = u.0.sqrt();
     let (c, s) = azimuth(u.1);
     DVec3::new(r * c, r * s, (1.0 - u.0).max(0.0).sqrt())
 }
 
-/// Density of [`sample_cosine`].
+/// Returns the density of [`sample_cosine`].
 pub fn pdf_cosine(l: DVec3) -> f64 {
     l.z.max(0.0) / PI
 }
 
-/// Uniform hemisphere sample; density 1/(2π).
+/// Draws a uniform hemisphere sample; density 1/(2π).
 pub fn sample_uniform(u: (f64, f64)) -> DVec3 {
     let z = u.0;
     let r = (1.0 - z * z).max(0.0).sqrt();
@@ -47,7 +47,7 @@ pub fn sample_uniform(u: (f64, f64)) -> DVec3 {
     DVec3::new(r * c, r * s, z)
 }
 
-/// Density of [`sample_uniform`] on the upper hemisphere.
+/// Returns the density of [`sample_uniform`] on the upper hemisphere.
 pub fn pdf_uniform(l: DVec3) -> f64 {
     if l.z > 0.0 {
         0.5 / PI
@@ -56,7 +56,7 @@ pub fn pdf_uniform(l: DVec3) -> f64 {
     }
 }
 
-/// A GGX half vector drawn with density D(h)(n·h), reflected about it: l = 2(v·h)h − v.
+/// Draws a GGX half vector with density D(h)(n·h) and reflects `v` about it: l = 2(v·h)h − v.
 /// May fall below the horizon (then the caller drops it; it still counts in n).
 pub fn sample_ggx_reflection(v: DVec3, alpha: f64, u: (f64, f64)) -> DVec3 {
     // tan²θh = α² u / (1 − u) inverts the GGX CDF.
@@ -68,7 +68,7 @@ pub fn sample_ggx_reflection(v: DVec3, alpha: f64, u: (f64, f64)) -> DVec3 {
     2.0 * v.dot(h) * h - v
 }
 
-/// Density of [`sample_ggx_reflection`]: D(h)(n·h) / (4 v·h).
+/// Returns the density of [`sample_ggx_reflection`]: D(h)(n·h) / (4 v·h).
 pub fn pdf_ggx_reflection(v: DVec3, l: DVec3, alpha: f64) -> f64 {
     let h = (v + l).normalize_or_zero();
     let vh = v.dot(h);

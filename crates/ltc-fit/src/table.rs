@@ -39,7 +39,7 @@ impl Lobe {
     /// Both lobes, specular first.
     pub const ALL: [Lobe; 2] = [Lobe::Specular, Lobe::Diffuse];
 
-    /// A short lower-case name: `specular` or `diffuse`.
+    /// Returns a short lower-case name: `specular` or `diffuse`.
     ///
     /// ```
     /// assert_eq!(ltc_fit::Lobe::Diffuse.name(), "diffuse");
@@ -51,7 +51,7 @@ impl Lobe {
         }
     }
 
-    /// The interpolation the project's tables use for this lobe.
+    /// Returns the interpolation the project's tables use for this lobe.
     pub fn default_interpolation(self) -> Interpolation {
         match self {
             Lobe::Specular => Interpolation::AlphaFactored,
@@ -92,7 +92,7 @@ pub struct LtcSample {
 }
 
 impl LtcSample {
-    /// Specular scale of Eq. 27: F0·n_D + (1 − F0)·f_D, for one channel of F0.
+    /// Returns the specular scale of Eq. 27: F0·n_D + (1 − F0)·f_D, for one channel of F0.
     ///
     /// ```
     /// let s = ltc_fit::LtcSample { ltc: ltc_fit::Ltc::IDENTITY, magnitude: 0.9, fresnel: 0.1 };
@@ -160,23 +160,23 @@ impl LtcTable {
         Self { lobe, n_roughness, n_theta, alpha_min, interpolation, nodes }
     }
 
-    /// The lobe this table approximates.
+    /// Returns the lobe this table approximates.
     pub fn lobe(&self) -> Lobe {
         self.lobe
     }
-    /// Nodes along the roughness axis.
+    /// Returns the number of nodes along the roughness axis.
     pub fn n_roughness(&self) -> usize {
         self.n_roughness
     }
-    /// Nodes along the view-angle axis.
+    /// Returns the number of nodes along the view-angle axis.
     pub fn n_theta(&self) -> usize {
         self.n_theta
     }
-    /// The α floor the table was fitted with.
+    /// Returns the α floor the table was fitted with.
     pub fn alpha_min(&self) -> f64 {
         self.alpha_min
     }
-    /// How the table blends between nodes.
+    /// Returns how the table blends between nodes.
     pub fn interpolation(&self) -> Interpolation {
         self.interpolation
     }
@@ -184,23 +184,23 @@ impl LtcTable {
         &self.nodes
     }
 
-    /// Perceptual roughness of roughness index `a`.
+    /// Returns the perceptual roughness of roughness index `a`.
     pub fn roughness_at(&self, a: usize) -> f64 {
         a as f64 / (self.n_roughness - 1) as f64
     }
 
-    /// View cosine of view index `t`.
+    /// Returns the view cosine of view index `t`.
     pub fn cos_theta_at(&self, t: usize) -> f64 {
         cos_theta_of_index(t, self.n_theta)
     }
 
-    /// α of a roughness, with this table's floor.
+    /// Returns α of a roughness, with this table's floor.
     pub fn alpha(&self, roughness: f64) -> f64 {
         let r = roughness.clamp(0.0, 1.0);
         (r * r).max(self.alpha_min)
     }
 
-    /// The stored node (a, t).
+    /// Returns the stored node (a, t).
     pub fn node(&self, a: usize, t: usize) -> TableNode {
         let n = self.nodes[a + self.n_roughness * t];
         TableNode {
@@ -210,7 +210,7 @@ impl LtcTable {
         }
     }
 
-    /// All nodes in flat order.
+    /// Returns all nodes in flat order.
     pub fn nodes(&self) -> Vec<TableNode> {
         (0..self.n_theta)
             .flat_map(|t| (0..self.n_roughness).map(move |a| (a, t)))
@@ -218,9 +218,9 @@ impl LtcTable {
             .collect()
     }
 
-    /// Per node, in flat order, the 8 floats the shaders blend: `m00, m02, m20', m22', magnitude,
-    /// fresnel, 0, 0`, where row 2 is divided by α at the node under
-    /// [`Interpolation::AlphaFactored`].
+    /// Returns, per node, in flat order, the 8 floats the shaders blend:
+    /// `m00, m02, m20', m22', magnitude, fresnel, 0, 0`, where row 2 is divided by α at the node
+    /// under [`Interpolation::AlphaFactored`].
     ///
     /// ```
     /// let t = ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse);
@@ -245,7 +245,7 @@ impl LtcTable {
         [n[0], n[1], (f64::from(n[2]) * k) as f32, (f64::from(n[3]) * k) as f32, n[4], n[5]]
     }
 
-    /// Interpolated LTC and magnitudes for a shading point, exactly as the shaders sample it
+    /// Interpolates the LTC and magnitudes for a shading point, exactly as the shaders sample it
     /// (see the module docs).
     pub fn lookup(&self, roughness: f64, cos_theta: f64) -> LtcSample {
         let form = |i: usize| self.node_form(i).map(f64::from);
@@ -274,7 +274,7 @@ impl LtcTable {
     }
 }
 
-/// View cosine of index `t` on an axis of `n` nodes: max(1 − (t/(n−1))², cos 1.57).
+/// Returns the view cosine of index `t` on an axis of `n` nodes: max(1 − (t/(n−1))², cos 1.57).
 pub fn cos_theta_of_index(t: usize, n: usize) -> f64 {
     let x = t as f64 / (n - 1) as f64;
     (1.0 - x * x).max(COS_THETA_MIN)

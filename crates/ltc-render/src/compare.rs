@@ -24,7 +24,7 @@ pub struct Comparison {
     pub brdf_display: Vec<u8>,
 }
 
-/// relL1 = Σ|a − b| / Σ b over RGB.
+/// Computes relL1 = Σ|a − b| / Σ b over RGB.
 pub fn rel_l1(a: &[[f32; 4]], b: &[[f32; 4]]) -> f64 {
     let (mut num, mut den) = (0.0f64, 0.0f64);
     for (p, q) in a.iter().zip(b) {
@@ -40,8 +40,8 @@ pub fn rel_l1(a: &[[f32; 4]], b: &[[f32; 4]]) -> f64 {
     }
 }
 
-/// Per pixel, |a − b| summed over RGB, over the mean RGB sum of a pixel of `b` (so 1 means "as
-/// large as an average pixel of `b`").
+/// Computes, per pixel, |a − b| summed over RGB, over the mean RGB sum of a pixel of `b` (so 1
+/// means "as large as an average pixel of `b`").
 pub fn relative_difference(a: &[[f32; 4]], b: &[[f32; 4]]) -> Vec<f32> {
     let mean = b.iter().map(|p| f64::from(p[0] + p[1] + p[2])).sum::<f64>() / b.len().max(1) as f64;
     a.iter()
@@ -53,7 +53,7 @@ pub fn relative_difference(a: &[[f32; 4]], b: &[[f32; 4]]) -> Vec<f32> {
         .collect()
 }
 
-/// Values as an RGBA8 heat map: black at 0, through red and yellow, to white at `scale`.
+/// Makes an RGBA8 heat map of values: black at 0, through red and yellow, to white at `scale`.
 pub fn heat_rgba(values: &[f32], scale: f32) -> Vec<u8> {
     values
         .iter()
@@ -66,7 +66,7 @@ pub fn heat_rgba(values: &[f32], scale: f32) -> Vec<u8> {
 }
 
 impl Comparison {
-    /// The difference as an RGBA8 heat map (black → red → yellow → white at `scale`).
+    /// Returns the difference as an RGBA8 heat map (black → red → yellow → white at `scale`).
     pub fn difference_image(&self, scale: f32) -> Vec<u8> {
         heat_rgba(&self.difference, scale)
     }

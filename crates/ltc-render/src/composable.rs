@@ -73,7 +73,7 @@ pub const SOURCE: &str = include_str!("../shaders/ltc.wgsl");
 /// The file path naga_oil reports errors against.
 pub const FILE_PATH: &str = "ltc_render/shaders/ltc.wgsl";
 
-/// The shader defs that place the tables' binding at `slot`, as naga_oil takes them.
+/// Returns the shader defs that place the tables' binding at `slot`, as naga_oil takes them.
 ///
 /// ```
 /// use ltc_render::composable::{naga_oil::compose::ShaderDefValue, shader_defs};
@@ -87,7 +87,7 @@ pub fn shader_defs(slot: TableSlot) -> HashMap<String, ShaderDefValue> {
         .collect()
 }
 
-/// The module's descriptor, with the tables at `slot`.
+/// Returns the module's descriptor, with the tables at `slot`.
 ///
 /// ```
 /// let d = ltc_render::composable::module_descriptor(ltc_render::TableSlot::RENDERER);

@@ -45,7 +45,7 @@ pub struct SurfacePoint {
 }
 
 impl GBufferData {
-    /// The surface at pixel (x, y), or `None` for background.
+    /// Returns the surface at pixel (x, y), or `None` for background.
     pub fn surface(&self, x: u32, y: u32, cam: &Camera) -> Option<SurfacePoint> {
         let i = (x + y * self.width) as usize;
         if self.distance[i] <= 0.0 {
@@ -80,12 +80,12 @@ impl GBufferData {
     }
 }
 
-/// n·v clamped to [1e-4, 1], as `ltc_n_dot_v` in `ltc.wgsl`.
+/// Returns n·v clamped to [1e-4, 1], as `ltc_n_dot_v` in `ltc.wgsl`.
 pub fn shading_n_dot_v(s: &SurfacePoint) -> f64 {
     s.normal.dot(s.view).clamp(1e-4, 1.0)
 }
 
-/// t1 of the local frame, as `ltc_tangent` in `ltc.wgsl`.
+/// Returns t1 of the local frame, as `ltc_tangent` in `ltc.wgsl`.
 pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
     let t = v - n * n.dot(v);
     if t.length_squared() > 1e-10 {
@@ -97,8 +97,8 @@ pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
     DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
 }
 
-/// Specular and diffuse radiance of one surface point lit by `lights` (any type, through
-/// [`Light::incidence`]), in a shading mode.
+/// Computes the specular and diffuse radiance of one surface point lit by `lights` (any type,
+/// through [`Light::incidence`]), in a shading mode.
 pub fn shade(
     s: &SurfacePoint,
     lights: &[Light],
@@ -157,8 +157,8 @@ pub fn shade(
     }
 }
 
-/// Full radiance (specular + diffuse + emissive) of every pixel, RGB, rows top to bottom;
-/// background pixels are 0.
+/// Computes the full radiance (specular + diffuse + emissive) of every pixel, RGB, rows top to
+/// bottom; background pixels are 0.
 pub fn shade_image(
     g: &GBufferData,
     camera: &Camera,
@@ -216,9 +216,9 @@ impl QuadLight {
     }
 }
 
-/// Specular and diffuse radiance of a quad light at a surface point by LTC (`docs/method.md`
-/// §9): each lobe's integral over the quad ([`ltc_fit::Ltc::integrate_polygon`]), with the
-/// magnitudes and Fresnel factors of the point lights.
+/// Computes the specular and diffuse radiance of a quad light at a surface point by LTC
+/// (`docs/method.md` §9): each lobe's integral over the quad ([`ltc_fit::Ltc::integrate_polygon`]),
+/// with the magnitudes and Fresnel factors of the point lights.
 pub fn shade_quad_ltc(
     s: &SurfacePoint,
     q: &QuadLight,
@@ -240,10 +240,11 @@ pub fn shade_quad_ltc(
     (spec, diff)
 }
 
-/// Specular and diffuse radiance of a parallelogram light (corners 1, 2 and 3 span it) at a
-/// surface point by the exact BRDF of Eq. 28 integrated over its area: the midpoint rule on `n` × `n` cells, each a direction l
-/// with solid angle dA cos θ′ / d² (θ′ at the light's emitting side; nothing from its back),
-/// above the surface's horizon only. The reference the LTC is measured against.
+/// Computes the specular and diffuse radiance of a parallelogram light (corners 1, 2 and 3 span it)
+/// at a surface point by the exact BRDF of Eq. 28 integrated over its area: the midpoint rule on
+/// `n` × `n` cells, each a direction l with solid angle dA cos θ′ / d² (θ′ at the light's emitting
+/// side; nothing from its back), above the surface's horizon only. The reference the LTC is
+/// measured against.
 pub fn shade_quad_brdf(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
     // Corner 2 is the origin of the grid; the edges from it.
     let [_, b, o, d] = q.corners;

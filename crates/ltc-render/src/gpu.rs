@@ -61,8 +61,8 @@ impl GpuContext {
         Self::from_adapter(adapter).await
     }
 
-    /// Whether an adapter has what the renderer needs: compute shaders, six storage buffers per
-    /// shader stage, R32Uint and Rgba16Float render targets and a 32 KiB uniform binding.
+    /// Tells whether an adapter has what the renderer needs: compute shaders, six storage buffers
+    /// per shader stage, R32Uint and Rgba16Float render targets and a 32 KiB uniform binding.
     /// WebGL, for one, does not.
     ///
     /// ```no_run
@@ -112,12 +112,12 @@ impl GpuContext {
         Ok(Self { adapter, device, queue, errors })
     }
 
-    /// The adapter's name, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)`.
+    /// Returns the adapter's name, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)`.
     pub fn adapter_name(&self) -> String {
         self.adapter.get_info().name
     }
 
-    /// Whether GPU timestamps are available.
+    /// Tells whether GPU timestamps are available.
     pub fn has_timestamps(&self) -> bool {
         self.device.features().contains(wgpu::Features::TIMESTAMP_QUERY)
     }

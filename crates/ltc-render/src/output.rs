@@ -23,7 +23,7 @@ pub struct ExrLayer {
 
 #[cfg(feature = "output")]
 impl ExrLayer {
-    /// A layer from per-pixel vectors, with channel names such as `["R", "G", "B"]`.
+    /// Makes a layer from per-pixel vectors, with channel names such as `["R", "G", "B"]`.
     pub fn from_pixels<const N: usize>(
         name: &str,
         names: [&str; N],

@@ -79,12 +79,12 @@ pub fn read_texture(
     Ok(out)
 }
 
-/// f32 values of a texture of 32-bit floats.
+/// Decodes the f32 values of a texture of 32-bit floats.
 pub fn f32s(bytes: &[u8]) -> Vec<f32> {
     bytes.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
 }
 
-/// f32 values of a texture of 16-bit floats.
+/// Decodes the f32 values of a texture of 16-bit floats.
 pub fn f16s(bytes: &[u8]) -> Vec<f32> {
     bytes.chunks_exact(2).map(|c| half::f16::from_le_bytes([c[0], c[1]]).to_f32()).collect()
 }

@@ -94,8 +94,8 @@ impl Renderer {
         Self::with_light_fetch(device, queue, size, display_format, LightFetch::for_device(device))
     }
 
-    /// [`Renderer::new`] with a given light fetch for the brute-force loop (both give the same
-    /// image): the hook of the tests and the benchmark that compare them.
+    /// Builds the passes as [`Renderer::new`] does, with a given light fetch for the brute-force
+    /// loop (both give the same image): the hook of the tests and the benchmark that compare them.
     #[doc(hidden)]
     pub fn with_light_fetch(
         device: &wgpu::Device,
@@ -145,34 +145,34 @@ impl Renderer {
         })
     }
 
-    /// The light fetch of the brute-force loop.
+    /// Returns the light fetch of the brute-force loop.
     #[doc(hidden)]
     pub fn light_fetch(&self) -> LightFetch {
         self.lighting_pass.fetch()
     }
 
-    /// Frame size in pixels.
+    /// Returns the frame size in pixels.
     pub fn size(&self) -> (u32, u32) {
         self.targets.size()
     }
 
-    /// The current lights.
+    /// Returns the current lights.
     pub fn lights(&self) -> &[Light] {
         self.lights.lights()
     }
 
-    /// The light set (batches, cluster list capacity).
+    /// Returns the light set (batches, cluster list capacity).
     pub fn light_set(&self) -> &LightSet {
         &self.lights
     }
 
-    /// The frame targets of the current size.
+    /// Returns the frame targets of the current size.
     pub fn targets(&self) -> &FrameTargets {
         &self.targets
     }
 
-    /// The G-buffer of the current size (for callers that fill it with their own pass before
-    /// [`Renderer::encode_lighting`]).
+    /// Returns the G-buffer of the current size (for callers that fill it with their own pass
+    /// before [`Renderer::encode_lighting`]).
     pub fn gbuffer(&self) -> &GBuffer {
         self.targets.gbuffer()
     }
@@ -339,7 +339,7 @@ impl Renderer {
         Ok(s)
     }
 
-    /// The statistics of the last clustered frame read back, if any.
+    /// Returns the statistics of the last clustered frame read back, if any.
     pub fn cluster_stats(&self) -> Option<ClusterStats> {
         self.last_cluster_stats
     }
@@ -363,22 +363,23 @@ impl Renderer {
         queue.submit([encoder.finish()]);
     }
 
-    /// GPU time of each pass of the last submitted frame, where timestamps are supported.
+    /// Returns the GPU time of each pass of the last submitted frame, where timestamps are
+    /// supported.
     pub fn pass_times(&self, device: &wgpu::Device) -> Option<Result<PassTimes, RenderError>> {
         self.timer.as_ref().map(|t| t.read(device))
     }
 
-    /// The HDR radiance target (linear, before exposure).
+    /// Returns the HDR radiance target (linear, before exposure).
     pub fn radiance_texture(&self) -> &wgpu::Texture {
         self.targets.radiance_texture()
     }
 
-    /// The tone-mapped display target.
+    /// Returns the tone-mapped display target.
     pub fn display_texture(&self) -> &wgpu::Texture {
         self.targets.display_texture()
     }
 
-    /// The display target's view.
+    /// Returns the display target's view.
     pub fn display_view(&self) -> &wgpu::TextureView {
         self.targets.display_view()
     }

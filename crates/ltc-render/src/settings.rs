@@ -37,14 +37,14 @@ macro_rules! named_enum {
             /// Every value, in code order.
             pub const ALL: &'static [$ty] = &[$($ty::$variant),+];
 
-            /// The value's name, as the CLI, the viewer and the reports spell it.
+            /// Returns the value's name, as the CLI, the viewer and the reports spell it.
             pub fn name(self) -> &'static str {
                 match self {
                     $($ty::$variant => $name),+
                 }
             }
 
-            /// The code the shaders compare against (see [`crate::shaders::constants`]).
+            /// Returns the code the shaders compare against (see [`crate::shaders::constants`]).
             pub fn code(self) -> u32 {
                 match self {
                     $($ty::$variant => $code),+

@@ -53,7 +53,7 @@ pub const MODULES: [ModuleSource; 8] = [
     module!("ltc_render::tonemap", "tonemap.wgsl"),
 ];
 
-/// Every importable module in the order a composer takes them (each after those it imports):
+/// Lists every importable module in the order a composer takes them (each after those it imports):
 /// [`MODULES`] with each light type's module ([`LightType::ALL`]) before the type list,
 /// `ltc_render::lights::types`. [`CONSTANTS`] is generated and not among them.
 ///
@@ -126,8 +126,8 @@ pub const LIGHT_LANES: &str = "LIGHT_LANES";
 /// the overrides of an imported module but keeps their ids.
 pub const SHADING_MODE_KEY: &str = "0";
 
-/// The module `ltc_render::constants`: the WGSL constants shared with Rust, generated from the
-/// Rust definitions.
+/// Returns the module `ltc_render::constants`: the WGSL constants shared with Rust, generated from
+/// the Rust definitions.
 ///
 /// ```
 /// let c = ltc_render::shaders::constants();
@@ -195,7 +195,7 @@ pub fn add_modules(composer: &mut Composer, slot: TableSlot) -> Result<(), Box<C
     Ok(())
 }
 
-/// A composer holding every module of the crate with the tables at `slot`. Validation is
+/// Makes a composer holding every module of the crate with the tables at `slot`. Validation is
 /// wgpu's (the device's capabilities decide what a module may use), so the composer checks
 /// none.
 pub fn composer(slot: TableSlot) -> Result<Composer, Box<ComposerError>> {
@@ -226,7 +226,8 @@ pub fn compose(entry: Entry, defs: &[&str]) -> Result<naga::Module, ComposeError
         .map_err(|e| ComposeError(e.emit_to_string(&composer)))
 }
 
-/// [`compose`] written back as WGSL (naga's writer), for reading or for tools that take text.
+/// Composes as [`compose`] does and writes the module back as WGSL (naga's writer), for reading or
+/// for tools that take text.
 ///
 /// ```
 /// use ltc_render::shaders::{compose_wgsl, Entry, LIGHT_LANES};

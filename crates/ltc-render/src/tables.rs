@@ -33,7 +33,7 @@ impl TableSlot {
     /// The slot of the crate's own lighting and resolve passes.
     pub const RENDERER: TableSlot = TableSlot { group: 1, binding: 0 };
 
-    /// The shader defs that place the module's binding here, by name.
+    /// Returns the shader defs that place the module's binding here, by name.
     pub fn shader_defs(self) -> [(&'static str, u32); 2] {
         [("LTC_TABLES_GROUP", self.group), ("LTC_TABLES_BINDING", self.binding)]
     }
@@ -116,7 +116,7 @@ impl LtcGpuTables {
         Ok(Self { layout, bind_group, buffer, binding })
     }
 
-    /// The layout entry of the tables at `binding`, for a bind group layout of your own.
+    /// Returns the layout entry of the tables at `binding`, for a bind group layout of your own.
     ///
     /// ```
     /// let e = ltc_render::LtcGpuTables::layout_entry(3, wgpu::ShaderStages::FRAGMENT);
@@ -138,7 +138,7 @@ impl LtcGpuTables {
         }
     }
 
-    /// The storage buffer holding the tables, for a bind group of your own.
+    /// Returns the storage buffer holding the tables, for a bind group of your own.
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
     }

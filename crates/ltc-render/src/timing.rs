@@ -14,12 +14,12 @@ pub struct PassTimes {
 }
 
 impl PassTimes {
-    /// The sum of the four passes.
+    /// Returns the sum of the four passes.
     pub fn total(&self) -> f64 {
         self.gbuffer + self.assign + self.lighting + self.resolve
     }
 
-    /// Each pass's name and seconds, in frame order.
+    /// Returns each pass's name and seconds, in frame order.
     ///
     /// ```
     /// let t = ltc_render::PassTimes { lighting: 0.5, ..Default::default() };

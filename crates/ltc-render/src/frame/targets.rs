@@ -170,32 +170,32 @@ impl FrameTargets {
         })
     }
 
-    /// Width and height in pixels.
+    /// Returns the width and height in pixels.
     pub fn size(&self) -> (u32, u32) {
         self.size
     }
 
-    /// The G-buffer (for callers that fill it with their own pass).
+    /// Returns the G-buffer (for callers that fill it with their own pass).
     pub fn gbuffer(&self) -> &GBuffer {
         &self.gbuffer
     }
 
-    /// The per-pixel sums buffer (two `vec4<f32>` per pixel, rows top to bottom).
+    /// Returns the per-pixel sums buffer (two `vec4<f32>` per pixel, rows top to bottom).
     pub fn sums_buffer(&self) -> &wgpu::Buffer {
         &self.sums
     }
 
-    /// The HDR radiance target (linear, before exposure).
+    /// Returns the HDR radiance target (linear, before exposure).
     pub fn radiance_texture(&self) -> &wgpu::Texture {
         &self.radiance.0
     }
 
-    /// The tone-mapped display target.
+    /// Returns the tone-mapped display target.
     pub fn display_texture(&self) -> &wgpu::Texture {
         &self.display.0
     }
 
-    /// The display target's view.
+    /// Returns the display target's view.
     pub fn display_view(&self) -> &wgpu::TextureView {
         &self.display.1
     }

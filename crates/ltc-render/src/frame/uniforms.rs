@@ -24,7 +24,7 @@ pub struct FrameUniform {
 }
 
 impl FrameUniform {
-    /// The uniform for a camera and frame size.
+    /// Makes the uniform for a camera and frame size.
     ///
     /// ```
     /// let u = ltc_render::frame::FrameUniform::new(&ltc_render::Scene::sphere_grid().camera, 64, 32);
@@ -147,13 +147,13 @@ impl FrameInputs {
         }
     }
 
-    /// The HDR radiance target's format on this device: [`super::RADIANCE_FORMAT`], or
+    /// Returns the HDR radiance target's format on this device: [`super::RADIANCE_FORMAT`], or
     /// [`super::RADIANCE_FORMAT_FALLBACK`] where the device cannot render to it.
     pub fn radiance_format(&self) -> wgpu::TextureFormat {
         self.radiance_format
     }
 
-    /// The layout of group 0.
+    /// Returns the layout of group 0.
     pub fn layout(&self) -> &wgpu::BindGroupLayout {
         &self.layout
     }

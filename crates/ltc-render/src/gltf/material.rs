@@ -68,7 +68,7 @@ impl<'a> TextureCache<'a> {
         decoded
     }
 
-    /// The scene texture of a glTF texture in a colour space, decoding its image if needed.
+    /// Returns the scene texture of a glTF texture in a colour space, decoding its image if needed.
     pub fn texture(
         &mut self,
         texture: gltf::Texture<'_>,

@@ -243,12 +243,12 @@ pub struct Light {
 }
 
 impl Light {
-    /// The same light with a range in metres (ignored by a directional light).
+    /// Returns the same light with a range in metres (ignored by a directional light).
     pub fn with_range(self, range: f32) -> Self {
         Self { range, ..self }
     }
 
-    /// Whether the light is directional (not clustered: every pixel loops over it).
+    /// Tells whether the light is directional (not clustered: every pixel loops over it).
     pub fn is_directional(&self) -> bool {
         self.kind == LightKind::Directional
     }
@@ -338,8 +338,8 @@ pub fn range_window(d2: f64, range: f64) -> f64 {
 }
 
 impl Light {
-    /// The light's range, or for a light without one, the distance where its irradiance falls to
-    /// `cutoff`; 0 (unbounded) for a directional light.
+    /// Returns the light's range, or for a light without one, the distance where its irradiance
+    /// falls to `cutoff`; 0 (unbounded) for a directional light.
     ///
     /// ```
     /// let l = ltc_render::Light::point(glam::Vec3::ZERO, glam::Vec3::ONE, 4.0);
@@ -359,12 +359,12 @@ impl Light {
             .min(f32::MAX)
     }
 
-    /// The same light with [`Light::effective_range`] as its range.
+    /// Returns the same light with [`Light::effective_range`] as its range.
     pub fn with_derived_range(self, cutoff: f32) -> Self {
         Self { range: self.effective_range(cutoff), ..self }
     }
 
-    /// What a point `p` receives from the light, in f64: the unit direction from `p` to the
+    /// Returns what a point `p` receives from the light, in f64: the unit direction from `p` to the
     /// light and the irradiance on a surface facing it, for a white light (scale by `color` per
     /// channel): I/d² times the range window and, for a spot light, the cone's attenuation; the
     /// illuminance for a directional light.
@@ -378,7 +378,7 @@ impl Light {
         }
     }
 
-    /// Irradiance at a point for a white light (scale by `color` per channel): see
+    /// Returns the irradiance at a point for a white light (scale by `color` per channel): see
     /// [`Light::incidence`].
     pub fn irradiance_at(&self, p: Vec3) -> f32 {
         self.incidence(p.as_dvec3()).1 as f32
@@ -485,7 +485,7 @@ pub enum LightRange {
 }
 
 impl LightRange {
-    /// The policy of a `--light-range` style setting: 0 (or less, or not finite) keeps the
+    /// Makes the policy of a `--light-range` style setting: 0 (or less, or not finite) keeps the
     /// lights' own ranges, a positive number sets them all.
     pub fn from_metres(range: f32) -> Self {
         if range > 0.0 && range.is_finite() {
@@ -495,7 +495,7 @@ impl LightRange {
         }
     }
 
-    /// A light as the policy draws it in a light loop.
+    /// Returns the light as the policy draws it in a light loop.
     pub fn apply(self, light: Light, light_loop: crate::LightLoop) -> Light {
         match (self, light_loop) {
             (_, _) if light.is_directional() => light,

@@ -37,7 +37,7 @@ impl LightFetch {
     /// Lanes per subgroup that [`LightFetch::Lanes`] needs (the shaders' `LANE_COUNT`).
     pub const LANES: u32 = crate::shaders::LANE_COUNT;
 
-    /// The fetch for an adapter of this type, with or without `wgpu::Features::SUBGROUP`, and
+    /// Picks the fetch for an adapter of this type, with or without `wgpu::Features::SUBGROUP`, and
     /// with these (smallest, largest) subgroup sizes: [`LightFetch::Lanes`] on a CPU whose
     /// subgroups are always [`LightFetch::LANES`] wide, [`LightFetch::Uniform`] otherwise.
     pub fn for_adapter(device_type: wgpu::DeviceType, subgroups: bool, subgroup_sizes: (u32, u32)) -> Self {
@@ -49,7 +49,7 @@ impl LightFetch {
         }
     }
 
-    /// The fetch for a device: [`LightFetch::for_adapter`] with its adapter and features.
+    /// Picks the fetch for a device: [`LightFetch::for_adapter`] with its adapter and features.
     pub fn for_device(device: &wgpu::Device) -> Self {
         let info = device.adapter_info();
         let subgroups = device.features().contains(wgpu::Features::SUBGROUP);
@@ -135,7 +135,7 @@ impl LightingPass {
         Ok(Self { pipelines, fetch })
     }
 
-    /// The light fetch its pipelines were built with.
+    /// Returns the light fetch its pipelines were built with.
     #[doc(hidden)]
     pub fn fetch(&self) -> LightFetch {
         self.fetch

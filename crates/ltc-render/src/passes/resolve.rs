@@ -51,12 +51,12 @@ impl ResolvePass {
         Ok(Self { pipeline, display_format, radiance_format })
     }
 
-    /// The display target's format.
+    /// Returns the display target's format.
     pub fn display_format(&self) -> wgpu::TextureFormat {
         self.display_format
     }
 
-    /// The largest radiance the radiance target holds: the resolve saturates there, so no
+    /// Returns the largest radiance the radiance target holds: the resolve saturates there, so no
     /// pixel is inf (f32::MAX, or 65504 for the half-float fallback).
     pub fn max_radiance(&self) -> f32 {
         if self.radiance_format == RADIANCE_FORMAT {
@@ -66,7 +66,7 @@ impl ResolvePass {
         }
     }
 
-    /// The radiance target's format on this device.
+    /// Returns the radiance target's format on this device.
     pub fn radiance_format(&self) -> wgpu::TextureFormat {
         self.radiance_format
     }

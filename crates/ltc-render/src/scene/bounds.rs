@@ -13,7 +13,7 @@ pub struct Bounds {
 }
 
 impl Bounds {
-    /// The bounds of some points; `None` if there are none or one is not finite.
+    /// Returns the bounds of some points; `None` if there are none or one is not finite.
     ///
     /// ```
     /// use glam::Vec3;
@@ -31,12 +31,12 @@ impl Bounds {
         (b.min.is_finite() && b.max.is_finite()).then_some(b)
     }
 
-    /// The union of two boxes.
+    /// Returns the union of two boxes.
     pub fn union(self, o: Bounds) -> Bounds {
         Bounds { min: self.min.min(o.min), max: self.max.max(o.max) }
     }
 
-    /// The box around this one's eight corners after a transform.
+    /// Returns the box around this one's eight corners after a transform.
     pub fn transformed(&self, m: Mat4) -> Bounds {
         let corners = (0..8).map(|i| {
             let pick = |bit: u32, lo: f32, hi: f32| if i & bit == 0 { lo } else { hi };
@@ -49,19 +49,19 @@ impl Bounds {
         Bounds::of_points(corners).unwrap_or(*self)
     }
 
-    /// Centre.
+    /// Returns the centre.
     pub fn center(&self) -> Vec3 {
         0.5 * (self.min + self.max)
     }
 
-    /// Edge lengths.
+    /// Returns the edge lengths.
     pub fn size(&self) -> Vec3 {
         self.max - self.min
     }
 
-    /// Radius of the bounding sphere (half the diagonal), at least 1e-6 of the largest coordinate
-    /// and at least [`Bounds::MIN_RADIUS`], so that a flat, point-like or sub-micrometre scene
-    /// still gets a camera whose distances an f32 holds.
+    /// Returns the radius of the bounding sphere (half the diagonal), at least 1e-6 of the largest
+    /// coordinate and at least [`Bounds::MIN_RADIUS`], so that a flat, point-like or sub-micrometre
+    /// scene still gets a camera whose distances an f32 holds.
     pub fn radius(&self) -> f32 {
         let scale = self.min.abs().max(self.max.abs()).max_element();
         (0.5 * self.size().length()).max(scale * 1e-6).max(Self::MIN_RADIUS)
@@ -70,8 +70,8 @@ impl Bounds {
     /// The smallest radius a scene is framed with: one micrometre.
     pub const MIN_RADIUS: f32 = 1e-6;
 
-    /// A camera that sees the whole bounding sphere at a vertical field of view, from the front
-    /// (+z) and above, with near and far planes around the sphere (tight, since the clusters'
+    /// Makes a camera that sees the whole bounding sphere at a vertical field of view, from the
+    /// front (+z) and above, with near and far planes around the sphere (tight, since the clusters'
     /// depth slices span them).
     ///
     /// ```

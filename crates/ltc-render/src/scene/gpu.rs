@@ -86,7 +86,7 @@ impl MaterialVariant {
     /// Number of variants.
     pub const COUNT: usize = 8;
 
-    /// The variant of an index (the inverse of [`MaterialVariant::index`]).
+    /// Returns the variant of an index (the inverse of [`MaterialVariant::index`]).
     pub fn from_index(i: usize) -> Self {
         Self { mirrored: i & 1 != 0, double_sided: i & 2 != 0, full: i & 4 != 0 }
     }
@@ -95,7 +95,7 @@ impl MaterialVariant {
         usize::from(self.full) * 4 + usize::from(self.double_sided) * 2 + usize::from(self.mirrored)
     }
 
-    /// The variant that draws a material under a transform.
+    /// Returns the variant that draws a material under a transform.
     pub fn of(m: &Material, mirrored: bool) -> Self {
         let full = MaterialUniform::texture_bits(m) != 0 || m.alpha_mode != AlphaMode::Opaque;
         Self { double_sided: m.double_sided, mirrored, full }
@@ -337,7 +337,7 @@ impl GpuScene {
         }
     }
 
-    /// Number of draw calls per frame.
+    /// Returns the number of draw calls per frame.
     pub fn draw_count(&self) -> usize {
         self.draws.len()
     }

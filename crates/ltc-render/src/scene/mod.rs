@@ -38,7 +38,7 @@ pub struct Vertex {
 }
 
 impl Vertex {
-    /// A vertex with a position and a normal, no texture coordinate and no tangent.
+    /// Makes a vertex with a position and a normal, no texture coordinate and no tangent.
     ///
     /// ```
     /// let v = ltc_render::Vertex::new([0.0; 3], [0.0, 1.0, 0.0]);
@@ -59,7 +59,7 @@ pub struct Mesh {
 }
 
 impl Mesh {
-    /// A UV sphere of radius 1.
+    /// Makes a UV sphere of radius 1.
     ///
     /// ```
     /// let m = ltc_render::Mesh::uv_sphere(16, 8);
@@ -87,7 +87,7 @@ impl Mesh {
         m
     }
 
-    /// A square in the xz-plane, from −1 to 1, facing +y.
+    /// Makes a square in the xz-plane, from −1 to 1, facing +y.
     pub fn plane() -> Self {
         let n = [0.0, 1.0, 0.0];
         let v = |x: f32, z: f32| Vertex {
@@ -183,7 +183,7 @@ impl Default for UvTransform {
 }
 
 impl UvTransform {
-    /// The two rows of the 3×2 matrix T·R·S of the `KHR_texture_transform` specification:
+    /// Returns the two rows of the 3×2 matrix T·R·S of the `KHR_texture_transform` specification:
     /// uv' = (row0 · (u, v, 1), row1 · (u, v, 1)).
     pub fn rows(&self) -> [[f32; 3]; 2] {
         let (sin, cos) = self.rotation.sin_cos();
@@ -191,7 +191,7 @@ impl UvTransform {
         [[cos * s.x, sin * s.y, o.x], [-sin * s.x, cos * s.y, o.y]]
     }
 
-    /// The transformed coordinate.
+    /// Returns the transformed coordinate.
     pub fn apply(&self, uv: glam::Vec2) -> glam::Vec2 {
         let [a, b] = self.rows();
         glam::Vec2::new(a[0] * uv.x + a[1] * uv.y + a[2], b[0] * uv.x + b[1] * uv.y + b[2])
@@ -214,15 +214,15 @@ pub struct TextureUvs {
 }
 
 impl TextureUvs {
-    /// In the order of the textures' WGSL flags: base colour, metallic-roughness, normal,
-    /// occlusion, emissive.
+    /// Returns the transforms in the order of the textures' WGSL flags: base colour,
+    /// metallic-roughness, normal, occlusion, emissive.
     pub fn all(&self) -> [UvTransform; 5] {
         [self.base_color, self.metallic_roughness, self.normal, self.occlusion, self.emissive]
     }
 }
 
 impl AlphaMode {
-    /// The code `gbuffer.wgsl` compares against: 0 opaque, `ALPHA_MASK`, `ALPHA_BLEND`.
+    /// Returns the code `gbuffer.wgsl` compares against: 0 opaque, `ALPHA_MASK`, `ALPHA_BLEND`.
     pub fn code(self) -> u32 {
         match self {
             AlphaMode::Opaque => 0,
@@ -269,7 +269,7 @@ impl Default for Material {
 }
 
 impl Material {
-    /// A double-sided, untextured material from its factors.
+    /// Makes a double-sided, untextured material from its factors.
     ///
     /// ```
     /// let m = ltc_render::Material::from_factors(glam::Vec3::ONE, 0.0, 0.5);
@@ -279,7 +279,7 @@ impl Material {
         Self { base_color, metallic, roughness, double_sided: true, ..Default::default() }
     }
 
-    /// The base colour factor as glTF writes it (rgb, alpha).
+    /// Returns the base colour factor as glTF writes it (rgb, alpha).
     pub fn base_color_factor(&self) -> Vec4 {
         self.base_color.extend(self.alpha)
     }
@@ -338,7 +338,7 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// View-projection for an aspect ratio (width / height), wgpu depth range [0, 1].
+    /// Returns the view-projection for an aspect ratio (width / height), wgpu depth range [0, 1].
     ///
     /// ```
     /// let c = ltc_render::Scene::sphere_grid().camera;
@@ -404,13 +404,13 @@ impl Camera {
         }
     }
 
-    /// Whether the camera is orthographic.
+    /// Tells whether the camera is orthographic.
     pub fn is_orthographic(&self) -> bool {
         matches!(self.projection, Projection::Orthographic { .. })
     }
 
-    /// (forward, right, up) scaled so that NDC (x, y) maps to `forward + x·right + y·up`, the
-    /// direction of the ray through it, for a perspective camera (right and up scaled by
+    /// Returns (forward, right, up) scaled so that NDC (x, y) maps to `forward + x·right + y·up`,
+    /// the direction of the ray through it, for a perspective camera (right and up scaled by
     /// tan(fov/2), ×aspect for right), as `pixel_ray` in `frame.wgsl` builds it; for an
     /// orthographic camera every ray is `forward`, from `position + x·right + y·up` (right and up
     /// scaled to the view's half width and height).
@@ -425,7 +425,7 @@ impl Camera {
         [f, r * (t * aspect), u * t]
     }
 
-    /// The ray through NDC (x, y): origin and unit direction, as `frame.wgsl` builds it.
+    /// Returns the ray through NDC (x, y): origin and unit direction, as `frame.wgsl` builds it.
     ///
     /// ```
     /// let c = ltc_render::Scene::sphere_grid().camera;
@@ -479,7 +479,7 @@ pub const SPHERE_GRID_LIGHT_INTENSITY: f32 = 50.0;
 pub const GRID_METALLIC: [f32; 4] = [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0];
 
 impl Scene {
-    /// The built-in scene: a 12 m × 8 m grey ground plane and 7 × 4 spheres of radius 0.4 m,
+    /// Makes the built-in scene: a 12 m × 8 m grey ground plane and 7 × 4 spheres of radius 0.4 m,
     /// roughness 0 → 1 along x and metallic 0 → 1 along z, framed by the default camera.
     pub fn sphere_grid() -> Self {
         let mut materials = vec![Material::from_factors(Vec3::splat(0.5), 0.0, 0.6)];
@@ -522,7 +522,8 @@ impl Scene {
         self.meshes.iter().map(|m| Bounds::of_points(m.vertices.iter().map(|v| v.position.into()))).collect()
     }
 
-    /// World-space bounds of every instance (transformed mesh bounds); `None` for an empty scene.
+    /// Returns the world-space bounds of every instance (transformed mesh bounds); `None` for an
+    /// empty scene.
     ///
     /// ```
     /// let b = ltc_render::Scene::sphere_grid().bounds().unwrap();

@@ -88,7 +88,7 @@ fn linear_to_srgb(c: f32) -> f32 {
 }
 
 impl Texture {
-    /// The mip chain down to 1×1, each level a 2×2 box filter of the one above (odd edges
+    /// Builds the mip chain down to 1×1, each level a 2×2 box filter of the one above (odd edges
     /// clamp). sRGB colour is averaged in linear light; alpha and linear data as stored. Empty for
     /// a texture that is not [`Texture::is_valid`].
     ///
@@ -137,7 +137,7 @@ impl Texture {
         levels
     }
 
-    /// Whether the texel data matches the size (width × height × 4 bytes, neither zero).
+    /// Tells whether the texel data matches the size (width × height × 4 bytes, neither zero).
     pub fn is_valid(&self) -> bool {
         self.width > 0
             && self.height > 0
@@ -184,7 +184,7 @@ impl Texture {
         Some(texture.create_view(&wgpu::TextureViewDescriptor::default()))
     }
 
-    /// A 1×1 texture of one texel, sampled with the default sampler.
+    /// Makes a 1×1 texture of one texel, sampled with the default sampler.
     pub fn solid(rgba: [u8; 4], color_space: ColorSpace) -> Self {
         Self { width: 1, height: 1, rgba8: rgba.to_vec(), color_space, sampler: Sampler::default() }
     }
