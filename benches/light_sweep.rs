@@ -136,7 +136,7 @@ fn light_set(s: &Setup, kind: Lights, n: usize) -> Vec<Light> {
             s.scene
                 .random_lights(SEED, n)
                 .into_iter()
-                .map(|l| Light { intensity, ..l }.with_range(range))
+                .map(|l| l.with_intensity(intensity).with_range(range))
                 .collect()
         }
     }

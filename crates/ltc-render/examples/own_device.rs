@@ -48,7 +48,7 @@ fn main() -> anyhow::Result<()> {
         &scene
             .random_lights(7, 500)
             .into_iter()
-            .map(|l| ltc_render::Light { intensity: 0.3, ..l }.with_range(0.6))
+            .map(|l| l.with_intensity(0.3).with_range(0.6))
             .collect::<Vec<_>>(),
     )?;
     let settings =

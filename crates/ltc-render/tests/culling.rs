@@ -42,7 +42,7 @@ fn hard_lights(scene: &Scene) -> Vec<Light> {
         scene
             .random_lights(11, 300)
             .into_iter()
-            .map(|l| ltc_render::Light { intensity: 0.3, ..l }.with_range(0.5))
+            .map(|l| l.with_intensity(0.3).with_range(0.5))
             .collect::<Vec<_>>(),
     );
     v.extend(
@@ -79,7 +79,7 @@ fn overflowing_cluster_lists_grow_and_the_frame_is_redrawn() {
         &scene
             .random_lights(3, 2000)
             .into_iter()
-            .map(|l| ltc_render::Light { intensity: 0.3, ..l }.with_range(0.6))
+            .map(|l| l.with_intensity(0.3).with_range(0.6))
             .collect::<Vec<_>>(),
     )
     .expect("lights");
@@ -110,7 +110,7 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
         &scene
             .random_lights(4, 65_536)
             .into_iter()
-            .map(|l| ltc_render::Light { intensity: 0.05, ..l }.with_range(0.2))
+            .map(|l| l.with_intensity(0.05).with_range(0.2))
             .collect::<Vec<_>>(),
     )
     .expect("65,536 lights");

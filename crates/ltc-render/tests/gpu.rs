@@ -260,7 +260,7 @@ fn two_frames_recorded_into_one_encoder_are_both_correct() {
         &scene
             .random_lights(4, 300)
             .into_iter()
-            .map(|l| ltc_render::Light { intensity: 0.5, ..l }.with_range(1.0))
+            .map(|l| l.with_intensity(0.5).with_range(1.0))
             .collect::<Vec<_>>(),
     )
     .expect("lights");

@@ -248,6 +248,17 @@ impl Light {
         Self { range, ..self }
     }
 
+    /// Returns the same light with another intensity (candela, or lux for a directional light).
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// let dim = ltc_render::Light::point(Vec3::ZERO, Vec3::ONE, 50.0).with_intensity(0.3).with_range(0.6);
+    /// assert_eq!((dim.intensity, dim.range), (0.3, 0.6));
+    /// ```
+    pub fn with_intensity(self, intensity: f32) -> Self {
+        Self { intensity, ..self }
+    }
+
     /// Tells whether the light is directional (not clustered: every pixel loops over it).
     pub fn is_directional(&self) -> bool {
         self.kind == LightKind::Directional
