@@ -144,7 +144,7 @@ pub fn constants() -> String {
     add("BATCH_SIZE", crate::frame::BATCH_SIZE);
     add("LANE_COUNT", LANE_COUNT);
     add("LIGHT_TYPE_COUNT", LightType::COUNT as u32);
-    add("LIGHT_CLUSTERED_TYPES", LightType::ALL.iter().filter(|t| t.is_clustered()).count() as u32);
+    add("LIGHT_CLUSTERED_TYPES", LightType::clustered_count() as u32);
     for (name, value) in crate::lights::wgsl_constants() {
         add(name, value);
     }

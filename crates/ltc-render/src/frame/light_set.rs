@@ -120,7 +120,7 @@ impl ClusterLists {
             })
         };
         let rw = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC;
-        let slots = CLUSTER_COUNT * LightType::ALL.iter().filter(|t| t.is_clustered()).count() as u64;
+        let slots = CLUSTER_COUNT * LightType::clustered_count() as u64;
         let stats = std::mem::size_of::<ClusterStatsRaw>() as u64;
         Self {
             grid: buf(

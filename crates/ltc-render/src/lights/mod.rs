@@ -127,6 +127,12 @@ impl LightType {
         self.info().clustered
     }
 
+    /// Counts the clustered types (they come first in the type order): the cluster lists'
+    /// slots per cluster, `LIGHT_CLUSTERED_TYPES` in WGSL.
+    pub(crate) fn clustered_count() -> usize {
+        Self::ALL.iter().filter(|t| t.is_clustered()).count()
+    }
+
     pub(crate) fn info(self) -> &'static LightTypeInfo {
         &TYPES[self as usize]
     }
