@@ -339,7 +339,13 @@ fn report() {
     }
 }
 
-/// The lighting pass per light type: `n` lights of one type each, every mode, brute force.
+/// Area lights per type in the light-type table: BRDF mode's reference quadrature costs
+/// hundreds of times a point light (`Renderer::set_area_light_samples`), so the table keeps it
+/// to a count that a CPU adapter renders in seconds.
+const AREA_LIGHTS: usize = 100;
+
+/// The lighting pass per light type: `n` lights of one type each (at most [`AREA_LIGHTS`] of an
+/// area type), every mode, brute force.
 fn light_types(
     s: &mut Setup,
     counts: &[usize],
@@ -348,22 +354,26 @@ fn light_types(
     csv: &mut String,
 ) -> String {
     let n = counts.iter().copied().filter(|&c| c <= 1000).max().unwrap_or(counts[0]);
-    let mixes = LightType::ALL.map(|t| (t.name(), LightMix::of(t, n)));
+    let mixes = LightType::ALL.map(|t| (t, if t.is_area() { n.min(AREA_LIGHTS) } else { n }));
     let mut md = format!(
-        "\n## Light types: brute force, {n} lights of one type\n\n\
-         | light type | lighting BRDF (ms) | lighting LTC (ms) | lighting floor (ms) | BRDF / LTC | LTC / floor | LTC vs point lights |\n|---|---|---|---|---|---|---|\n"
+        "\n## Light types: brute force, {n} lights of one type ({} of an area type, BRDF mode at {} × {} cells per light)\n\n\
+         | light type | lights | lighting BRDF (ms) | lighting LTC (ms) | lighting floor (ms) | BRDF / LTC | LTC / floor | LTC per light vs a point light |\n|---|---|---|---|---|---|---|---|\n",
+        n.min(AREA_LIGHTS),
+        s.renderer.area_light_samples(),
+        s.renderer.area_light_samples(),
     );
     let mut point_ltc = 0.0;
     // The first type of the list (point lights) is the reference of the last column.
-    for (i, (name, mix)) in mixes.into_iter().enumerate() {
-        let lights = s.scene.random_lights(SEED, mix);
+    for (i, (t, count)) in mixes.into_iter().enumerate() {
+        let name = t.name();
+        let lights = s.scene.random_lights(SEED, LightMix::of(t, count));
         s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
         let mut t = [0.0; 3];
         for (k, case) in TABLE1.iter().enumerate() {
             let m = measure(s, case, frames, timestamps);
             t[k] = m.lighting;
             csv.push_str(&format!(
-                "types-{name},{n},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
+                "types-{name},{count},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
                 case.name,
                 m.total() * 1e3,
                 m.gbuffer * 1e3,
@@ -374,17 +384,19 @@ fn light_types(
             ));
         }
         let [b, l, f] = t;
+        // Per light, over the point lights' per light (the pass's fixed cost is small at these
+        // counts next to the loop's).
         if i == 0 {
-            point_ltc = l;
+            point_ltc = l / count as f64;
         }
         md.push_str(&format!(
-            "| {name} | {:.2} | {:.2} | {:.2} | {:.2}× | {:.2}× | {:.2}× |\n",
+            "| {name} | {count} | {:.2} | {:.2} | {:.2} | {:.2}× | {:.2}× | {:.2}× |\n",
             b * 1e3,
             l * 1e3,
             f * 1e3,
             b / l,
             l / f,
-            l / point_ltc
+            l / count as f64 / point_ltc
         ));
     }
     md

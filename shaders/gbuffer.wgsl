@@ -175,3 +175,57 @@ fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     out.distance = bitcast<u32>(max(distance, 1e-30));
     return out;
 }
+
+// ---- The area lights' own surfaces (emitters) ----
+//
+// Each area light is drawn as its surface into the same G-buffer: its luminance as the emissive
+// term (so the frame shows a panel where a panel lights it), black and rough, so that the other
+// lights add almost nothing on it. One instance per light, six vertices: two triangles over its
+// corners, wound so that its emitting side (-(half_x x half_y)) is the front face. Its back is
+// drawn too, dark and not emitting.
+
+struct EmitterIn {
+    @location(12) centre: vec4<f32>,
+    @location(13) half_x: vec4<f32>,
+    @location(14) half_y: vec4<f32>,
+    // rgb colour x luminance (cd/m^2), w the shape: 0 a rectangle
+    @location(15) luminance: vec4<f32>,
+}
+
+struct EmitterOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) @interpolate(flat) normal: vec3<f32>,
+    @location(2) @interpolate(flat) luminance: vec3<f32>,
+}
+
+@vertex
+fn vs_emitter(@builtin(vertex_index) vertex: u32, e: EmitterIn) -> EmitterOut {
+    // Corners (s, t) of the two triangles, clockwise about +Z (half_x x half_y): counter-clockwise
+    // seen from the emitting side.
+    let corners = array<vec2<f32>, 6>(
+        vec2<f32>(1.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(-1.0, -1.0),
+        vec2<f32>(1.0, 1.0), vec2<f32>(-1.0, -1.0), vec2<f32>(-1.0, 1.0),
+    );
+    let st = corners[vertex % 6u];
+    var out: EmitterOut;
+    out.world = e.centre.xyz + e.half_x.xyz * st.x + e.half_y.xyz * st.y;
+    out.clip = camera.view_proj * vec4<f32>(out.world, 1.0);
+    let n = cross(e.half_x.xyz, e.half_y.xyz);
+    out.normal = -n * inverseSqrt(max(dot(n, n), 1e-30));
+    out.luminance = e.luminance.rgb;
+    return out;
+}
+
+@fragment
+fn fs_emitter(in: EmitterOut, @builtin(front_facing) front: bool) -> GBuffer {
+    var out: GBuffer;
+    out.normal_roughness = vec4<f32>(select(-in.normal, in.normal, front), 1.0);
+    out.base_metallic = vec4<f32>(0.0, 0.0, 0.0, 0.0);
+    let emissive = select(vec3<f32>(0.0), min(in.luminance, vec3<f32>(HALF_MAX)), front);
+    out.emissive_occlusion = vec4<f32>(emissive, 1.0);
+    let to_point = in.world - camera.position.xyz;
+    let distance = select(length(to_point), dot(to_point, camera.forward.xyz), camera.forward.w > 0.5);
+    out.distance = bitcast<u32>(max(distance, 1e-30));
+    return out;
+}

@@ -9,9 +9,9 @@
 // is set; the renderer reads the stats back, grows the list and renders the frame again.
 
 #import ltc_render::constants::LIGHT_CLUSTERED_TYPES
-#import ltc_render::lights::Light
+#import ltc_render::lights::{Light, LightShape}
 #import ltc_render::clusters::{ClusterGrid, cluster_slot, cluster_index, grid_cluster_count, light_cluster_box, froxel_box, sphere_touches_froxel}
-#import ltc_render::lights::types::{light_reads_cone, light_volume, light_touches_froxel}
+#import ltc_render::lights::types::{light_reads_shape, light_volume, light_touches_froxel}
 
 struct ClusterStats {
     total: atomic<u32>,
@@ -29,7 +29,7 @@ struct ClusterStats {
 @group(0) @binding(4) var<storage, read_write> cursors: array<atomic<u32>>;
 @group(0) @binding(5) var<storage, read_write> indices: array<u32>;
 @group(0) @binding(6) var<storage, read_write> stats: ClusterStats;
-@group(0) @binding(7) var<storage, read> all_cones: array<vec4<f32>>;
+@group(0) @binding(7) var<storage, read> all_shapes: array<LightShape>;
 
 // Whether the light set has lights of other types than point lights (as OTHER_LIGHT_TYPES in
 // lighting.wgsl): the pipelines for point lights only have no other type's code and one list
@@ -64,11 +64,11 @@ fn assign_light(i: u32, fill: bool) {
     }
     let kind = clustered_type_of(g, i);
     let light = all_lights[i];
-    var cone = vec4<f32>(0.0);
-    if light_reads_cone(kind) {
-        cone = all_cones[i];
+    var shape = LightShape(vec4<f32>(0.0), vec4<f32>(0.0));
+    if light_reads_shape(kind) {
+        shape = all_shapes[i];
     }
-    let volume = light_volume(kind, g, light, cone);
+    let volume = light_volume(kind, g, light, shape);
     let centre = volume.bound.xyz;
     let r = volume.bound.w;
     let b = light_cluster_box(g, centre, r);

@@ -8,12 +8,12 @@
 // Composed with the shader def LIGHT_LANES (the renderer's choice for CPU adapters), the
 // brute-force loop fetches its lights one per SIMD lane and broadcasts them (the lane fetch).
 
-#import ltc_render::constants::{BATCH_SIZE, LANE_COUNT, LOOP_BRUTE_FORCE, LOOP_CLUSTERED, LIGHT_TYPE_COUNT, LIGHT_CLUSTERED_TYPES, LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL}
+#import ltc_render::constants::{BATCH_SIZE, LANE_COUNT, LOOP_BRUTE_FORCE, LOOP_CLUSTERED, LIGHT_TYPE_COUNT, LIGHT_CLUSTERED_TYPES, LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DIRECTIONAL}
 #import ltc_render::frame::{frame, Surface, pixel_surface}
-#import ltc_render::lights::{Light, LightSample, Sums}
+#import ltc_render::lights::{Light, LightShape, LightSample, Sums}
 #import ltc_render::clusters::{ClusterGrid, cluster_slot, pixel_cluster}
 #import ltc_render::shading::{ShadingPoint, shading_point, shade_light}
-#import ltc_render::lights::types::{light_at_point, light_reaches, light_windowed, light_reads_cone}
+#import ltc_render::lights::types::{light_at_point, light_reaches, light_windowed, light_reads_shape, light_is_area, shade_area_light}
 
 override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
 // Whether the light set has lights of other types than point lights: a pipeline for point
@@ -49,9 +49,9 @@ struct Batch {
 @group(3) @binding(4) var<storage, read> cluster_counts: array<u32>;
 @group(3) @binding(5) var<storage, read> cluster_offsets: array<u32>;
 @group(3) @binding(6) var<storage, read> cluster_indices: array<u32>;
-// The lights' direction array (lights.wgsl), whole: only the types that read it do
+// The lights' shape array (lights.wgsl), whole: only the types that read it do
 // (brute force at the batch's offset, with the same index for every invocation).
-@group(3) @binding(7) var<storage, read> all_cones: array<vec4<f32>>;
+@group(3) @binding(7) var<storage, read> all_shapes: array<LightShape>;
 
 fn pixel_index(p: vec2<u32>) -> u32 {
     return 2u * (p.x + p.y * frame.size.x);
@@ -127,47 +127,55 @@ fn light_record(index: u32) -> Light {
     return batch_lights[index];
 }
 
-// The direction array's entry of light-list entry `index` (brute force: of the batch).
-fn cone_at(index: u32) -> vec4<f32> {
+// The shape array's entry of light-list entry `index` (brute force: of the batch).
+fn shape_at(index: u32) -> LightShape {
     if LIGHT_LOOP == LOOP_CLUSTERED {
-        return all_cones[index];
+        return all_shapes[index];
     }
-    return all_cones[batch.first + index];
+    return all_shapes[batch.first + index];
 }
 
-// The direction entry of a light of a type that reads it; zero for the others.
-fn light_cone(index: u32, kind: u32) -> vec4<f32> {
-    var cone = vec4<f32>(0.0);
-    if light_reads_cone(kind) {
-        cone = cone_at(index);
+// The shape entry of a light of a type that reads it; zero for the others.
+fn light_shape(index: u32, kind: u32) -> LightShape {
+    var shape = LightShape(vec4<f32>(0.0), vec4<f32>(0.0));
+    if light_reads_shape(kind) {
+        shape = shape_at(index);
     }
-    return cone;
+    return shape;
 }
 
-// A light as the shading point sees it: its record, its geometry there, whether it reaches it.
+// A light as the shading point sees it: its record and shape, its geometry there, whether it
+// reaches it.
 struct LightAtPoint {
     light: Light,
+    shape: LightShape,
     sample: LightSample,
     reaches: bool,
 }
 
 // Tests a light of type `kind` at the point.
-fn test_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32) -> LightAtPoint {
-    let sample = light_at_point(kind, px, light, cone);
-    return LightAtPoint(light, sample, light_reaches(kind, sample, light));
+fn test_light(px: ShadingPoint, light: Light, shape: LightShape, kind: u32) -> LightAtPoint {
+    let sample = light_at_point(kind, px, light, shape);
+    return LightAtPoint(light, shape, sample, light_reaches(kind, sample, light));
 }
 
 // Gets entry `i` of a range of lights of type `kind` and tests it.
 fn get_light(px: ShadingPoint, i: u32, kind: u32) -> LightAtPoint {
     let index = light_index(i, kind);
-    let cone = light_cone(index, kind);
-    return test_light(px, light_record(index), cone, kind);
+    let shape = light_shape(index, kind);
+    return test_light(px, light_record(index), shape, kind);
 }
 
-// Adds the term of a light that reaches the point, with its window.
+// Adds the term of a light that reaches the point, with its window: a punctual light's
+// (shading.wgsl), or an area light's integral over its surface (its type's module).
 fn add_light(px: ShadingPoint, l: LightAtPoint, kind: u32, acc: ptr<function, Sums>) {
     if l.reaches {
-        shade_light(px, light_windowed(kind, l.sample, l.light), l.light.intensity.xyz, acc);
+        let s = light_windowed(kind, l.sample, l.light);
+        if light_is_area(kind) {
+            shade_area_light(kind, px, s, l.light, l.shape, acc);
+        } else {
+            shade_light(px, s, l.light.intensity.xyz, acc);
+        }
     }
 }
 
@@ -184,8 +192,16 @@ fn add_light(px: ShadingPoint, l: LightAtPoint, kind: u32, acc: ptr<function, Su
 const LIGHT_GROUP: u32 = 4u;
 
 // Every light of a range of type `kind` (a constant at each call, so each type's loop compiles
-// to its own code).
+// to its own code). An area light's term is a loop of its own, many times a punctual light's:
+// its lights are taken one at a time, each term in one place of the code, and none is computed
+// for an index past the range.
 fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
+    if light_is_area(kind) {
+        for (var i = lights.first; i < lights.end; i++) {
+            add_light(px, get_light(px, i, kind), kind, acc);
+        }
+        return;
+    }
 #ifdef LIGHT_LANES
     if lanes_fetch() {
         for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
@@ -235,9 +251,11 @@ fn lanes_fetch() -> bool {
 }
 
 // A light handed to every lane by lane `k`: added where it is in the range and reaches the
-// point (subgroupBroadcast takes a constant lane, so the eight calls are written out).
+// point (subgroupBroadcast takes a constant lane, so the eight calls are written out). The lane
+// fetch serves the punctual types, whose shape is its first vec4 (area lights take their own
+// loop).
 fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, in_range: bool, kind: u32, acc: ptr<function, Sums>) {
-    var l = test_light(px, light, cone, kind);
+    var l = test_light(px, light, LightShape(cone, vec4<f32>(0.0)), kind);
     l.reaches = l.reaches && in_range && lane_shades;
     add_light(px, l, kind, acc);
 }
@@ -246,7 +264,7 @@ fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, in_range: boo
 fn shade_lane_group(px: ShadingPoint, i: u32, end: u32, kind: u32, acc: ptr<function, Sums>) {
     let index = min(i + lane_index, BATCH_SIZE - 1u);
     let m = light_record(index);
-    let c = light_cone(index, kind);
+    let c = light_shape(index, kind).a;
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), i < end, kind, acc);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), i + 1u < end, kind, acc);
     add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), i + 2u < end, kind, acc);
@@ -300,6 +318,7 @@ fn light_pixel(p: vec2<u32>) {
     shade_lights(px, lights.ranges[LIGHT_POINT], LIGHT_POINT, &acc);
     if OTHER_LIGHT_TYPES {
         shade_lights(px, lights.ranges[LIGHT_SPOT], LIGHT_SPOT, &acc);
+        shade_lights(px, lights.ranges[LIGHT_RECT], LIGHT_RECT, &acc);
         shade_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
     }
 #ifdef LIGHT_LANES

@@ -5,8 +5,8 @@
 //
 // A light's type is not stored: a light set keeps its lights in type order (the LIGHT_* codes)
 // and each loop runs over one type's range of indices. What a point light does not need, the
-// direction and the spot cone, is a second array beside the lights (one vec4 per light, same
-// index), which the point lights' loop never reads.
+// direction, the spot cone, an area light's size, is a second array beside the lights (one
+// LightShape per light, same index), which the point lights' loop never reads.
 #define_import_path ltc_render::lights
 
 struct Light {
@@ -17,8 +17,13 @@ struct Light {
     intensity: vec4<f32>,
 }
 
-// The direction array's entry of a light ("cone") is its type's own (lights/spot.wgsl,
-// lights/directional.wgsl); a point light has none.
+// The shape array's entry of a light, two vec4, is its type's own (lights/spot.wgsl: its cone;
+// lights/directional.wgsl: its direction; lights/rect.wgsl: its half axes); a point light has
+// none.
+struct LightShape {
+    a: vec4<f32>,
+    b: vec4<f32>,
+}
 
 // A light as one shading point sees it. `l` is L = p_light - p, in world space or in the
 // point's local frame (t1, t2, n), whichever the shading mode uses; dist_sq = L.L; n_dot_l is n.L

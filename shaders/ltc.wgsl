@@ -6,7 +6,8 @@
 //
 // The tables: one storage buffer, a header and both tables of N_R x N_T nodes, each node two
 // vec4 in interpolation form (m00, m02, m20', m22'), (magnitude, fresnel, 0, 0), flat index
-// a + N_R * t; row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored form).
+// a + N_R * t; row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored form);
+// then the horizon-clipped sphere of area lights, one vec4 per cell (ltc_horizon_clipped).
 // Its group and binding are the caller's: the shader defs LTC_TABLES_GROUP, LTC_TABLES_BINDING.
 #define_import_path ltc_render::ltc
 
@@ -15,6 +16,9 @@ struct LtcTables {
     dims: vec4<u32>,
     // alpha_min of the specular table, 0, 0, 0
     params: vec4<f32>,
+    // the horizon-clipped sphere's table (area lights, ltc_horizon_clipped): its first vec4,
+    // its nodes per axis, 0, 0
+    form_factor: vec4<u32>,
     nodes: array<vec4<f32>>,
 }
 
@@ -110,6 +114,9 @@ struct LtcPixel {
     p_local: vec3<f32>,
     spec: vec4<f32>,
     diff: vec4<f32>,
+    // pi / |M^-1| of each lobe (specular, diffuse), for area lights (ltc_quad_weights); the
+    // point lights' loops do not read it, and it is compiled out of their kernels.
+    area_scale: vec2<f32>,
 }
 
 // The set-up at world position p with unit normal n, unit direction to the viewer v, and
@@ -120,7 +127,8 @@ fn ltc_pixel(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, roughness: f32) -> LtcPix
     let t2 = cross(n, t1);
     let ls = ltc_specular(roughness, nv);
     let ld = ltc_diffuse(roughness, nv);
-    return LtcPixel(t1, t2, n, vec3<f32>(dot(t1, p), dot(t2, p), dot(n, p)), ls.m, ld.m);
+    let dets = vec2<f32>(ltc_det(ls), ltc_det(ld));
+    return LtcPixel(t1, t2, n, vec3<f32>(dot(t1, p), dot(t2, p), dot(n, p)), ls.m, ld.m, LTC_PI / dets);
 }
 
 // R (p_light - p): the vector to a light at p_light in the pixel's local frame, unnormalized;
@@ -134,7 +142,8 @@ fn ltc_light_local(px: LtcPixel, light_position: vec3<f32>) -> vec3<f32> {
     return fma(column_x, vec3<f32>(q.x), fma(column_y, vec3<f32>(q.y), fma(column_z, vec3<f32>(q.z), -px.p_local)));
 }
 
-// A direction (unit, from the point towards a directional light) in the pixel's local frame.
+// A world-space vector in the pixel's local frame, rotated only: a direction (unit, from the point
+// towards a directional light) or an area light's axis.
 fn ltc_direction_local(px: LtcPixel, direction: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(dot(px.tangent, direction), dot(px.bitangent, direction), dot(px.n, direction));
 }
@@ -184,94 +193,98 @@ fn ltc_point_light(px: LtcPixel, light_position: vec3<f32>) -> vec2<f32> {
     return ltc_light_weights(px, l, length(l));
 }
 
-// ---- Polygons (area lights): Heitz et al. 2016, the LTC's integral over a polygon ----
+// ---- Area lights: Heitz et al. 2016's integral over a polygon, horizon-clipped as a sphere ----
+//
+// A light's vector form factor F (Lambert's edge sum as a vector) gives the clamped cosine's
+// integral F.z where the light lies above the horizon; where it crosses it, the integral over
+// its part above is that of the sphere with the same F, from a table (Hill and Heitz 2016): no
+// polygon clipping, no clipped polygon in memory (which a GPU keeps in scratch memory and a
+// CPU's SIMD gathers lane by lane), the same few instructions whether or not the light
+// crosses the horizon, and one function for every shape whose F is known. The surface's own
+// horizon is not clipped: a light wholly below it is not shaded (the light type's test), and
+// clipping one that crosses it changes the error against the exact BRDF by less than 1e-4
+// (docs/method.md, §9). Nor is a light seen from behind zero here (its F is reversed): the light
+// type tests that too. CPU twins: ltc_fit::form_factor, ltc_fit::Ltc::integrate_polygon_clipless.
 
-// A polygon of at most six vertices: a convex quad clipped by two planes.
-struct LtcPolygon {
-    v: array<vec3<f32>, 6>,
-    n: u32,
+// The clamped cosine's integral over the part above z = 0 of a shape of vector form factor f:
+// |f| times the table of the horizon-clipped sphere over its form factor, at cos(theta) = f.z / |f|
+// and 1 - sqrt(1 - |f|), bilinear (ltc_fit::form_factor::FormFactorTable::lookup); 0 for f = 0.
+fn ltc_horizon_clipped(f: vec3<f32>) -> f32 {
+    let len2 = dot(f, f);
+    let inv_len = inverseSqrt(max(len2, 1e-30));
+    let len = min(len2 * inv_len, 1.0);
+    let n = ltc_tables.form_factor.y;
+    let last = f32(n - 1u);
+    let u = clamp((f.z * inv_len * 0.5 + 0.5) * last, 0.0, last);
+    let v = clamp((1.0 - sqrt(1.0 - len)) * last, 0.0, last);
+    let i = min(u32(u), n - 2u);
+    let j = min(u32(v), n - 2u);
+    let c = ltc_tables.nodes[ltc_tables.form_factor.x + i + (n - 1u) * j];
+    let lo = mix(c.x, c.y, u - f32(i));
+    let hi = mix(c.z, c.w, u - f32(i));
+    return len * mix(lo, hi, v - f32(j));
 }
 
-// The part z >= 0 of a polygon (Sutherland-Hodgman against the plane z = 0), in order. CPU
-// twin: ltc_fit::ltc::clip_to_upper_half_space.
-fn ltc_clip_upper(p: LtcPolygon) -> LtcPolygon {
-    var out: LtcPolygon;
-    out.n = 0u;
-    for (var i = 0u; i < p.n; i++) {
-        let a = p.v[i];
-        let b = p.v[select(i + 1u, 0u, i + 1u == p.n)];
-        if a.z >= 0.0 {
-            out.v[out.n] = a;
-            out.n += 1u;
-        }
-        if (a.z >= 0.0) != (b.z >= 0.0) {
-            var x = mix(a, b, a.z / (a.z - b.z));
-            x.z = 0.0;
-            out.v[out.n] = x;
-            out.n += 1u;
-        }
-    }
-    return out;
+// v transformed by M^-1 (rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]).
+fn ltc_transform(m: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(m.x * v.x + m.y * v.z, v.y, m.z * v.x + m.w * v.z);
 }
 
-// The clamped cosine's integral over a polygon above z = 0: Lambert's
-// 1/(2 pi) sum theta_ij (v_i x v_j / |v_i x v_j|).z, theta_ij = atan2(|v_i x v_j|, v_i.v_j) for
-// unit v (accurate for short edges), signed by the polygon's orientation. CPU twin:
-// ltc_fit::ltc::lambert_edge_sum.
-fn ltc_edge_sum(p: LtcPolygon) -> f32 {
-    if p.n < 3u {
-        return 0.0;
-    }
-    var sum = 0.0;
-    for (var i = 0u; i < p.n; i++) {
-        // A vertex at the shading point (length 0) normalises to 0 and adds nothing.
-        let va = p.v[i];
-        let vb = p.v[select(i + 1u, 0u, i + 1u == p.n)];
-        let a = va * inverseSqrt(max(dot(va, va), 1e-30));
-        let b = vb * inverseSqrt(max(dot(vb, vb), 1e-30));
-        let c = cross(a, b);
-        let len = length(c);
-        // theta / sin(theta) -> 1 as the edge shrinks.
-        sum += select(1.0, atan2(len, dot(a, b)) / len, len > 1e-7) * c.z;
-    }
-    return sum / (2.0 * LTC_PI);
+// One edge a -> a + e of a polygon's vector form factor, for vertices that need not be unit
+// with |a|^2 = aa, |a + e|^2 = bb: (a x e) / (|a| |b|) theta / (2 pi sin theta) (a x b = a x e),
+// theta / sin theta a polynomial in a.b on a.b >= 0 and pi / sin theta minus it at -a.b below
+// (relative error < 2e-5; ltc_fit::form_factor::theta_over_two_pi_sin).
+// Formed from the edge vector, not from two nearly equal vertices, so that the term of a short
+// edge (a small or distant light) keeps f32's relative precision.
+fn ltc_edge_vector(a: vec3<f32>, e: vec3<f32>, aa: f32, bb: f32) -> vec3<f32> {
+    let r = inverseSqrt(max(aa * bb, 1e-37));
+    let x = clamp(dot(a, a + e) * r, -1.0, 1.0);
+    let y = abs(x);
+    let v = 0.249995466 + y * (-0.158819105 + y * (0.120801617 + y * (-0.085673100 + y * (0.043194518 - 0.010344451 * y))));
+    let theta_sin = select(0.5 * inverseSqrt(max(1.0 - x * x, 1e-7)) - v, v, x > 0.0);
+    return cross(a, e) * (theta_sin * r);
 }
 
 // The integral of one LTC lobe (M^-1 as LtcPixel holds it, row 2 multiplied back by alpha:
-// rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]) over a convex planar quad seen from the
-// shading point: its corners relative to the point in the pixel's local frame,
-// counter-clockwise about the light's own +Z (it emits along -Z). The
-// quad is clipped to the surface's horizon, transformed by M^-1 and clipped to the clamped
-// cosine's support; a point behind the quad's plane gets 0 (a one-sided light). CPU twin:
-// ltc_fit::Ltc::integrate_polygon.
-fn ltc_quad_integral(m: vec4<f32>, quad: array<vec3<f32>, 4>) -> f32 {
-    var p: LtcPolygon;
-    p.n = 4u;
-    for (var i = 0u; i < 4u; i++) {
-        p.v[i] = quad[i];
-    }
-    var t = ltc_clip_upper(p);
-    for (var i = 0u; i < t.n; i++) {
-        let v = t.v[i];
-        t.v[i] = vec3<f32>(m.x * v.x + m.y * v.z, v.y, m.z * v.x + m.w * v.z);
-    }
-    return max(ltc_edge_sum(ltc_clip_upper(t)), 0.0);
+// rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]) over a rectangle (or any parallelogram) seen
+// from the shading point: its centre c relative to the point and its half axes hx, hy, in the
+// pixel's local frame (corners c + hx + hy, c - hx + hy, c - hx - hy, c + hx - hy,
+// counter-clockwise about the light's own +Z, hx x hy; it emits along -Z), for a point in front
+// of it (the caller's test: from behind, F is reversed, not 0). CPU twin:
+// ltc_fit::Ltc::integrate_polygon_clipless.
+fn ltc_quad_integral(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -> f32 {
+    // M^-1 is linear: the transformed corners from the transformed centre and axes.
+    let tc = ltc_transform(m, c);
+    let x = ltc_transform(m, hx);
+    let y = ltc_transform(m, hy);
+    let up = tc + y;
+    let down = tc - y;
+    let v0 = up + x;
+    let v1 = up - x;
+    let v2 = down - x;
+    let v3 = down + x;
+    let n0 = dot(v0, v0);
+    let n1 = dot(v1, v1);
+    let n2 = dot(v2, v2);
+    let n3 = dot(v3, v3);
+    // The edges v0 -> v1 -> v2 -> v3 -> v0 are -2x, -2y, 2x, 2y.
+    let f = ltc_edge_vector(v0, -2.0 * x, n0, n1) + ltc_edge_vector(v1, -2.0 * y, n1, n2)
+        + ltc_edge_vector(v2, 2.0 * x, n2, n3) + ltc_edge_vector(v3, 2.0 * y, n3, n0);
+    return ltc_horizon_clipped(f);
 }
 
-// A quad light's (specular, diffuse) weights at the pixel, for corners in world space, in the
-// units of the point lights' (ltc_light_weights): times the light's luminance (cd/m^2) they add
-// into the same two sums, which ltc_resolve turns into radiance. Each lobe's integral I over the
-// quad is already over the lobe itself, so the weight is I pi / |M^-1|, undoing the resolve's
-// |M^-1| / pi (docs/method.md, §9).
-fn ltc_quad_weights(px: LtcPixel, corners: array<vec3<f32>, 4>) -> vec2<f32> {
-    var local: array<vec3<f32>, 4>;
-    for (var i = 0u; i < 4u; i++) {
-        local[i] = ltc_light_local(px, corners[i]);
-    }
-    let det_spec = px.spec.x * px.spec.w - px.spec.y * px.spec.z;
-    let det_diff = px.diff.x * px.diff.w - px.diff.y * px.diff.z;
-    let integrals = vec2<f32>(ltc_quad_integral(px.spec, local), ltc_quad_integral(px.diff, local));
-    return integrals * LTC_PI / vec2<f32>(det_spec, det_diff);
+// A rectangle light's (specular, diffuse) weights at the pixel, for its centre and half axes in
+// world space (hx x hy its +Z; it emits along -Z) and a pixel in front of the light (the
+// caller's test), in the units of the point lights' (ltc_light_weights): times the light's
+// luminance (cd/m^2) they add into the same two sums, which ltc_resolve turns into radiance.
+// Each lobe's integral I over the rectangle is already over the lobe itself, so the weight is
+// I pi / |M^-1|, undoing the resolve's |M^-1| / pi (docs/method.md, §9).
+fn ltc_quad_weights(px: LtcPixel, centre: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -> vec2<f32> {
+    let c = ltc_light_local(px, centre);
+    let x = ltc_direction_local(px, hx);
+    let y = ltc_direction_local(px, hy);
+    let integrals = vec2<f32>(ltc_quad_integral(px.spec, c, x, y), ltc_quad_integral(px.diff, c, x, y));
+    return integrals * px.area_scale;
 }
 
 // What turns the two sums of weights x intensity into radiance: radiance =

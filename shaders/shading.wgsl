@@ -18,11 +18,14 @@
 
 #import ltc_render::constants::{MODE_LTC, MODE_BRDF, MODE_FLOOR}
 #import ltc_render::frame::{Surface, shading_n_dot_v}
-#import ltc_render::brdf::{alpha_from_roughness, d_ggx, v_smith_ggx_correlated, fresnel_schlick, diffuse_burley}
-#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights}
+#import ltc_render::brdf::{PI, alpha_from_roughness, d_ggx, v_smith_ggx_correlated, fresnel_schlick, diffuse_burley}
+#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights, ltc_quad_weights}
 #import ltc_render::lights::{LightSample, Sums}
 
 @id(0) override SHADING_MODE: u32 = MODE_LTC;
+// The cells per side of BRDF mode's midpoint rule over an area light (n x n directions per
+// light; the renderer's setting, ltc_render::lights::rect::DEFAULT_AREA_SAMPLES unless set).
+@id(1) override AREA_LIGHT_SAMPLES: u32 = 8u;
 
 // The LTC set-up of a pixel (ltc.wgsl).
 fn ltc_surface(s: Surface) -> LtcPixel {
@@ -94,47 +97,97 @@ fn brdf_light(px: BrdfPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<func
     (*acc).diff += irradiance * diffuse_burley(px.nv, nl, lh, px.roughness);
 }
 
-// A parallelogram light (corners 1, 2 and 3 span it) of luminance `luminance` (cd/m^2) by the
-// exact BRDF (Eq. 28) integrated over its area, the reference of the LTC's closed form
-// (ltc_quad_weights): the midpoint rule on n x n cells, each a direction l with solid angle dA cos(theta') / d^2 from the light's emitting
-// side (corners counter-clockwise about its own +Z; it emits along -Z), above the surface's
-// horizon only. Adds the specular sum and the diffuse sum / c, as brdf_light does. CPU twin:
-// ltc_render::cpu::shade_quad_brdf.
-fn brdf_quad_light(px: BrdfPixel, corners: array<vec3<f32>, 4>, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
-    let o = corners[2];
-    let ex = corners[3] - o;
-    let ey = corners[1] - o;
-    let normal = cross(ex, ey);
-    let area = length(normal);
+// A unit vector orthogonal to n, the first of an orthonormal basis (t, n x t) about it (Duff et
+// al. 2017).
+fn orthonormal_tangent(n: vec3<f32>) -> vec3<f32> {
+    let sign = select(-1.0, 1.0, n.z >= 0.0);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    return vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+}
+
+// The half vector of cell (u, w) of GGX's normal distribution sampled by inversion (Walter et al.
+// 2007, Eqs. 35-36): cos^2(theta_h) = (1 - u) / (1 + (alpha^2 - 1) u), phi = 2 pi w, about n.
+fn ggx_half_vector(n: vec3<f32>, alpha: f32, u: f32, w: f32) -> vec3<f32> {
+    let cos2 = (1.0 - u) / (1.0 + (alpha * alpha - 1.0) * u);
+    let sin_t = sqrt(max(1.0 - cos2, 0.0));
+    let phi = 2.0 * PI * w;
+    let t = orthonormal_tangent(n);
+    return t * (sin_t * cos(phi)) + cross(n, t) * (sin_t * sin(phi)) + n * sqrt(cos2);
+}
+
+// The exact specular BRDF times n.l for the direction l (unit) and its half vector h, per
+// channel, with the density of GGX's half-vector sampling at l: D(h) (n.h) / (4 l.h).
+struct BrdfAt {
+    f_cos: vec3<f32>,
+    pdf: f32,
+}
+
+fn brdf_specular_at(px: BrdfPixel, l: vec3<f32>, h: vec3<f32>, nl: f32) -> BrdfAt {
+    let nh = clamp(dot(px.n, h), 0.0, 1.0);
+    let lh = clamp(dot(l, h), 0.0, 1.0);
+    let d = d_ggx(nh, cross(px.n, h), px.alpha);
+    let f = d * v_smith_ggx_correlated(px.nv, nl, px.alpha) * fresnel_schlick(px.f0_rgb, lh);
+    return BrdfAt(f * nl, d * nh / max(4.0 * lh, 1e-8));
+}
+
+// A rectangle light (centre c, half axes hx and hy, orthogonal; it emits along -(hx x hy)) of
+// luminance `luminance` (cd/m^2) by the exact BRDF (Eq. 28) integrated over its solid angle, the
+// reference of the LTC's closed form (ltc_quad_weights), by a deterministic quadrature of n x n
+// cells twice over: the light's area at each cell's midpoint (solid-angle density
+// d^2 / (A cos(theta'))) and GGX's half vectors at each cell's midpoint, their reflected rays
+// that hit the light's emitting side; specular combined by the balance heuristic (Veach 1997),
+// so that a sharp highlight converges as fast as a broad one; diffuse from the area cells.
+// Above the surface's horizon only. Adds the specular sum and the diffuse sum / c, as
+// brdf_light does. CPU twin: ltc_render::cpu::shade_quad_brdf.
+fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
+    let normal = cross(hx, hy);
+    let area = 4.0 * length(normal);
     if area <= 0.0 {
         return;
     }
-    let emit = -normal / area;
-    let cell = area / f32(n * n);
+    let z = normal * (4.0 / area);
+    let to_centre = c - px.position;
+    let cells = f32(n * n);
     var spec = vec3<f32>(0.0);
     var diff = 0.0;
     for (var i = 0u; i < n; i++) {
         for (var j = 0u; j < n; j++) {
-            let q = o + ex * ((f32(i) + 0.5) / f32(n)) + ey * ((f32(j) + 0.5) / f32(n));
-            let to = q - px.position;
+            let u = (f32(i) + 0.5) / f32(n);
+            let w = (f32(j) + 0.5) / f32(n);
+            // The light's area at the cell.
+            let to = to_centre + hx * (2.0 * u - 1.0) + hy * (2.0 * w - 1.0);
             let d2 = max(dot(to, to), BRDF_MIN_D2);
             let l = to * inverseSqrt(d2);
             let nl = dot(px.n, l);
-            let facing = dot(emit, -l);
-            if nl <= 0.0 || facing <= 0.0 {
-                continue;
+            let facing = dot(l, z);
+            if nl > 0.0 && facing > 0.0 {
+                let pdf_area = d2 / (area * facing);
+                let h = normalize(px.v + l);
+                let b = brdf_specular_at(px, l, h, nl);
+                spec += b.f_cos / (pdf_area + b.pdf);
+                diff += diffuse_burley(px.nv, nl, clamp(dot(l, h), 0.0, 1.0), px.roughness) * nl / pdf_area;
             }
-            let dw = cell * facing / d2;
-            let h = normalize(px.v + l);
-            let nh = clamp(dot(px.n, h), 0.0, 1.0);
-            let lh = clamp(dot(l, h), 0.0, 1.0);
-            let dv = d_ggx(nh, cross(px.n, h), px.alpha) * v_smith_ggx_correlated(px.nv, nl, px.alpha);
-            spec += fresnel_schlick(px.f0_rgb, lh) * (dv * nl * dw);
-            diff += diffuse_burley(px.nv, nl, lh, px.roughness) * nl * dw;
+            // GGX's half vector at the cell, and where its reflected ray meets the light.
+            let h = ggx_half_vector(px.n, px.alpha, u, w);
+            let vh = dot(px.v, h);
+            let r = 2.0 * vh * h - px.v;
+            let nr = dot(px.n, r);
+            let toward = dot(r, z);
+            if vh > 0.0 && nr > 0.0 && toward > 0.0 {
+                let t = dot(to_centre, z) / toward;
+                let q = r * t - to_centre;
+                let inside = abs(dot(q, hx)) <= dot(hx, hx) && abs(dot(q, hy)) <= dot(hy, hy);
+                if t > 0.0 && inside {
+                    let pdf_area = t * t / (area * toward);
+                    let b = brdf_specular_at(px, r, h, nr);
+                    spec += b.f_cos / (pdf_area + b.pdf);
+                }
+            }
         }
     }
-    (*acc).spec += luminance * spec;
-    (*acc).diff += luminance * diff;
+    (*acc).spec += luminance * (spec / cells);
+    (*acc).diff += luminance * (diff / cells);
 }
 
 // A light as the floor sees it: L and n.L, unnormalized.
@@ -200,5 +253,29 @@ fn shade_light(px: ShadingPoint, s: LightSample, intensity: vec3<f32>, acc: ptr<
         case MODE_LTC: { ltc_light(px.ltc, s, intensity, acc); }
         case MODE_BRDF: { brdf_light(px.brdf, s, intensity, acc); }
         case MODE_FLOOR, default: { floor_light(s, intensity, acc); }
+    }
+}
+
+// The term of a rectangle light (centre c, orthogonal half axes hx and hy; it emits along
+// -(hx x hy)) of luminance `luminance` (cd/m^2, with its window) in the mode: LTC, both lobes'
+// closed-form integrals (ltc_quad_weights); BRDF, the exact BRDF by brdf_rect_light's quadrature
+// (AREA_LIGHT_SAMPLES per side); the floor, its point-light equivalent at its centre,
+// L A cos(theta') E n.l. CPU twins: ltc_render::cpu::{shade_quad_ltc, shade_quad_brdf} and
+// Light::incidence.
+fn shade_rect_area(px: ShadingPoint, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, luminance: vec3<f32>, acc: ptr<function, Sums>) {
+    switch SHADING_MODE {
+        case MODE_LTC: {
+            let w = ltc_quad_weights(px.ltc, c, hx, hy);
+            (*acc).spec += luminance * w.x;
+            (*acc).diff += luminance * w.y;
+        }
+        case MODE_BRDF: { brdf_rect_light(px.brdf, c, hx, hy, luminance, AREA_LIGHT_SAMPLES, acc); }
+        case MODE_FLOOR, default: {
+            // A N = 4 hx x hy, L = c - p: L_v A cos(theta') n.l / d^2 = L_v (A N.L)(n.L) / d^4.
+            let area_normal = 4.0 * cross(hx, hy);
+            let l = c - px.position;
+            let d2 = max(dot(l, l), BRDF_MIN_D2);
+            (*acc).diff += luminance * (max(dot(area_normal, l), 0.0) * max(dot(px.n, l), 0.0) / (d2 * d2));
+        }
     }
 }

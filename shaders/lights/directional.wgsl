@@ -2,17 +2,17 @@
 // no falloff, no range (docs/method.md, §4). Its geometry at a shading point in each mode; not
 // clustered, so it has no volume. CPU twin: crates/ltc-render/src/lights/directional.rs.
 //
-// Its direction entry ("cone"): xyz the unit direction it shines along.
+// Its shape entry's first vec4: xyz the unit direction it shines along.
 #define_import_path ltc_render::lights::directional
 
-#import ltc_render::lights::{Light, LightSample, out_of_range}
+#import ltc_render::lights::{Light, LightShape, LightSample, out_of_range}
 #import ltc_render::shading::{ShadingPoint, direction_sample}
 #import ltc_render::ltc::LTC_HORIZON_MIN
 
 // The light at the shading point: its direction as a light at distance 1, so that the point
 // light's terms give E = illuminance; its window is 1.
-fn directional_light_sample(px: ShadingPoint, cone: vec4<f32>) -> LightSample {
-    return direction_sample(px, cone.xyz);
+fn directional_light_sample(px: ShadingPoint, shape: LightShape) -> LightSample {
+    return direction_sample(px, shape.a.xyz);
 }
 
 // Whether the light reaches the point: in front of its horizon. Its range test always passes

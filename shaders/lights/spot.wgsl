@@ -3,11 +3,11 @@
 // point in each mode and its cone for the clustered loop. CPU twin:
 // crates/ltc-render/src/lights/spot.rs.
 //
-// Its direction entry ("cone"): xyz the direction it points along times the cone scale
-// s = 1 / max(0.001, cos inner - cos outer), w the cone offset o = -cos(outer) s.
+// Its shape entry's first vec4 (its "cone"): xyz the direction it points along times the cone
+// scale s = 1 / max(0.001, cos inner - cos outer), w the cone offset o = -cos(outer) s.
 #define_import_path ltc_render::lights::spot
 
-#import ltc_render::lights::{Light, LightSample, out_of_range, range_window}
+#import ltc_render::lights::{Light, LightShape, LightSample, out_of_range, range_window}
 #import ltc_render::shading::{ShadingPoint, position_sample}
 #import ltc_render::clusters::{ClusterGrid, FroxelBox, LightVolume}
 #import ltc_render::ltc::LTC_HORIZON_MIN
@@ -21,7 +21,8 @@ fn spot_attenuation(cone: vec4<f32>, to_point: vec3<f32>, inv_d: f32) -> f32 {
 
 // The light at the shading point, as the shading mode needs it, with its cone's attenuation as
 // the window.
-fn spot_light_sample(px: ShadingPoint, light: Light, cone: vec4<f32>) -> LightSample {
+fn spot_light_sample(px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
+    let cone = shape.a;
     var s = position_sample(px, light.position_range.xyz);
     s.window = spot_attenuation(cone, px.position - light.position_range.xyz, inverseSqrt(s.dist_sq));
     return s;
@@ -40,7 +41,8 @@ fn spot_light_window(s: LightSample, light: Light) -> f32 {
 
 // The light's volume for the light assignment: the bounding sphere of the lit region (the cone
 // cut by the range sphere), and the cone.
-fn spot_light_volume(g: ClusterGrid, light: Light, cone: vec4<f32>) -> LightVolume {
+fn spot_light_volume(g: ClusterGrid, light: Light, shape: LightShape) -> LightVolume {
+    let cone = shape.a;
     var v: LightVolume;
     let scale = length(cone.xyz);
     let axis = cone.xyz / scale;

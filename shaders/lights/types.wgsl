@@ -3,27 +3,37 @@
 // them with a constant code, so each type's loop compiles to its own module's code only.
 #define_import_path ltc_render::lights::types
 
-#import ltc_render::constants::{LIGHT_POINT, LIGHT_SPOT, LIGHT_DIRECTIONAL}
-#import ltc_render::lights::{Light, LightSample}
+#import ltc_render::constants::{LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DIRECTIONAL}
+#import ltc_render::lights::{Light, LightShape, LightSample, Sums}
 #import ltc_render::shading::ShadingPoint
 #import ltc_render::clusters::{ClusterGrid, FroxelBox, LightVolume}
 #import ltc_render::lights::point::{point_light_sample, point_light_reaches, point_light_window, point_light_volume}
 #import ltc_render::lights::spot::{spot_light_sample, spot_light_reaches, spot_light_window, spot_light_volume, spot_light_touches_froxel}
+#import ltc_render::lights::rect::{rect_light_sample, rect_light_reaches, rect_light_window, rect_light_volume, rect_light_touches_froxel, shade_rect_light}
 #import ltc_render::lights::directional::{directional_light_sample, directional_light_reaches}
 
-// Whether lights of the type read their direction entry (the array beside the lights).
-fn light_reads_cone(kind: u32) -> bool {
+// Whether lights of the type read their shape entry (the array beside the lights).
+fn light_reads_shape(kind: u32) -> bool {
     return kind != LIGHT_POINT;
 }
 
+// Whether lights of the type have an area: their term is an integral over it (shade_area_light),
+// not the point lights' shade_light.
+fn light_is_area(kind: u32) -> bool {
+    return kind == LIGHT_RECT;
+}
+
 // A light at the shading point, as the shading mode needs it: for the types with a cone, its
-// attenuation is the window so far.
-fn light_at_point(kind: u32, px: ShadingPoint, light: Light, cone: vec4<f32>) -> LightSample {
+// attenuation is the window so far; for an area light, whether it can light the point.
+fn light_at_point(kind: u32, px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
     if kind == LIGHT_SPOT {
-        return spot_light_sample(px, light, cone);
+        return spot_light_sample(px, light, shape);
+    }
+    if kind == LIGHT_RECT {
+        return rect_light_sample(px, light, shape);
     }
     if kind == LIGHT_DIRECTIONAL {
-        return directional_light_sample(px, cone);
+        return directional_light_sample(px, shape);
     }
     return point_light_sample(px, light);
 }
@@ -32,6 +42,9 @@ fn light_at_point(kind: u32, px: ShadingPoint, light: Light, cone: vec4<f32>) ->
 fn light_reaches(kind: u32, s: LightSample, light: Light) -> bool {
     if kind == LIGHT_SPOT {
         return spot_light_reaches(s, light);
+    }
+    if kind == LIGHT_RECT {
+        return rect_light_reaches(s, light);
     }
     if kind == LIGHT_DIRECTIONAL {
         return directional_light_reaches(s, light);
@@ -44,16 +57,26 @@ fn light_windowed(kind: u32, s: LightSample, light: Light) -> LightSample {
     var w = s;
     if kind == LIGHT_SPOT {
         w.window = spot_light_window(s, light);
+    } else if kind == LIGHT_RECT {
+        w.window = rect_light_window(s, light);
     } else if kind == LIGHT_POINT {
         w.window = point_light_window(s, light);
     }
     return w;
 }
 
+// The term of a reaching area light (light_is_area), with its window, into the sums.
+fn shade_area_light(kind: u32, px: ShadingPoint, s: LightSample, light: Light, shape: LightShape, acc: ptr<function, Sums>) {
+    if kind == LIGHT_RECT {
+        shade_rect_light(px, s, light, shape, acc);
+    }
+}
+
 // A clustered light's volume for the light assignment.
-fn light_volume(kind: u32, g: ClusterGrid, light: Light, cone: vec4<f32>) -> LightVolume {
+fn light_volume(kind: u32, g: ClusterGrid, light: Light, shape: LightShape) -> LightVolume {
     switch kind {
-        case LIGHT_SPOT: { return spot_light_volume(g, light, cone); }
+        case LIGHT_SPOT: { return spot_light_volume(g, light, shape); }
+        case LIGHT_RECT: { return rect_light_volume(g, light, shape); }
         case LIGHT_POINT, default: { return point_light_volume(light); }
     }
 }
@@ -62,6 +85,7 @@ fn light_volume(kind: u32, g: ClusterGrid, light: Light, cone: vec4<f32>) -> Lig
 fn light_touches_froxel(kind: u32, f: FroxelBox, v: LightVolume) -> bool {
     switch kind {
         case LIGHT_SPOT: { return spot_light_touches_froxel(f, v); }
+        case LIGHT_RECT: { return rect_light_touches_froxel(f, v); }
         case LIGHT_POINT, default: { return true; }
     }
 }

@@ -351,6 +351,16 @@ pub struct KernelCost {
     pub waves_per_simd: u64,
 }
 
+impl KernelCost {
+    /// Returns the same costs for a loop known to take `n` lights per iteration (an area light's
+    /// loop, one light per iteration, whose record and shape loads the load count would take for
+    /// two lights).
+    pub fn with_lights_per_iteration(self, n: u32) -> Self {
+        let scale = f64::from(n.max(1)) / f64::from(self.lights_per_iteration.max(1));
+        Self { per_light: self.per_light.per(scale), lights_per_iteration: n.max(1), ..self }
+    }
+}
+
 /// Measures the costs of a kernel that loops over one or more light types in turn (in type
 /// order, `ltc_render::LightType::ALL`), one per type in program order: each type has one top-level
 /// loop, which fetches [`KernelCost::lights_per_iteration`] lights per iteration (the lights that do not fill a

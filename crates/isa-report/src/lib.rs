@@ -183,6 +183,8 @@ pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
         // has a kernel of its own, the one a set of point lights only uses.
         for t in LightType::ALL {
             let cost = if t == LightType::ALL[0] { points[0] } else { every[t as usize] };
+            // An area light's loop takes its lights one at a time (lighting.wgsl).
+            let cost = if t.is_area() { cost.with_lights_per_iteration(1) } else { cost };
             rows.push(KernelRow { gpu: gpu.to_string(), mode, light_loop, light: t.name(), cost });
         }
     }

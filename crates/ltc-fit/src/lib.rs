@@ -11,6 +11,7 @@
 //! - [`LtcTable`]: axes, normalization and the lookup the shaders mirror (see [`table`]).
 //! - [`io`]: the binary form embedded in the renderer, the EXR and the CSV export.
 //! - [`report`]: accuracy against the exact lobes, on and between nodes.
+//! - [`form_factor`]: polygons' vector form factors and the horizon-clipped sphere, for area lights.
 //!
 //! ```
 //! use ltc_fit::{embedded_table, Lobe};
@@ -26,6 +27,7 @@
 
 pub mod brdf;
 pub mod fit;
+pub mod form_factor;
 pub mod io;
 pub mod lobe;
 pub mod ltc;

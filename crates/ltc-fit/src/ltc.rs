@@ -95,16 +95,17 @@ impl Ltc {
     }
 
     /// Integrates the lobe over a convex planar polygon seen from the shading point (Heitz et al. 2016,
-    /// §5; the chapter's Eq. 18 with the lobe's support): ∫ D_o(ω) dω over the directions towards
-    /// the polygon that lie above the surface (z > 0). `vertices` are the polygon's corners
-    /// relative to the shading point, in the lobe's frame (t1, t2, n), ordered counter-clockwise
-    /// about the light's own +Z, the side it does not emit towards (`EXT_lights_area` lights
-    /// emit along −Z): its local corners (+x, +y), (−x, +y), (−x, −y), (+x, −y). The polygon is
-    /// clipped to the surface's
-    /// horizon, transformed by M⁻¹ (so the integral is the clamped cosine's over the transformed
-    /// polygon) and clipped to that cosine's support, and the clamped cosine's integral is
-    /// Lambert's edge sum ([`lambert_edge_sum`]). A point behind the
-    /// polygon's plane (where the sum is negative) gets 0: the light is one-sided.
+    /// §5; the chapter's Eq. 18 with the lobe's support), exactly: ∫ D_o(ω) dω over the
+    /// directions towards the polygon that lie above the surface (z > 0). `vertices` are the
+    /// polygon's corners relative to the shading point, in the lobe's frame (t1, t2, n), ordered
+    /// counter-clockwise about the light's own +Z, the side it does not emit towards
+    /// (`EXT_lights_area` lights emit along −Z): its local corners (+x, +y), (−x, +y), (−x, −y),
+    /// (+x, −y). The polygon is clipped to the surface's horizon, transformed by M⁻¹ (so the
+    /// integral is the clamped cosine's over the transformed polygon) and clipped to that cosine's
+    /// support, and the clamped cosine's integral is Lambert's edge sum ([`lambert_edge_sum`]). A
+    /// point behind the polygon's plane (where the sum is negative) gets 0: the light is
+    /// one-sided. The reference the shaders' form ([`Ltc::integrate_polygon_clipless`]) is
+    /// measured against.
     ///
     /// ```
     /// use glam::DVec3;
@@ -122,6 +123,30 @@ impl Ltc {
         let transformed = above.into_iter().map(|v| self.transform_inverse(v));
         let clipped = clip_to_upper_half_space(transformed);
         lambert_edge_sum(&clipped).max(0.0)
+    }
+
+    /// Integrates the lobe over a convex planar polygon as the shaders do (`ltc_quad_integral`,
+    /// `docs/method.md` §9): the vector form factor F of the polygon transformed by M⁻¹
+    /// ([`crate::form_factor::polygon_vector_form_factor`]), horizon-clipped as the sphere of the
+    /// same F ([`crate::form_factor::FormFactorTable::horizon_clipped`]) instead of by clipping the
+    /// polygon. `vertices` as for [`Ltc::integrate_polygon`]; the point must be in front of the
+    /// polygon (the caller's test: from behind, F is reversed, not zero).
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use ltc_fit::{form_factor::FormFactorTable, Ltc};
+    /// let t = FormFactorTable::new(32);
+    /// let q = [DVec3::new(1.0, 1.0, 0.5), DVec3::new(-1.0, 1.0, 0.5), DVec3::new(-1.0, -1.0, 0.5), DVec3::new(1.0, -1.0, 0.5)];
+    /// let exact = Ltc::IDENTITY.integrate_polygon(&q);
+    /// assert!((Ltc::IDENTITY.integrate_polygon_clipless(&q, &t) - exact).abs() < 2e-3 * exact);
+    /// ```
+    pub fn integrate_polygon_clipless(
+        &self,
+        vertices: &[DVec3],
+        table: &crate::form_factor::FormFactorTable,
+    ) -> f64 {
+        let transformed: Vec<DVec3> = vertices.iter().map(|&v| self.transform_inverse(v)).collect();
+        table.horizon_clipped(crate::form_factor::polygon_vector_form_factor(&transformed))
     }
 
     /// Finds the max of `eval` over directions in the plane of incidence (y = 0), by a grid and a
@@ -157,7 +182,8 @@ pub fn clip_to_upper_half_space(vertices: impl IntoIterator<Item = DVec3>) -> Ve
 /// between v̂ᵢ and v̂ⱼ, taken as atan2(|v̂ᵢ × v̂ⱼ|, v̂ᵢ·v̂ⱼ) (accurate for the short edges of a
 /// small or distant light, where an arccosine of the dot product is not); signed by the polygon's
 /// orientation (positive counter-clockwise about +z seen from above). The CPU twin of
-/// `ltc_edge_sum` in `ltc.wgsl`.
+/// the vector form of `ltc.wgsl` ([`crate::form_factor::polygon_vector_form_factor`]'s z where
+/// the polygon is above the plane), exactly.
 pub fn lambert_edge_sum(vertices: &[DVec3]) -> f64 {
     if vertices.len() < 3 {
         return 0.0;

@@ -1,7 +1,8 @@
-//! The LTC's integral over a polygon (`Ltc::integrate_polygon`, the closed form area lights
-//! use) against a numerical integration of the lobe over the polygon's solid angle, for fitted
-//! lobes across roughness and view angle, rectangles above, across and below the horizon,
-//! and from behind.
+//! The LTC's integral over a polygon (`Ltc::integrate_polygon`, the exact closed form) against a
+//! numerical integration of the lobe over the polygon's solid angle, for fitted lobes across
+//! roughness and view angle, rectangles above, across and below the horizon, and from behind;
+//! and the shaders' form (`Ltc::integrate_polygon_clipless`, the horizon-clipped sphere) against
+//! the exact one.
 
 use glam::DVec3;
 use ltc_fit::{embedded_table, Lobe, Ltc};
@@ -78,13 +79,47 @@ fn the_closed_form_equals_the_numerical_integral_of_fitted_lobes() {
     }
 }
 
-/// The first clip of a quad with one corner below the horizon leaves a pentagon.
+/// The clip of a quad with one corner below the plane leaves a pentagon.
 #[test]
 fn a_quad_with_one_corner_below_the_horizon_clips_to_a_pentagon() {
     let (x, y) = frame(DVec3::new(1.0, 0.3, 0.5));
     let r = rect(DVec3::new(0.6, 0.2, 0.3), x, y, 0.35, 0.35);
     assert_eq!(r.iter().filter(|v| v.z < 0.0).count(), 1, "{r:?}");
     assert_eq!(ltc_fit::ltc::clip_to_upper_half_space(r).len(), 5);
+}
+
+/// The shaders' form: exact but for the edge fit (2e-5) and the table's cells that straddle the
+/// clipping boundary where the sphere of the same F is wholly above the horizon (measured 5e-4),
+/// and within 5 % of |F| of the exact clip where it is not (measured 3.2 %).
+#[test]
+fn the_horizon_clipped_sphere_is_close_to_the_exact_clip() {
+    let table = ltc_fit::form_factor::FormFactorTable::renderer();
+    let spec = embedded_table(Lobe::Specular);
+    let (mut above, mut clipped): (f64, f64) = (0.0, 0.0);
+    for (roughness, cos_theta) in [(0.1, 0.9), (0.3, 0.9), (0.5, 0.5), (0.8, 0.2), (1.0, 0.95)] {
+        let ltc = spec.lookup(roughness, cos_theta).ltc;
+        for (centre, z, hw, hh) in [
+            (DVec3::new(0.3, -0.2, 1.5), DVec3::new(0.1, 0.0, 1.0), 0.5, 0.3),
+            (DVec3::new(1.4, 0.5, 0.8), DVec3::new(1.0, 0.2, 0.3), 0.4, 0.4),
+            (DVec3::new(0.8, 0.1, 0.05), DVec3::new(1.0, 0.0, 0.4), 0.3, 0.5),
+            (DVec3::new(0.6, 0.2, 0.3), DVec3::new(1.0, 0.3, 0.5), 0.35, 0.35),
+        ] {
+            let (x, y) = frame(z);
+            let r = rect(centre, x, y, hw, hh);
+            let exact = ltc.integrate_polygon(&r);
+            let got = ltc.integrate_polygon_clipless(&r, table);
+            let f = ltc_fit::form_factor::polygon_vector_form_factor(&r.map(|v| ltc.transform_inverse(v)));
+            let sphere_above = f.z > 0.0 && f.z * f.z > f.length_squared() * f.length();
+            let polygon_above = r.iter().all(|&v| ltc.transform_inverse(v).z >= 0.0);
+            if sphere_above && polygon_above {
+                above = above.max((got - exact).abs() / exact);
+            } else {
+                clipped = clipped.max((got - exact).abs() / f.length());
+            }
+        }
+    }
+    assert!(above > 0.0 && above < 1e-3, "above the horizon: worst relative error {above}");
+    assert!(clipped > 0.0 && clipped < 0.05, "clipped: worst error {clipped} of |F|");
 }
 
 #[test]
@@ -123,4 +158,7 @@ fn a_small_rectangle_is_its_point_light_limit() {
     let expected = area * to.z * 1.0 / (std::f64::consts::PI * d * d);
     let got = Ltc::IDENTITY.integrate_polygon(&r);
     assert!((got - expected).abs() / expected < 1e-4, "{got} vs {expected}");
+    let table = ltc_fit::form_factor::FormFactorTable::renderer();
+    let clipless = Ltc::IDENTITY.integrate_polygon_clipless(&r, table);
+    assert!((clipless - expected).abs() / expected < 1e-4, "{clipless} vs {expected}");
 }

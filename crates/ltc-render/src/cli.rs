@@ -3,8 +3,8 @@
 use crate::lights::{LightMix, LightType, PerType};
 
 /// The random light set of a command-line tool, as flags: a count per light type
-/// (`--lights`, `--spot-lights`, `--directional-lights`, from the type table), `--seed` and
-/// `--light-range`. Flatten it into a tool's `clap::Parser`.
+/// (`--lights`, `--spot-lights`, `--rect-lights`, `--directional-lights`, from the type table),
+/// `--seed`, `--light-range` and `--hide-emitters`. Flatten it into a tool's `clap::Parser`.
 ///
 /// ```
 /// use clap::Parser;
@@ -28,10 +28,13 @@ pub struct LightArgs {
     /// unbounded, except in the clustered loop, where a range is derived from the intensity
     /// ([`crate::LightRange::from_metres`]).
     pub light_range: f32,
+    /// Leave the area lights' own surfaces out of the frame ([`crate::FrameSettings::hide_emitters`]).
+    pub hide_emitters: bool,
 }
 
 const SEED: &str = "seed";
 const LIGHT_RANGE: &str = "light-range";
+const HIDE_EMITTERS: &str = "hide-emitters";
 
 impl clap::FromArgMatches for LightArgs {
     fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
@@ -40,6 +43,7 @@ impl clap::FromArgMatches for LightArgs {
             counts,
             seed: m.get_one::<u64>(SEED).copied().unwrap_or(1),
             light_range: m.get_one::<f32>(LIGHT_RANGE).copied().unwrap_or(0.0),
+            hide_emitters: m.get_flag(HIDE_EMITTERS),
         })
     }
 
@@ -80,6 +84,9 @@ impl clap::Args for LightArgs {
                      intensity and an irradiance cut-off of 1e-3.",
                 ),
         )
+        .arg(clap::Arg::new(HIDE_EMITTERS).long(HIDE_EMITTERS).action(clap::ArgAction::SetTrue).help(
+            "Leave the area lights' own surfaces out of the frame (drawn with their luminance by default).",
+        ))
     }
 
     fn augment_args_for_update(cmd: clap::Command) -> clap::Command {

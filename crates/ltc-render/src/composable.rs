@@ -26,8 +26,9 @@
 //! | `ltc_light_local(px, light_position) -> vec3<f32>` | the vector to a light in the local frame (z = n·L) |
 //! | `ltc_light_weights(px, l, k) -> vec2<f32>` | Eq. 27 for a local vector `l` and a scale `k` (distance × attenuation, or 1 for a unit direction) |
 //! | `ltc_resolve(n, v, roughness, f0) -> LtcResolve` | the per-pixel factors that turn the sums into radiance |
-//! | `ltc_quad_weights(px, corners) -> vec2<f32>` | a quad light's (specular, diffuse) integrals of both lobes, clipped to the horizon, one-sided (`docs/method.md` §9) |
-//! | `ltc_quad_integral(m, quad) -> f32` | one lobe's integral over a quad in the local frame |
+//! | `ltc_quad_weights(px, centre, half_x, half_y) -> vec2<f32>` | a rectangle light's (specular, diffuse) weights, both lobes' integrals horizon-clipped, for a point in front of it (`docs/method.md` §9) |
+//! | `ltc_quad_integral(m, c, half_x, half_y) -> f32` | one lobe's integral over a rectangle in the local frame |
+//! | `ltc_horizon_clipped(f) -> f32` | the clamped cosine's integral above the horizon of a shape of vector form factor `f` |
 //! | `ltc_specular`, `ltc_diffuse`, `ltc_det` | the table lookup (α-factored bilinear) and |M⁻¹| |
 //!
 //! Roughness is glTF's perceptual roughness (α = roughness²). With the sums

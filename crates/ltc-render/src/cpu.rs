@@ -5,11 +5,13 @@
 //! LTC in its textbook form, E·D_o(ω) with D_o from [`ltc_fit::Ltc::eval`], rather than the
 //! shaders' unnormalized-vector algebra, so the two check each other.
 
+use crate::lights::rect::DEFAULT_AREA_SAMPLES;
 use crate::{Camera, Light, ShadingMode};
 use glam::DVec3;
 use ltc_fit::brdf::{
     alpha_from_roughness, d_ggx, diffuse_burley, fresnel_schlick, visibility_smith_ggx_correlated, Material,
 };
+use ltc_fit::form_factor::FormFactorTable;
 use ltc_fit::LtcTable;
 
 /// A G-buffer read back from the GPU, decoded to f32.
@@ -97,14 +99,29 @@ pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
     DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
 }
 
-/// Computes the specular and diffuse radiance of one surface point lit by `lights` (any type,
-/// through [`Light::incidence`]), in a shading mode.
+/// Computes the specular and diffuse radiance of one surface point lit by `lights` (any type:
+/// punctual lights through [`Light::incidence`], area lights through [`Light::quad`]), in a
+/// shading mode; BRDF mode samples an area light on [`DEFAULT_AREA_SAMPLES`]² cells
+/// ([`shade_with_area_samples`] for another count).
 pub fn shade(
     s: &SurfacePoint,
     lights: &[Light],
     mode: ShadingMode,
     specular: &LtcTable,
     diffuse: &LtcTable,
+) -> (DVec3, DVec3) {
+    shade_with_area_samples(s, lights, mode, specular, diffuse, DEFAULT_AREA_SAMPLES)
+}
+
+/// Computes what [`shade`] does, with BRDF mode's area lights sampled on `area_samples`² cells
+/// (the renderer's [`crate::Renderer::set_area_light_samples`]).
+pub fn shade_with_area_samples(
+    s: &SurfacePoint,
+    lights: &[Light],
+    mode: ShadingMode,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+    area_samples: u32,
 ) -> (DVec3, DVec3) {
     let n = s.normal;
     let nv = shading_n_dot_v(s);
@@ -119,6 +136,20 @@ pub fn shade(
             let f0 = m.f0();
             let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
             for l in lights {
+                if !area_lights(l, s) {
+                    continue;
+                }
+                if let Some(q) = l.quad() {
+                    let local = q.corners.map(|p| {
+                        let d = p - s.position;
+                        DVec3::new(t1.dot(d), t2.dot(d), n.dot(d))
+                    });
+                    let lum = q.luminance * area_window(l, s.position);
+                    let table = FormFactorTable::renderer();
+                    spec += lum * ls.ltc.integrate_polygon_clipless(&local, table);
+                    diff += lum * ld.ltc.integrate_polygon_clipless(&local, table);
+                    continue;
+                }
                 let (w, irradiance) = l.incidence(s.position);
                 if n.dot(w) <= 0.0 {
                     continue;
@@ -133,6 +164,16 @@ pub fn shade(
         ShadingMode::Brdf => {
             let alpha = alpha_from_roughness(m.roughness);
             for l in lights {
+                if !area_lights(l, s) {
+                    continue;
+                }
+                if let Some(mut q) = l.quad() {
+                    q.luminance *= area_window(l, s.position);
+                    let (sp, di) = quad_brdf_sums(s, &q, area_samples);
+                    spec += sp;
+                    diff += di;
+                    continue;
+                }
                 let (w, irradiance) = l.incidence(s.position);
                 let nl = n.dot(w);
                 if nl <= 0.0 {
@@ -148,7 +189,7 @@ pub fn shade(
             (spec, c * diff)
         }
         ShadingMode::Floor => {
-            for l in lights {
+            for l in lights.iter().filter(|l| area_lights(l, s)) {
                 let (w, irradiance) = l.incidence(s.position);
                 diff += l.color.as_dvec3() * irradiance * n.dot(w).max(0.0);
             }
@@ -182,7 +223,20 @@ pub fn shade_image(
     out
 }
 
-/// A rectangle (or any parallelogram) light as the area-light functions take it: its corners in
+/// Whether a light may light the surface point: every punctual light (their own terms test
+/// the horizon), an area light where [`QuadLight::can_light`] says so (the shaders' test, in
+/// every mode).
+fn area_lights(l: &Light, s: &SurfacePoint) -> bool {
+    l.quad().is_none_or(|q| q.can_light(s.position, s.normal))
+}
+
+/// The range window of an area light at `p`: of the distance to its centre, as the shaders'
+/// (`rect_light_window`).
+fn area_window(l: &Light, p: DVec3) -> f64 {
+    crate::lights::range_window((l.position.as_dvec3() - p).length_squared(), f64::from(l.range))
+}
+
+/// A rectangle light as the area-light functions take it: its corners in
 /// world space, counter-clockwise about its own +Z (it emits along −Z, as `EXT_lights_area`
 /// lights do), and its luminance in cd/m² (colour × intensity).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -214,11 +268,31 @@ impl QuadLight {
         let y = z_axis.cross(x_axis) * (0.5 * height);
         Self { corners: [centre + x + y, centre - x + y, centre - x - y, centre + x - y], luminance }
     }
+
+    /// Returns the centre and the half axes along the width and the height.
+    pub fn centre_and_half_axes(&self) -> (DVec3, DVec3, DVec3) {
+        let [c0, c1, c2, _] = self.corners;
+        ((c0 + c2) * 0.5, (c0 - c1) * 0.5, (c1 - c2) * 0.5)
+    }
+
+    /// Tells whether the light can light a point `p` of normal `n`: `p` is in front of its plane
+    /// (by more than 1e-4 of its distance to the centre) and some of it is above `p`'s tangent
+    /// plane (the twin of `rect_light_sample`'s test).
+    pub fn can_light(&self, p: DVec3, n: DVec3) -> bool {
+        let (c, hx, hy) = self.centre_and_half_axes();
+        let (to_light, normal) = (c - p, hx.cross(hy));
+        let height = to_light.dot(normal);
+        let in_front =
+            height > 0.0 && height * height > 1e-8 * normal.length_squared() * to_light.length_squared();
+        let top = n.dot(to_light) + n.dot(hx).abs() + n.dot(hy).abs();
+        in_front && top > 0.0
+    }
 }
 
 /// Computes the specular and diffuse radiance of a quad light at a surface point by LTC
-/// (`docs/method.md` §9): each lobe's integral over the quad ([`ltc_fit::Ltc::integrate_polygon`]),
-/// with the magnitudes and Fresnel factors of the point lights.
+/// (`docs/method.md` §9): each lobe's integral over the quad as the shaders take it
+/// ([`ltc_fit::Ltc::integrate_polygon_clipless`]), with the magnitudes and Fresnel factors of the
+/// point lights; nothing where the light cannot light the point ([`QuadLight::can_light`]).
 pub fn shade_quad_ltc(
     s: &SurfacePoint,
     q: &QuadLight,
@@ -226,6 +300,9 @@ pub fn shade_quad_ltc(
     diffuse: &LtcTable,
 ) -> (DVec3, DVec3) {
     let (n, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
+    if !q.can_light(s.position, n) {
+        return (DVec3::ZERO, DVec3::ZERO);
+    }
     let t1 = tangent_t1(n, s.view);
     let t2 = n.cross(t1);
     let local = q.corners.map(|p| {
@@ -235,46 +312,102 @@ pub fn shade_quad_ltc(
     let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
     let f0 = m.f0();
     let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
-    let spec = q.luminance * scale * ls.ltc.integrate_polygon(&local);
-    let diff = q.luminance * m.diffuse_color() * ld.magnitude * ld.ltc.integrate_polygon(&local);
+    let table = FormFactorTable::renderer();
+    let spec = q.luminance * scale * ls.ltc.integrate_polygon_clipless(&local, table);
+    let diff =
+        q.luminance * m.diffuse_color() * ld.magnitude * ld.ltc.integrate_polygon_clipless(&local, table);
     (spec, diff)
 }
 
-/// Computes the specular and diffuse radiance of a parallelogram light (corners 1, 2 and 3 span it)
-/// at a surface point by the exact BRDF of Eq. 28 integrated over its area: the midpoint rule on
-/// `n` × `n` cells, each a direction l with solid angle dA cos θ′ / d² (θ′ at the light's emitting
-/// side; nothing from its back), above the surface's horizon only. The reference the LTC is
-/// measured against.
+/// Computes the specular and diffuse radiance of a rectangle light at a surface point by the
+/// exact BRDF of Eq. 28 integrated over its solid angle, the reference the LTC is measured
+/// against: a deterministic quadrature of `n` × `n` cells twice over, the light's area at each
+/// cell's midpoint and GGX's half vectors at each cell's midpoint (their reflected rays that hit
+/// the light's emitting side), the specular combined by the balance heuristic so that a sharp
+/// highlight converges as fast as a broad one, the diffuse from the area cells; above the
+/// surface's horizon only, nothing from the light's back. The CPU twin of `brdf_rect_light`
+/// (`shading.wgsl`).
 pub fn shade_quad_brdf(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
-    // Corner 2 is the origin of the grid; the edges from it.
-    let [_, b, o, d] = q.corners;
-    let (ex, ey) = (d - o, b - o);
-    let emit = -ex.cross(ey).normalize_or_zero();
-    let cell = ex.cross(ey).length() / f64::from(n * n);
+    let (spec, diff) = quad_brdf_sums(s, q, n);
+    (spec, s.material.diffuse_color() * diff)
+}
+
+/// The exact specular BRDF × n·l for the unit direction `l` and its half vector `h`, per
+/// channel, and the density of GGX's half-vector sampling at `l`, D(h) n·h / (4 l·h).
+fn specular_at(s: &SurfacePoint, alpha: f64, nv: f64, l: DVec3, h: DVec3, nl: f64) -> (DVec3, f64) {
+    let m = s.material;
+    let (nh, lh) = (s.normal.dot(h).clamp(0.0, 1.0), l.dot(h).clamp(0.0, 1.0));
+    let d = d_ggx(nh, alpha);
+    let f = fresnel_schlick(m.f0(), lh) * (d * visibility_smith_ggx_correlated(nv, nl, alpha) * nl);
+    (f, d * nh / (4.0 * lh).max(1e-8))
+}
+
+/// The half vector of cell (u, w) of GGX's normal distribution sampled by inversion (Walter et al.
+/// 2007, Eqs. 35–36), about `n`: the twin of `ggx_half_vector`.
+fn ggx_half_vector(n: DVec3, alpha: f64, u: f64, w: f64) -> DVec3 {
+    let cos2 = (1.0 - u) / (1.0 + (alpha * alpha - 1.0) * u);
+    let sin_t = (1.0 - cos2).max(0.0).sqrt();
+    let phi = 2.0 * std::f64::consts::PI * w;
+    let t = orthonormal_tangent(n);
+    t * (sin_t * phi.cos()) + n.cross(t) * (sin_t * phi.sin()) + n * cos2.sqrt()
+}
+
+/// A unit vector orthogonal to `n` (Duff et al. 2017): the twin of `orthonormal_tangent`.
+fn orthonormal_tangent(n: DVec3) -> DVec3 {
+    let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
+}
+
+/// [`shade_quad_brdf`]'s specular radiance and its diffuse sum before the diffuse colour (the
+/// shaders' two sums).
+fn quad_brdf_sums(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
+    let (c, hx, hy) = q.centre_and_half_axes();
+    let normal = hx.cross(hy);
+    let area = 4.0 * normal.length();
+    if area <= 0.0 {
+        return (DVec3::ZERO, DVec3::ZERO);
+    }
+    let z = normal * (4.0 / area);
+    let to_centre = c - s.position;
     let (nrm, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
     let alpha = alpha_from_roughness(m.roughness);
-    let (mut spec, mut diff) = (DVec3::ZERO, DVec3::ZERO);
+    let (mut spec, mut diff) = (DVec3::ZERO, 0.0);
     for i in 0..n {
         for j in 0..n {
-            let p =
-                o + ex * ((f64::from(i) + 0.5) / f64::from(n)) + ey * ((f64::from(j) + 0.5) / f64::from(n));
-            let to = p - s.position;
+            let (u, w) = ((f64::from(i) + 0.5) / f64::from(n), (f64::from(j) + 0.5) / f64::from(n));
+            // The light's area at the cell.
+            let to = to_centre + hx * (2.0 * u - 1.0) + hy * (2.0 * w - 1.0);
             let d2 = to.length_squared();
-            if d2 <= 0.0 {
-                continue;
+            if d2 > 0.0 {
+                let l = to / d2.sqrt();
+                let (nl, facing) = (nrm.dot(l), l.dot(z));
+                if nl > 0.0 && facing > 0.0 {
+                    let pdf_area = d2 / (area * facing);
+                    let h = (s.view + l).normalize();
+                    let (f, pdf) = specular_at(s, alpha, nv, l, h, nl);
+                    spec += f / (pdf_area + pdf);
+                    diff += diffuse_burley(nv, nl, l.dot(h).clamp(0.0, 1.0), m.roughness) * nl / pdf_area;
+                }
             }
-            let l = to / d2.sqrt();
-            let (nl, facing) = (nrm.dot(l), emit.dot(-l));
-            if nl <= 0.0 || facing <= 0.0 {
-                continue;
+            // GGX's half vector at the cell, and where its reflected ray meets the light.
+            let h = ggx_half_vector(nrm, alpha, u, w);
+            let vh = s.view.dot(h);
+            let r = 2.0 * vh * h - s.view;
+            let (nr, toward) = (nrm.dot(r), r.dot(z));
+            if vh > 0.0 && nr > 0.0 && toward > 0.0 {
+                let t = to_centre.dot(z) / toward;
+                let p = r * t - to_centre;
+                if t > 0.0 && p.dot(hx).abs() <= hx.length_squared() && p.dot(hy).abs() <= hy.length_squared()
+                {
+                    let pdf_area = t * t / (area * toward);
+                    let (f, pdf) = specular_at(s, alpha, nv, r, h, nr);
+                    spec += f / (pdf_area + pdf);
+                }
             }
-            let dw = cell * facing / d2;
-            let h = (s.view + l).normalize();
-            let (nh, lh) = (nrm.dot(h).clamp(0.0, 1.0), l.dot(h).clamp(0.0, 1.0));
-            let dv = d_ggx(nh, alpha) * visibility_smith_ggx_correlated(nv, nl, alpha);
-            spec += fresnel_schlick(m.f0(), lh) * (dv * nl * dw);
-            diff += DVec3::splat(diffuse_burley(nv, nl, lh, m.roughness) * nl * dw);
         }
     }
-    (q.luminance * spec, q.luminance * m.diffuse_color() * diff)
+    let cells = f64::from(n * n);
+    (q.luminance * spec / cells, q.luminance * diff / cells)
 }

@@ -218,6 +218,22 @@ impl Renderer {
         Ok(())
     }
 
+    /// Sets BRDF mode's sampling of area lights: the exact BRDF on n × n cells of each light
+    /// (at least 1; [`crate::lights::rect::DEFAULT_AREA_SAMPLES`] unless set), the reference the
+    /// LTC's closed form is measured against. Rebuilds the lighting pipelines.
+    pub fn set_area_light_samples(&mut self, device: &wgpu::Device, n: u32) -> Result<(), RenderError> {
+        if n.max(1) != self.lighting_pass.area_light_samples() {
+            let fetch = self.lighting_pass.fetch();
+            self.lighting_pass = LightingPass::build(device, &self.inputs, &self.tables, fetch, n)?;
+        }
+        Ok(())
+    }
+
+    /// Returns BRDF mode's cells per side of an area light ([`Renderer::set_area_light_samples`]).
+    pub fn area_light_samples(&self) -> u32 {
+        self.lighting_pass.area_light_samples()
+    }
+
     /// Shades with other tables than the embedded ones (e.g. a fit of another resolution);
     /// pipelines are kept. Both tables must have one size.
     pub fn set_tables(
@@ -253,6 +269,7 @@ impl Renderer {
             encoder,
             &self.targets,
             scene,
+            (!settings.hide_emitters).then_some(&self.lights),
             self.timer.as_ref().map(|t| t.render_writes(0)),
         );
         self.encode_lighting_passes(encoder, settings);

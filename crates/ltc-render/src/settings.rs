@@ -212,6 +212,9 @@ pub struct FrameSettings {
     pub light_loop: LightLoop,
     /// What the resolve writes.
     pub output: Output,
+    /// Leaves the area lights' own surfaces out of the frame (by default each is drawn, its
+    /// luminance as emissive: a scene lit by a panel shows the panel).
+    pub hide_emitters: bool,
 }
 
 #[cfg(test)]

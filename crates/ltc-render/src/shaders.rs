@@ -126,6 +126,10 @@ pub const LIGHT_LANES: &str = "LIGHT_LANES";
 /// the overrides of an imported module but keeps their ids.
 pub const SHADING_MODE_KEY: &str = "0";
 
+/// The pipeline-constant key of `AREA_LIGHT_SAMPLES` (shading.wgsl), BRDF mode's cells per side
+/// of an area light: its `@id`.
+pub const AREA_LIGHT_SAMPLES_KEY: &str = "1";
+
 /// Returns the module `ltc_render::constants`: the WGSL constants shared with Rust, generated from
 /// the Rust definitions.
 ///
@@ -330,6 +334,10 @@ mod tests {
             [
                 ("dims".to_string(), std::mem::offset_of!(crate::tables::LtcTablesHeader, dims) as u32),
                 ("params".to_string(), std::mem::offset_of!(crate::tables::LtcTablesHeader, params) as u32),
+                (
+                    "form_factor".to_string(),
+                    std::mem::offset_of!(crate::tables::LtcTablesHeader, form_factor) as u32
+                ),
                 ("nodes".to_string(), header),
             ]
         );

@@ -1,7 +1,9 @@
-//! The LTC tables on the GPU: one storage buffer holding a header and both tables in
-//! interpolation form (`LtcTables` in `shaders/ltc.wgsl`), bound at a [`TableSlot`] of the
-//! caller's choosing.
+//! The LTC tables on the GPU: one storage buffer holding a header, both tables in
+//! interpolation form and the horizon-clipped sphere's table of area lights
+//! ([`ltc_fit::form_factor::FormFactorTable`]) (`LtcTables` in `shaders/ltc.wgsl`), bound at a
+//! [`TableSlot`] of the caller's choosing.
 
+use ltc_fit::form_factor::FormFactorTable;
 use ltc_fit::{Interpolation, LtcTable};
 use wgpu::util::DeviceExt;
 
@@ -11,6 +13,9 @@ use wgpu::util::DeviceExt;
 pub(crate) struct LtcTablesHeader {
     pub(crate) dims: [u32; 4],
     pub(crate) params: [f32; 4],
+    /// The horizon-clipped sphere's table (area lights): its first vec4 among the nodes, its
+    /// nodes per axis, 0, 0.
+    pub(crate) form_factor: [u32; 4],
 }
 
 /// Where a shader finds the LTC tables: the group and binding of `ltc_tables` in the WGSL module
@@ -167,7 +172,10 @@ fn upload(
         return Err(TableSizeMismatch { spec, diff });
     }
     let spec_nodes = specular.interpolation_form();
+    let diff_nodes = diffuse.interpolation_form();
     let diffuse_offset = (spec_nodes.len() * ltc_fit::table::GPU_NODE_FLOATS / 4) as u32;
+    let form_factor_offset = diffuse_offset + (diff_nodes.len() * ltc_fit::table::GPU_NODE_FLOATS / 4) as u32;
+    let form_factor = FormFactorTable::renderer();
     let header = LtcTablesHeader {
         dims: [
             specular.n_roughness() as u32,
@@ -176,10 +184,12 @@ fn upload(
             diffuse_offset,
         ],
         params: [specular.alpha_min() as f32, 0.0, 0.0, 0.0],
+        form_factor: [form_factor_offset, form_factor.size() as u32, 0, 0],
     };
     let mut contents: Vec<f32> = bytemuck::cast_slice(bytemuck::bytes_of(&header)).to_vec();
     contents.extend(spec_nodes.iter().flatten());
-    contents.extend(diffuse.interpolation_form().iter().flatten());
+    contents.extend(diff_nodes.iter().flatten());
+    contents.extend(form_factor.cells().iter().flatten());
     Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("ltc tables"),
         contents: bytemuck::cast_slice(&contents),

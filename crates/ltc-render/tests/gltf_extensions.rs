@@ -156,3 +156,79 @@ fn what_the_loader_does_not_apply_is_named_once_per_file() {
     // Still drawn: both instances of the quad.
     assert_eq!(loaded.scene.instances.len(), 2);
 }
+
+/// `EXT_lights_area`: a rectangle light placed by a scaled, turned node lights the quad as the
+/// same light made by hand, with no warning; an unknown type and a missing light are named.
+#[test]
+fn ext_lights_area_rectangles_are_placed_by_their_nodes() {
+    let gpu = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let mut w = GltfWriter::default();
+    let (p, n, _, i) = quad();
+    let (pos, nor, idx) = (w.floats(&p, "VEC3"), w.floats(&n, "VEC3"), w.indices(&i, 16));
+    let root = json!({
+        "scene": 0,
+        "scenes": [{ "nodes": [0, 1, 2, 3, 4] }],
+        "extensionsUsed": ["EXT_lights_area"],
+        "extensions": { "EXT_lights_area": { "lights": [
+            { "type": "rect", "color": [1.0, 0.8, 0.6], "intensity": 40.0, "size": 0.25, "rect": { "aspect": 2.0 } },
+            { "type": "ring" },
+        ] } },
+        "nodes": [
+            { "mesh": 0 },
+            { "camera": 0, "translation": [0.0, 0.0, 2.6] },
+            // Above the quad, facing it along its -Z (the quad faces +z), turned a quarter about
+            // z (its width along +y), scaled by 2 (the largest |component|).
+            { "translation": [0.2, 0.1, 0.8], "rotation": [0.0, 0.0, 0.70710678, 0.70710678], "scale": [2.0, -1.0, 1.0],
+              "extensions": { "EXT_lights_area": { "light": 0 } } },
+            { "extensions": { "EXT_lights_area": { "light": 1 } } },
+            { "extensions": { "EXT_lights_area": { "light": 7 } } },
+        ],
+        "cameras": [{ "type": "perspective", "perspective": { "yfov": 0.9, "znear": 0.1, "zfar": 10.0 } }],
+        "meshes": [{ "primitives": [{ "attributes": { "POSITION": pos, "NORMAL": nor }, "indices": idx, "material": 0 }] }],
+        "materials": [{ "pbrMetallicRoughness": { "metallicFactor": 0.0, "roughnessFactor": 0.5 } }],
+    });
+    let path = w.write(&test_dir("area-lights"), "area-lights", root);
+    let loaded = gltf::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let warnings = &loaded.warnings;
+    assert_eq!(warnings.len(), 2, "{warnings:#?}");
+    assert!(warnings.iter().any(|w| w.contains("type 'ring'")), "{warnings:#?}");
+    assert!(warnings.iter().any(|w| w.contains("light 7")), "{warnings:#?}");
+    let scene = loaded.scene;
+    assert_eq!(scene.lights.len(), 1);
+    // Width = size × scale × aspect = 1, height = size × scale = 0.5.
+    let by_hand =
+        Light::rect(Vec3::new(0.2, 0.1, 0.8), Vec3::NEG_Z, Vec3::Y, 1.0, 0.5, Vec3::new(1.0, 0.8, 0.6), 40.0);
+    let l = scene.lights[0];
+    assert!(
+        (l.position - by_hand.position).length() < 1e-6 && (l.direction - by_hand.direction).length() < 1e-6,
+        "{l:?}"
+    );
+    let (
+        ltc_render::LightKind::Rect { x_axis, width, height },
+        ltc_render::LightKind::Rect { x_axis: x2, .. },
+    ) = (l.kind, by_hand.kind)
+    else {
+        panic!("rects: {l:?}")
+    };
+    assert!(
+        (x_axis - x2).length() < 1e-6 && (width - 1.0).abs() < 1e-6 && (height - 0.5).abs() < 1e-6,
+        "{l:?}"
+    );
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = Renderer::new(&gpu.device, &gpu.queue, (96, 96), wgpu::TextureFormat::Rgba8UnormSrgb)
+        .expect("renderer");
+    let mut image = |lights: &[Light]| {
+        r.set_lights(&gpu.device, lights).expect("lights");
+        // The panel's own surface left out: an ulp of its size moves its edge by a pixel.
+        let s = FrameSettings { hide_emitters: true, ..Default::default() };
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
+        r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
+    };
+    let from_file = image(&scene.lights);
+    let made = image(&[by_hand]);
+    assert!(from_file.iter().any(|p| p[0] > 0.0), "the light lights the quad");
+    // The node transform rounds the axes and sizes by an ulp or so.
+    let (e, _) = max_rel_diff(&from_file, &made);
+    assert!(e < 1e-3, "{e}");
+    gpu.check().expect("no validation error");
+}

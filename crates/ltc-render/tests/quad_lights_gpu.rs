@@ -1,8 +1,9 @@
 //! The quad-light functions of the WGSL modules on the GPU, imported through naga_oil as any
 //! renderer would, against their CPU twins: the LTC integral over a quad (`ltc_quad_integral`,
-//! twin `ltc_fit::Ltc::integrate_polygon`) for fitted lobes across roughness and view angle and
-//! quads above, across and below the horizon, seen from behind, tiny and large; and the exact
-//! BRDF integrated over a quad (`brdf_quad_light`, twin `ltc_render::cpu::shade_quad_brdf`).
+//! twin `ltc_fit::Ltc::integrate_polygon_clipless`) for fitted lobes across roughness and view
+//! angle and quads above, across and below the horizon, seen from behind, tiny and large; and the
+//! exact BRDF integrated over a rectangle (`brdf_rect_light`, twin
+//! `ltc_render::cpu::shade_quad_brdf`).
 
 use glam::DVec3;
 use ltc_fit::brdf::Material;
@@ -22,7 +23,8 @@ struct Case { m: vec4<f32>, q0: vec4<f32>, q1: vec4<f32>, q2: vec4<f32>, q3: vec
 @compute @workgroup_size(1)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let c = cases[id.x];
-    results[id.x] = ltc_quad_integral(c.m, array<vec3<f32>, 4>(c.q0.xyz, c.q1.xyz, c.q2.xyz, c.q3.xyz));
+    // The rectangle's centre and half axes from its corners (counter-clockwise about its +Z).
+    results[id.x] = ltc_quad_integral(c.m, 0.5 * (c.q0.xyz + c.q2.xyz), 0.5 * (c.q0.xyz - c.q1.xyz), 0.5 * (c.q1.xyz - c.q2.xyz));
 }";
 
 /// A quad's corners, counter-clockwise about its own +Z (`z`, which it does not emit towards).
@@ -75,7 +77,7 @@ fn dispatch(gpu: &GpuContext, source: &str, cases: &[u8], count: usize, per_case
             wgpu::BindGroupEntry { binding: 1, resource: output.as_entire_binding() },
         ],
     });
-    let tables = source.contains("ltc_pixel").then(|| {
+    let tables = (source.contains("ltc_pixel") || source.contains("ltc_quad_integral")).then(|| {
         let g = ltc_render::LtcGpuTables::embedded(&gpu.device);
         gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("tables"),
@@ -110,7 +112,7 @@ fn the_gpu_quad_integral_equals_its_cpu_twin() {
         quad(DVec3::new(0.0, 0.0, 1.0), DVec3::NEG_Z, 0.5, 0.5),
         quad(DVec3::new(2.0, -1.0, 3.0), DVec3::new(2.0, -1.0, 3.0), 0.01, 0.02),
         quad(DVec3::new(0.5, 0.0, 0.0), DVec3::Z, 0.3, 0.3),
-        // One corner below the horizon: the first clip makes it a pentagon.
+        // One corner below the horizon: horizon-clipped as a sphere.
         quad(DVec3::new(0.6, 0.2, 0.3), DVec3::new(1.0, 0.3, 0.5), 0.35, 0.35),
     ];
     let (spec, diff) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
@@ -134,7 +136,8 @@ fn the_gpu_quad_integral_equals_its_cpu_twin() {
                     m20: f64::from(ltc.m20 as f32),
                     m22: f64::from(ltc.m22 as f32),
                 };
-                expected.push(ltc32.integrate_polygon(&q32));
+                let table = ltc_fit::form_factor::FormFactorTable::renderer();
+                expected.push(ltc32.integrate_polygon_clipless(&q32, table));
             }
         }
     }
@@ -152,7 +155,7 @@ fn the_gpu_quad_integral_equals_its_cpu_twin() {
         assert!((g - e).abs() <= tolerance, "case {i}: GPU {g}, CPU {e}");
         nonzero += usize::from(e > 1e-3);
     }
-    // The quad the first clip makes a pentagon is seen by most lobes (not by the sharpest).
+    // The quad across the horizon is seen by most lobes (not by the sharpest).
     assert!(clipped_lit >= 5, "the clipped quad is lit in {clipped_lit} of 10 cases");
     // Three of the nine quads are below the horizon, behind the point or in its tangent plane.
     assert!(nonzero > cases.len() / 3, "{nonzero} of {} cases see the quad", cases.len());
@@ -226,13 +229,15 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
 }
 
 const BRDF_SHADER: &str = material_shader!(
-    "#import ltc_render::shading::{BrdfPixel, brdf_quad_light}
+    "#import ltc_render::shading::{BrdfPixel, brdf_rect_light}
 #import ltc_render::brdf::alpha_from_roughness
 #import ltc_render::lights::Sums",
     "    let f0 = mix(vec3<f32>(0.04), c.base.xyz, c.v_m.w);
     let px = BrdfPixel(vec3<f32>(0.0), n, v, clamp(dot(n, v), 1e-4, 1.0), c.n_r.w, alpha_from_roughness(c.n_r.w), f0);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
-    brdf_quad_light(px, quad, vec3<f32>(1.0), 48u, &acc);
+    // The rectangle's centre and half axes (corners counter-clockwise about its +Z).
+    let centre = 0.5 * (quad[0] + quad[2]);
+    brdf_rect_light(px, centre, 0.5 * (quad[0] - quad[1]), 0.5 * (quad[1] - quad[2]), vec3<f32>(1.0), 48u, &acc);
     results[id.x] = vec4<f32>(acc.spec, acc.diff.x);
 "
 );
@@ -284,7 +289,7 @@ fn the_gpu_quad_brdf_equals_its_cpu_twin() {
 const WEIGHTS_SHADER: &str = material_shader!(
     "#import ltc_render::ltc::{ltc_pixel, ltc_quad_weights, ltc_resolve}",
     "    let px = ltc_pixel(vec3<f32>(0.0), n, v, c.n_r.w);
-    let w = ltc_quad_weights(px, quad);
+    let w = ltc_quad_weights(px, 0.5 * (quad[0] + quad[2]), 0.5 * (quad[0] - quad[1]), 0.5 * (quad[1] - quad[2]));
     let r = ltc_resolve(n, v, c.n_r.w, mix(vec3<f32>(0.04), c.base.xyz, c.v_m.w));
     // Radiance of a quad of luminance 1: specular, and diffuse before the diffuse colour.
     results[id.x] = vec4<f32>(r.specular * w.x, r.diffuse * w.y);

@@ -237,6 +237,14 @@ impl ViewerApp {
             let count = &mut s.light_counts[t];
             let slider = egui::Slider::new(count, 0..=max_lights(t)).logarithmic(t.is_clustered());
             ui.add(slider.text(format!("{} lights", t.name())));
+            if t.is_area() {
+                let size = &mut s.area_sizes[t];
+                ui.add(
+                    egui::Slider::new(size, 0.1..=10.0)
+                        .logarithmic(true)
+                        .text(format!("{} size ×", t.name())),
+                );
+            }
             if t == LightType::Point {
                 ui.horizontal(|ui| {
                     for n in [100, 500, 1000, 5000] {
@@ -248,6 +256,9 @@ impl ViewerApp {
             }
         }
         ui.add(egui::Slider::new(&mut s.light_range, 0.0..=5.0).text("light range (m, 0 = unbounded)"));
+        let mut emitters = !s.hide_emitters;
+        ui.checkbox(&mut emitters, "draw the area lights' surfaces");
+        s.hide_emitters = !emitters;
         ui.checkbox(&mut s.animate, "animate lights");
         ui.add(egui::Slider::new(&mut s.intensity, 0.0..=10.0).logarithmic(true).text("intensity"));
         let mut over = s.material_override.is_some();

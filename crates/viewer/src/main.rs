@@ -95,6 +95,7 @@ fn settings(a: &Args) -> Result<ViewSettings> {
         render_scale: a.scale,
         light_loop: if a.culling { LightLoop::Clustered } else { LightLoop::BruteForce },
         light_range: a.lights.light_range,
+        hide_emitters: a.lights.hide_emitters,
         ..ViewSettings::default()
     })
 }

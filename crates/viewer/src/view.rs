@@ -6,7 +6,7 @@ use crate::OrbitCamera;
 use glam::Vec3;
 use ltc_render::{
     wgpu, FrameSettings, GpuScene, Light, LightLoop, LightMix, LightRange, LightType, Output, PassTimes,
-    RenderError, Renderer, Scene, ShadingMode, ToneMap, View,
+    PerType, RenderError, Renderer, Scene, ShadingMode, ToneMap, View,
 };
 
 /// What the view shows (`--mode` on the command line).
@@ -30,6 +30,9 @@ pub struct ViewSettings {
     /// Number of random lights of each type, each 0 to [`max_lights`] (spot lights aimed at
     /// random points of the scene).
     pub light_counts: LightMix,
+    /// Scale of each area-light type's sizes (1: the random lights' 0.1–0.5 m sides; every light
+    /// of the type, a scene's own included); ignored for the punctual types.
+    pub area_sizes: PerType<f32>,
     /// Seed of the light set.
     pub seed: u64,
     /// Whether lights move.
@@ -48,6 +51,8 @@ pub struct ViewSettings {
     pub light_loop: LightLoop,
     /// Give every light this range in metres (0: their own, see [`LightRange`]).
     pub light_range: f32,
+    /// Leave the area lights' own surfaces out of the frame.
+    pub hide_emitters: bool,
     /// Full scale of the difference heat map, relative to the mean BRDF pixel.
     pub difference_scale: f32,
 }
@@ -57,6 +62,7 @@ impl Default for ViewSettings {
         Self {
             display: DisplayMode::Ltc,
             light_counts: LightMix::of(LightType::Point, 100),
+            area_sizes: PerType::from_fn(|_| 1.0),
             seed: 1,
             animate: true,
             intensity: 1.0,
@@ -66,6 +72,7 @@ impl Default for ViewSettings {
             render_scale: 0.25,
             light_loop: LightLoop::BruteForce,
             light_range: 0.0,
+            hide_emitters: false,
             difference_scale: 4.0,
         }
     }
@@ -191,7 +198,7 @@ impl ViewCore {
             _ => (View::Full, s.light_loop),
         };
         let output = Output { view, tone_map: s.tone_map, exposure: s.exposure, heat_scale: 32.0 };
-        FrameSettings { mode, light_loop, output }
+        FrameSettings { mode, light_loop, output, hide_emitters: s.hide_emitters }
     }
 
     fn light_loop(&self) -> LightLoop {
@@ -307,8 +314,9 @@ impl ViewCore {
                 let phase = i as f32 * 2.399_963;
                 let w = 0.4 + 0.6 * ((i * 7919) % 97) as f32 / 97.0;
                 let offset = Vec3::new((t * w + phase).cos(), 0.0, (t * w + phase).sin()) * radius;
+                let sized = l.with_scaled_size(s.area_sizes[l.kind.light_type()].max(0.0));
                 range.apply(
-                    Light { position: l.position + offset, intensity: l.intensity * k, ..*l },
+                    Light { position: l.position + offset, intensity: l.intensity * k, ..sized },
                     light_loop,
                 )
             })

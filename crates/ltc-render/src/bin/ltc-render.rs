@@ -24,7 +24,7 @@ struct Args {
     #[arg(long, default_value_t = 256)]
     height: u32,
     /// A glTF 2.0 scene (.gltf or .glb) instead of the built-in sphere grid; its lights
-    /// (KHR_lights_punctual: point, spot, directional) are added to the random ones.
+    /// (KHR_lights_punctual: point, spot, directional; EXT_lights_area: rect) are added to the random ones.
     #[arg(long)]
     scene: Option<PathBuf>,
     #[command(flatten)]
@@ -48,6 +48,9 @@ struct Args {
     /// diffuse) and write PREFIX-ltc.png, PREFIX-brdf.png and PREFIX-difference.png.
     #[arg(long)]
     compare: bool,
+    /// BRDF mode's sampling of an area light: the exact BRDF on N x N cells of each light.
+    #[arg(long = "area-samples", default_value_t = ltc_render::lights::rect::DEFAULT_AREA_SAMPLES)]
+    area_samples: u32,
 }
 
 fn main() {
@@ -96,9 +99,14 @@ fn run(a: Args) -> Result<()> {
         .map(|l| range.apply(l, a.light_loop))
         .collect();
     r.set_lights(&gpu.device, &lights)?;
+    if !(1..=256).contains(&a.area_samples) {
+        bail!("--area-samples must be within 1..=256 (got {})", a.area_samples);
+    }
+    r.set_area_light_samples(&gpu.device, a.area_samples)?;
     let mode = a.mode;
     let output = Output { view: a.view, tone_map: a.tonemap, exposure: a.exposure, ..Default::default() };
-    let mut settings = FrameSettings { mode, light_loop: a.light_loop, output };
+    let mut settings =
+        FrameSettings { mode, light_loop: a.light_loop, output, hide_emitters: a.lights.hide_emitters };
     if a.compare {
         let c = ltc_render::compare::compare_modes(&gpu, &mut r, &gpu_scene, &scene.camera, &settings)?;
         println!(

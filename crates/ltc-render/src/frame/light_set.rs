@@ -2,7 +2,7 @@
 //! brute-force batches, and the cluster grid's buffers and index list.
 
 use super::{buffer_entry, FrameInputs};
-use crate::lights::{count_types, gpu_cone, GpuLight, Light, LightType, PerType};
+use crate::lights::{count_types, gpu_shape, GpuLight, Light, LightType, PerType};
 use crate::RenderError;
 
 /// Lights one brute-force dispatch adds (`BATCH_SIZE` in the shaders): one 32 KiB uniform
@@ -153,7 +153,10 @@ pub struct LightSet {
     lights: Vec<Light>,
     type_counts: PerType<u32>,
     buffer: wgpu::Buffer,
-    cones: wgpu::Buffer,
+    shapes: wgpu::Buffer,
+    /// The area lights' surfaces, one instance each (`EmitterIn` in `gbuffer.wgsl`).
+    emitters: wgpu::Buffer,
+    emitter_count: u32,
     batches: wgpu::Buffer,
     pub(crate) batch_stride: u64,
     pub(crate) clusters: ClusterLists,
@@ -200,21 +203,32 @@ impl LightSet {
         let batch = BATCH_SIZE as usize;
         let nbatches = lights.len().div_ceil(batch).max(1);
         let type_counts = count_types(lights);
-        let (mut raw, mut raw_cones) = gpu_lights(lights);
+        let (mut raw, mut raw_shapes) = gpu_lights(lights);
         // Whole batches: each binds a full BATCH_SIZE window; the padding is never read.
         raw.resize(nbatches * batch, bytemuck::Zeroable::zeroed());
         // At least one entry: a storage binding cannot be empty.
-        raw_cones.resize(raw_cones.len().max(1), [0.0; 4]);
+        raw_shapes.resize(raw_shapes.len().max(1), [[0.0; 4]; 2]);
         let usage = wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("lights"),
             contents: bytemuck::cast_slice(&raw),
             usage,
         });
-        let cones = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("light cones"),
-            contents: bytemuck::cast_slice(&raw_cones),
+        let shapes = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("light shapes"),
+            contents: bytemuck::cast_slice(&raw_shapes),
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+        });
+        let raw_emitters = gpu_emitters(lights);
+        let emitter_count = raw_emitters.len() as u32;
+        let emitters = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("light emitters"),
+            contents: bytemuck::cast_slice(&if raw_emitters.is_empty() {
+                vec![[[0.0; 4]; 4]]
+            } else {
+                raw_emitters
+            }),
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
         });
         let batch_size = std::mem::size_of::<BatchUniform>();
         let batch_stride =
@@ -239,14 +253,16 @@ impl LightSet {
         });
         let capacity = cluster_capacity.clamp(1, Self::max_cluster_refs(device));
         let clusters = ClusterLists::new(device, capacity);
-        let (lighting_group, assign_group) = bind(device, inputs, &buffer, &cones, &batches, &clusters);
+        let (lighting_group, assign_group) = bind(device, inputs, &buffer, &shapes, &batches, &clusters);
         Ok(Self {
             lighting_group,
             assign_group,
             lights: lights.to_vec(),
             type_counts,
             buffer,
-            cones,
+            shapes,
+            emitters,
+            emitter_count,
             batches,
             batch_stride,
             clusters,
@@ -296,6 +312,12 @@ impl LightSet {
         (self.lights.len() as u32).div_ceil(BATCH_SIZE)
     }
 
+    /// Returns the area lights' surfaces as an instance buffer (centre, half axes, colour ×
+    /// luminance: four vec4 each) and their count, for the G-buffer pass.
+    pub(crate) fn emitters(&self) -> (&wgpu::Buffer, u32) {
+        (&self.emitters, self.emitter_count)
+    }
+
     /// Returns the light buffer: 32-byte records in type order, padded to whole batches.
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
@@ -312,9 +334,13 @@ impl LightSet {
         if lights.len() != self.lights.len() || count_types(lights) != self.type_counts {
             return false;
         }
-        let (raw, raw_cones) = gpu_lights(lights);
+        let (raw, raw_shapes) = gpu_lights(lights);
         queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&raw));
-        queue.write_buffer(&self.cones, 0, bytemuck::cast_slice(&raw_cones));
+        queue.write_buffer(&self.shapes, 0, bytemuck::cast_slice(&raw_shapes));
+        let raw_emitters = gpu_emitters(lights);
+        if !raw_emitters.is_empty() {
+            queue.write_buffer(&self.emitters, 0, bytemuck::cast_slice(&raw_emitters));
+        }
         self.lights.clear();
         self.lights.extend_from_slice(lights);
         true
@@ -333,7 +359,7 @@ impl LightSet {
         }
         self.clusters = ClusterLists::new(device, refs.next_power_of_two().min(max));
         (self.lighting_group, self.assign_group) =
-            bind(device, inputs, &self.buffer, &self.cones, &self.batches, &self.clusters);
+            bind(device, inputs, &self.buffer, &self.shapes, &self.batches, &self.clusters);
         Ok(())
     }
 
@@ -356,7 +382,7 @@ fn bind(
     device: &wgpu::Device,
     inputs: &FrameInputs,
     lights: &wgpu::Buffer,
-    cones: &wgpu::Buffer,
+    shapes: &wgpu::Buffer,
     batches: &wgpu::Buffer,
     c: &ClusterLists,
 ) -> (wgpu::BindGroup, wgpu::BindGroup) {
@@ -381,7 +407,7 @@ fn bind(
             buffer_entry(4, &c.counts),
             buffer_entry(5, &c.offsets),
             buffer_entry(6, &c.indices),
-            buffer_entry(7, cones),
+            buffer_entry(7, shapes),
         ],
     });
     let assign = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -395,21 +421,30 @@ fn bind(
             buffer_entry(4, &c.cursors),
             buffer_entry(5, &c.indices),
             buffer_entry(6, &c.stats),
-            buffer_entry(7, cones),
+            buffer_entry(7, shapes),
         ],
     });
     (lighting, assign)
 }
 
-/// The GPU records and their direction entries in type order, each type in the order given.
-fn gpu_lights(lights: &[Light]) -> (Vec<GpuLight>, Vec<[f32; 4]>) {
+/// The area lights' surfaces, in type order.
+fn gpu_emitters(lights: &[Light]) -> Vec<[[f32; 4]; 4]> {
+    LightType::ALL
+        .into_iter()
+        .flat_map(|t| lights.iter().filter(move |l| l.kind.light_type() == t))
+        .filter_map(crate::lights::gpu_emitter)
+        .collect()
+}
+
+/// The GPU records and their shape entries in type order, each type in the order given.
+fn gpu_lights(lights: &[Light]) -> (Vec<GpuLight>, Vec<[[f32; 4]; 2]>) {
     let mut raw = Vec::with_capacity(lights.len());
-    let mut cones = Vec::with_capacity(lights.len());
+    let mut shapes = Vec::with_capacity(lights.len());
     for t in LightType::ALL {
         for l in lights.iter().filter(|l| l.kind.light_type() == t) {
             raw.push(GpuLight::from(l));
-            cones.push(gpu_cone(l));
+            shapes.push(gpu_shape(l));
         }
     }
-    (raw, cones)
+    (raw, shapes)
 }

@@ -1,7 +1,8 @@
 //! glTF 2.0 scenes (`.gltf` with external or embedded buffers and images, and `.glb`) as
 //! [`Scene`]s: meshes, metallic-roughness materials with their textures (TEXCOORD_0 or
 //! TEXCOORD_1, through `KHR_texture_transform`), every `KHR_lights_punctual` light (point, spot,
-//! directional) and the first camera (perspective or orthographic).
+//! directional), the rectangle lights of the draft `EXT_lights_area` and the first camera
+//! (perspective or orthographic).
 //!
 //! A bad file gives one [`GltfError`] that names the file and the problem; what can still be
 //! drawn loads with [`LoadedScene::warnings`], one sentence per thing not applied (points and
@@ -18,6 +19,7 @@
 //! # Ok::<(), ltc_render::gltf::GltfError>(())
 //! ```
 
+mod area_lights;
 mod material;
 mod mesh;
 
@@ -68,11 +70,15 @@ pub struct LoadedScene {
 }
 
 /// Extensions that may be required: the loader implements them.
-pub const SUPPORTED_REQUIRED_EXTENSIONS: [&str; 3] =
-    ["KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"];
+pub const SUPPORTED_REQUIRED_EXTENSIONS: [&str; 4] = [
+    "KHR_lights_punctual",
+    "KHR_materials_emissive_strength",
+    "KHR_texture_transform",
+    area_lights::EXTENSION,
+];
 
 /// Extensions the loader applies; any other in `extensionsUsed` is named in a warning.
-pub const APPLIED_EXTENSIONS: [&str; 3] = SUPPORTED_REQUIRED_EXTENSIONS;
+pub const APPLIED_EXTENSIONS: [&str; 4] = SUPPORTED_REQUIRED_EXTENSIONS;
 
 /// What a used extension that is not applied changes, for its warning.
 fn unapplied_effect(name: &str) -> &'static str {
@@ -307,6 +313,8 @@ struct Builder<'a> {
     meshes: HashMap<(usize, usize), Option<usize>>,
     camera: Option<(Mat4, Perspective)>,
     visits: usize,
+    /// The root `EXT_lights_area` lights, which nodes place.
+    area_lights: Vec<area_lights::AreaLightDef>,
 }
 
 fn build_scene(
@@ -332,6 +340,7 @@ fn build_scene(
         meshes: HashMap::new(),
         camera: None,
         visits: 0,
+        area_lights: area_lights::definitions(doc),
     };
     unapplied_features(doc, &mut b.problems);
     let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or("the file has no scene")?;
@@ -564,6 +573,12 @@ impl<'a> Builder<'a> {
         }
         if let Some(light) = node.light() {
             self.light(&light, world);
+        }
+        if let Some(index) = area_lights::node_light(node) {
+            match area_lights::place(&self.area_lights, &index, world) {
+                Ok(light) => self.scene.lights.push(light),
+                Err(warning) => self.problems.warn(warning),
+            }
         }
         Ok(Some(PathNode { index: i, world, children: node.children() }))
     }

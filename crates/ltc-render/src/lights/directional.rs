@@ -69,7 +69,7 @@ mod tests {
         let gpu = GpuLight::from(&sun);
         assert_eq!(gpu.position_range[3], 0.0, "no range on the GPU either");
         assert_eq!(gpu.intensity[3], 0.0);
-        assert_eq!(crate::lights::gpu_cone(&sun), [0.0, -1.0, 0.0, 0.0]);
+        assert_eq!(crate::lights::gpu_shape(&sun)[0], [0.0, -1.0, 0.0, 0.0]);
         assert_eq!(crate::LightRange::Fixed(2.0).apply(sun, crate::LightLoop::Clustered), sun);
         assert_eq!(sun.effective_range(1e-3), 0.0);
     }

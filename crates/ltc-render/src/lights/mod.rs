@@ -2,21 +2,23 @@
 //! ([`LightType`]: one module per type, each beside its WGSL module in `shaders/lights/`), their
 //! GPU layout and their JSON names.
 //!
-//! A light type is [`point`], [`spot`] or [`directional`]: its constructor, its GPU direction
-//! entry, its CPU twin of the shaders' geometry ([`Light::incidence`]) and its entry of the type
-//! table (name, WGSL code, whether it is clustered, its WGSL module). Everything else — the
+//! A light type is [`point`], [`spot`], [`rect`] or [`directional`]: its constructor, its GPU
+//! shape entry, its CPU twin of the shaders' geometry ([`Light::incidence`]) and its entry of the
+//! type table (name, WGSL code, whether it is clustered, its WGSL module). Everything else — the
 //! light set, the light assignment, the lighting loop, the ISA report, the CLI, the viewer and
 //! the sweep — iterates over [`LightType::ALL`].
 
 pub mod directional;
 pub mod point;
+pub mod rect;
 pub mod spot;
 
 use glam::{DVec3, Vec3};
 
 pub(crate) use spot::cone_in_domain;
 
-/// The type of a light, with its type's own parameters (KHR_lights_punctual's `type` and `spot`).
+/// The type of a light, with its type's own parameters (KHR_lights_punctual's `type` and `spot`,
+/// `EXT_lights_area`'s `rect`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum LightKind {
     /// A point light ([`point`]): intensity in candela, E = I/d².
@@ -31,6 +33,16 @@ pub enum LightKind {
         /// Angle from the axis where the light ends (glTF default π/4).
         outer_cone_angle: f32,
     },
+    /// A one-sided rectangle light ([`rect`]) of uniform luminance (cd/m²), centred at the
+    /// light's position and emitting along its direction.
+    Rect {
+        /// Unit world direction of its width, perpendicular to the light's direction.
+        x_axis: Vec3,
+        /// Width in metres, along `x_axis`.
+        width: f32,
+        /// Height in metres, along its local +Y (−direction × `x_axis`).
+        height: f32,
+    },
     /// A directional light ([`directional`]): illuminance in lux along its direction, no
     /// distance falloff, no range, no position.
     Directional,
@@ -42,6 +54,7 @@ impl LightKind {
         match self {
             LightKind::Point => LightType::Point,
             LightKind::Spot { .. } => LightType::Spot,
+            LightKind::Rect { .. } => LightType::Rect,
             LightKind::Directional => LightType::Directional,
         }
     }
@@ -52,7 +65,7 @@ impl LightKind {
 /// ```
 /// use ltc_render::LightType;
 /// let names: Vec<&str> = LightType::ALL.iter().map(|t| t.name()).collect();
-/// assert_eq!(names, ["point", "spot", "directional"]);
+/// assert_eq!(names, ["point", "spot", "rect", "directional"]);
 /// assert!(LightType::Spot.is_clustered() && !LightType::Directional.is_clustered());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -61,13 +74,15 @@ pub enum LightType {
     Point = 0,
     /// [`spot`].
     Spot = 1,
+    /// [`rect`].
+    Rect = 2,
     /// [`directional`].
-    Directional = 2,
+    Directional = 3,
 }
 
 /// What the renderer knows of a light type: the one table that every layer iterates over.
 pub(crate) struct LightTypeInfo {
-    /// The KHR_lights_punctual name.
+    /// The glTF name (KHR_lights_punctual's, or `EXT_lights_area`'s).
     pub(crate) name: &'static str,
     /// The WGSL constant of the type's code.
     pub(crate) wgsl_code: &'static str,
@@ -83,7 +98,7 @@ pub(crate) struct LightTypeInfo {
 }
 
 /// The type table, in [`LightType`] order.
-const TYPES: [LightTypeInfo; LightType::COUNT] = [point::TYPE, spot::TYPE, directional::TYPE];
+const TYPES: [LightTypeInfo; LightType::COUNT] = [point::TYPE, spot::TYPE, rect::TYPE, directional::TYPE];
 
 // The clustered types come first in the type order: the cluster lists hold the lights at the
 // start of the light list, and the shaders tell a clustered type by its code
@@ -101,7 +116,8 @@ const _: () = {
 
 impl LightType {
     /// Every light type, in the order a light set keeps them.
-    pub const ALL: [LightType; 3] = [LightType::Point, LightType::Spot, LightType::Directional];
+    pub const ALL: [LightType; 4] =
+        [LightType::Point, LightType::Spot, LightType::Rect, LightType::Directional];
 
     /// The number of light types.
     pub const COUNT: usize = Self::ALL.len();
@@ -111,12 +127,12 @@ impl LightType {
         self as u32
     }
 
-    /// Returns the KHR_lights_punctual name of the type: `point`, `spot` or `directional`.
+    /// Returns the glTF name of the type: `point`, `spot`, `rect` or `directional`.
     pub fn name(self) -> &'static str {
         self.info().name
     }
 
-    /// Finds a type by its KHR_lights_punctual name.
+    /// Finds a type by its glTF name.
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|t| t.name() == name)
     }
@@ -125,6 +141,12 @@ impl LightType {
     /// the others (directional lights) are in every pixel's loop.
     pub fn is_clustered(self) -> bool {
         self.info().clustered
+    }
+
+    /// Tells whether the type's lights have an area (luminance in cd/m² as their intensity;
+    /// LTC mode integrates over them, BRDF mode samples them).
+    pub fn is_area(self) -> bool {
+        self == LightType::Rect
     }
 
     /// Counts the clustered types (they come first in the type order): the cluster lists'
@@ -215,7 +237,7 @@ pub(crate) fn count_types<'a>(lights: impl IntoIterator<Item = &'a Light>) -> Pe
     n
 }
 
-/// A light of any KHR_lights_punctual type.
+/// A light of any KHR_lights_punctual or `EXT_lights_area` type.
 ///
 /// ```
 /// use glam::Vec3;
@@ -236,12 +258,13 @@ pub struct Light {
     pub kind: LightKind,
     /// World position (unused by a directional light).
     pub position: Vec3,
-    /// Unit world direction the light points along (spot and directional; a glTF light node's
-    /// −Z); unused by a point light.
+    /// Unit world direction the light points along (spot and directional; an area light's
+    /// emitting normal; a glTF light node's −Z); unused by a point light.
     pub direction: Vec3,
     /// Linear RGB colour.
     pub color: Vec3,
-    /// Luminous intensity in candela (point, spot) or illuminance in lux (directional).
+    /// Luminous intensity in candela (point, spot), illuminance in lux (directional) or
+    /// luminance in cd/m² (an area light).
     pub intensity: f32,
     /// Range in metres (0: unbounded). Where it is set, every mode applies [`range_window`]. A
     /// directional light has none.
@@ -323,8 +346,14 @@ impl Light {
         {
             return bad("direction", vector(self.direction), "finite and non-zero");
         }
-        if let LightKind::Spot { inner_cone_angle, outer_cone_angle } = self.kind {
-            spot::validate_cone(inner_cone_angle, outer_cone_angle)?;
+        match self.kind {
+            LightKind::Spot { inner_cone_angle, outer_cone_angle } => {
+                spot::validate_cone(inner_cone_angle, outer_cone_angle)?
+            }
+            LightKind::Rect { x_axis, width, height } => {
+                rect::validate(x_axis, width, height, self.direction)?
+            }
+            LightKind::Point | LightKind::Directional => {}
         }
         Ok(())
     }
@@ -332,7 +361,8 @@ impl Light {
 
 /// Irradiance below which a light without a range is taken to end (in the units of E = I / d²,
 /// i.e. lux for a white light): the derived range is √(I_max / cut-off), I_max the light's
-/// brightest channel of colour × intensity.
+/// brightest channel of colour × intensity (for an area light, of colour × luminance × area, its
+/// intensity along its normal, plus its half diagonal).
 pub const DEFAULT_IRRADIANCE_CUTOFF: f32 = 1e-3;
 
 /// Computes KHR_lights_punctual's recommended range window, clamp(1 − (d/range)⁴, 0, 1)²; 1 for range 0.
@@ -370,10 +400,64 @@ impl Light {
             return self.range;
         }
         // Finite for every valid light (colour × intensity finite, a cut-off near 0 aside).
-        (self.color.max_element() * self.intensity / cutoff.max(f32::MIN_POSITIVE))
+        let r = (self.color.max_element() * self.intensity * self.area() / cutoff.max(f32::MIN_POSITIVE))
             .max(0.0)
             .sqrt()
-            .min(f32::MAX)
+            .min(f32::MAX);
+        (r + self.half_extent()).min(f32::MAX)
+    }
+
+    /// Returns the light's emitting area in m² (1 for the types without one, whose intensity is
+    /// per light rather than per m²).
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// let panel = ltc_render::Light::rect(Vec3::ZERO, Vec3::NEG_Y, Vec3::X, 0.5, 0.2, Vec3::ONE, 1.0);
+    /// assert_eq!(panel.area(), 0.1);
+    /// ```
+    pub fn area(&self) -> f32 {
+        match self.kind {
+            LightKind::Rect { width, height, .. } => width * height,
+            _ => 1.0,
+        }
+    }
+
+    /// Returns the same light with its surface scaled by `k` about its position (an area light's
+    /// sides; its luminance is kept, so its intensity along its normal grows as k²); a punctual
+    /// light is returned as it is.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// let panel = ltc_render::Light::rect(Vec3::ZERO, Vec3::NEG_Y, Vec3::X, 0.5, 0.2, Vec3::ONE, 1.0);
+    /// assert_eq!(panel.with_scaled_size(2.0).area(), 0.4);
+    /// ```
+    pub fn with_scaled_size(self, k: f32) -> Self {
+        let kind = match self.kind {
+            LightKind::Rect { x_axis, width, height } => {
+                LightKind::Rect { x_axis, width: width * k, height: height * k }
+            }
+            other => other,
+        };
+        Self { kind, ..self }
+    }
+
+    /// Returns the distance from the light's position to the farthest point of its surface (0
+    /// for a punctual light).
+    pub fn half_extent(&self) -> f32 {
+        match self.kind {
+            LightKind::Rect { width, height, .. } => 0.5 * width.hypot(height),
+            _ => 0.0,
+        }
+    }
+
+    /// Returns an area light as a quad of world-space corners and luminance, for the CPU's
+    /// area-light functions ([`crate::cpu::shade_quad_ltc`], [`crate::cpu::shade_quad_brdf`]);
+    /// `None` for a punctual light.
+    pub fn quad(&self) -> Option<crate::cpu::QuadLight> {
+        match self.kind {
+            LightKind::Rect { x_axis, width, height } => Some(rect::quad(self, x_axis, width, height)),
+            _ => None,
+        }
     }
 
     /// Returns the same light with [`Light::effective_range`] as its range.
@@ -384,13 +468,16 @@ impl Light {
     /// Returns what a point `p` receives from the light, in f64: the unit direction from `p` to the
     /// light and the irradiance on a surface facing it, for a white light (scale by `color` per
     /// channel): I/d² times the range window and, for a spot light, the cone's attenuation; the
-    /// illuminance for a directional light.
+    /// illuminance for a directional light; for an area light, that of its point-light
+    /// equivalent at its centre, L A cos θ′ / d² (the floor's term; LTC and BRDF mode integrate
+    /// over its area instead).
     pub fn incidence(&self, p: DVec3) -> (DVec3, f64) {
         match self.kind {
             LightKind::Point => point::incidence(self, p),
             LightKind::Spot { inner_cone_angle, outer_cone_angle } => {
                 spot::incidence(self, p, inner_cone_angle, outer_cone_angle)
             }
+            LightKind::Rect { .. } => rect::incidence(self, p, f64::from(self.area())),
             LightKind::Directional => directional::incidence(self),
         }
     }
@@ -403,7 +490,9 @@ impl Light {
 }
 
 /// A light as JSON, in the KHR_lights_punctual vocabulary (`type`, `color`, `intensity`,
-/// `range`, `spot.innerConeAngle` / `outerConeAngle`), with its world `position` and `direction`.
+/// `range`, `spot.innerConeAngle` / `outerConeAngle`), with its world `position` and `direction`;
+/// an area light's `intensity` is its luminance (nits), `direction` its unit emitting normal,
+/// and a rectangle's size is `x_axis` (unit, along the width), `width` and `height`.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
 struct KhrLight {
@@ -419,6 +508,12 @@ struct KhrLight {
     position: Option<[f32; 3]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     direction: Option<[f32; 3]>,
+    #[serde(default, rename = "x_axis", skip_serializing_if = "Option::is_none")]
+    x_axis: Option<[f32; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    width: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    height: Option<f32>,
 }
 
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
@@ -443,6 +538,10 @@ impl From<Light> for KhrLight {
             _ => None,
         };
         let directional = l.is_directional();
+        let (x_axis, width, height) = match l.kind {
+            LightKind::Rect { x_axis, width, height } => (Some(x_axis.to_array()), Some(width), Some(height)),
+            _ => (None, None, None),
+        };
         KhrLight {
             kind: l.kind.light_type().name().to_string(),
             color: l.color.to_array(),
@@ -451,6 +550,9 @@ impl From<Light> for KhrLight {
             spot,
             position: (!directional).then_some(l.position.to_array()),
             direction: (l.kind != LightKind::Point).then_some(l.direction.to_array()),
+            x_axis,
+            width,
+            height,
         }
     }
 }
@@ -472,6 +574,12 @@ impl TryFrom<KhrLight> for Light {
                     .spot
                     .unwrap_or(KhrSpot { inner_cone_angle: 0.0, outer_cone_angle: default_outer_cone() });
                 Light::spot(position, direction, color, k.intensity, s.inner_cone_angle, s.outer_cone_angle)
+            }
+            LightType::Rect => {
+                let x_axis = Vec3::from(k.x_axis.unwrap_or([1.0, 0.0, 0.0]));
+                let size = |v: Option<f32>, name| v.ok_or(format!("a rect light without its `{name}`"));
+                let (width, height) = (size(k.width, "width")?, size(k.height, "height")?);
+                Light::rect(position, direction, x_axis, width, height, color, k.intensity)
             }
             LightType::Directional => return Ok(Light::directional(direction, color, k.intensity)),
         };
@@ -527,15 +635,15 @@ impl LightRange {
 
 /// The GPU layout of a light: 32 bytes (`Light` in `lights.wgsl`). The type is not stored: a
 /// light set keeps its lights in type order ([`LightType::ALL`]) and the loops know where each
-/// type begins. Direction and cone are a second array ([`gpu_cone`]), which the point lights'
-/// loop never reads.
+/// type begins. Direction, cone and size are a second array ([`gpu_shape`]), which the point
+/// lights' loop never reads.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
 pub(crate) struct GpuLight {
     /// xyz position, w range (0: unbounded).
     pub(crate) position_range: [f32; 4],
-    /// xyz colour × intensity (candela, or lux for a directional light), w 1 / range² (0:
-    /// unbounded), so the range window needs no division and no branch.
+    /// xyz colour × intensity (candela, lux for a directional light, cd/m² for an area light),
+    /// w 1 / range² (0: unbounded), so the range window needs no division and no branch.
     pub(crate) intensity: [f32; 4],
 }
 
@@ -554,16 +662,31 @@ impl From<&Light> for GpuLight {
     }
 }
 
-/// The direction entry of a light, beside its [`GpuLight`] (one vec4, the same index): the
-/// type's own ([`spot`]: the scaled axis and the cone offset; [`directional`]: the unit
-/// direction); zero for a point light.
-pub(crate) fn gpu_cone(l: &Light) -> [f32; 4] {
+/// The shape entry of a light, beside its [`GpuLight`] (two vec4, the same index; `LightShape`
+/// in `lights.wgsl`): the type's own ([`spot`]: the scaled axis and the cone offset, then zero;
+/// [`directional`]: the unit direction, then zero; [`rect`]: its two half axes); zero for a point
+/// light.
+pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
     match l.kind {
-        LightKind::Point => [0.0; 4],
+        LightKind::Point => [[0.0; 4]; 2],
         LightKind::Spot { inner_cone_angle, outer_cone_angle } => {
-            spot::gpu_cone(l.direction, inner_cone_angle, outer_cone_angle)
+            [spot::gpu_cone(l.direction, inner_cone_angle, outer_cone_angle), [0.0; 4]]
         }
-        LightKind::Directional => directional::gpu_cone(l.direction),
+        LightKind::Rect { x_axis, width, height } => rect::gpu_shape(l.direction, x_axis, width, height),
+        LightKind::Directional => [directional::gpu_cone(l.direction), [0.0; 4]],
+    }
+}
+
+/// An area light's surface as the G-buffer pass draws it (`EmitterIn` in `gbuffer.wgsl`): its
+/// centre, half axes, and colour × luminance with its shape's code; `None` for a punctual light.
+pub(crate) fn gpu_emitter(l: &Light) -> Option<[[f32; 4]; 4]> {
+    match l.kind {
+        LightKind::Rect { x_axis, width, height } => {
+            let [x, y] = rect::gpu_shape(l.direction, x_axis, width, height);
+            let lum = l.color * l.intensity;
+            Some([[l.position.x, l.position.y, l.position.z, 1.0], x, y, [lum.x, lum.y, lum.z, 0.0]])
+        }
+        _ => None,
     }
 }
 
@@ -577,12 +700,15 @@ mod tests {
             Light::point(Vec3::new(1.0, 2.0, 3.0), Vec3::ONE, 5.0).with_range(2.0),
             Light::spot(Vec3::Y, Vec3::NEG_Y, Vec3::new(1.0, 0.5, 0.25), 8.0, 0.1, 0.6),
             Light::directional(Vec3::NEG_Y, Vec3::ONE, 2.0),
+            Light::rect(Vec3::Y, Vec3::NEG_Y, Vec3::Z, 0.5, 0.25, Vec3::ONE, 40.0).with_range(3.0),
         ];
         let json = serde_json::to_value(lights).expect("serialises");
         assert_eq!(json[1]["type"], "spot");
         assert!((json[1]["spot"]["outerConeAngle"].as_f64().expect("a number") - 0.6).abs() < 1e-6);
         assert_eq!(json[0]["range"], 2.0);
         assert!(json[2].get("position").is_none() && json[2].get("range").is_none());
+        assert_eq!((json[3]["type"].as_str(), json[3]["width"].as_f64()), (Some("rect"), Some(0.5)));
+        assert_eq!(json[3]["x_axis"], serde_json::json!([0.0, 0.0, 1.0]));
         let back: Vec<Light> = serde_json::from_value(json).expect("deserialises");
         assert_eq!(back, lights);
         let bad = serde_json::from_str::<Light>(r#"{"type":"area","color":[1,1,1],"intensity":1}"#);

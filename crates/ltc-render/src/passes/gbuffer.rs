@@ -19,6 +19,8 @@ pub(crate) struct CameraUniform {
 /// mesh; materials are bind group 1.
 pub struct GBufferPass {
     pipelines: [wgpu::RenderPipeline; MaterialVariant::COUNT],
+    /// The area lights' surfaces (`vs_emitter`, `fs_emitter`).
+    emitter_pipeline: wgpu::RenderPipeline,
     camera: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
 }
@@ -110,7 +112,50 @@ impl GBufferPass {
             })
         };
         let pipelines = std::array::from_fn(|i| pipeline(MaterialVariant::from_index(i)));
-        Ok(Self { pipelines, camera, bind_group })
+        let emitter_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("emitters"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let emitter_attrs =
+            wgpu::vertex_attr_array![12 => Float32x4, 13 => Float32x4, 14 => Float32x4, 15 => Float32x4];
+        let emitter_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("emitters"),
+            layout: Some(&emitter_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_emitter"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: 64,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes: &emitter_attrs,
+                })],
+            },
+            primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_emitter"),
+                compilation_options: Default::default(),
+                targets: &[
+                    target(NORMAL_ROUGHNESS_FORMAT),
+                    target(BASE_METALLIC_FORMAT),
+                    target(EMISSIVE_FORMAT),
+                    target(DISTANCE_FORMAT),
+                ],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Ok(Self { pipelines, emitter_pipeline, camera, bind_group })
     }
 
     /// Queues this frame's camera for a frame size.
@@ -125,12 +170,14 @@ impl GBufferPass {
         uploads.write(&self.camera, bytemuck::bytes_of(&u));
     }
 
-    /// Clears the G-buffer and draws the scene into it.
+    /// Clears the G-buffer and draws the scene into it, and where `emitters` is given, the
+    /// surfaces of its area lights ([`crate::LightSet`]), their luminance as emissive.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         targets: &FrameTargets,
         scene: &GpuScene,
+        emitters: Option<&crate::LightSet>,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
         let g = &targets.gbuffer;
@@ -168,5 +215,11 @@ impl GBufferPass {
         pass.set_pipeline(&self.pipelines[0]);
         pass.set_bind_group(0, &self.bind_group, &[]);
         scene.draw(&mut pass, &self.pipelines);
+        if let Some((buffer, count)) = emitters.map(|l| l.emitters()).filter(|&(_, n)| n > 0) {
+            pass.set_pipeline(&self.emitter_pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.set_vertex_buffer(0, buffer.slice(..));
+            pass.draw(0..6, 0..count);
+        }
     }
 }

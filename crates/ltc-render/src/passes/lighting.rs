@@ -1,7 +1,7 @@
 use super::compute_pipeline;
 use crate::frame::{Frame, FrameInputs, BATCH_BYTES};
 use crate::settings::{LightLoop, ShadingMode};
-use crate::shaders::{Entry, LIGHT_LANES, SHADING_MODE_KEY};
+use crate::shaders::{Entry, AREA_LIGHT_SAMPLES_KEY, LIGHT_LANES, SHADING_MODE_KEY};
 use crate::{LtcGpuTables, RenderError};
 
 /// How the brute-force loop fetches its lights: the renderer picks the one that suits the
@@ -60,7 +60,9 @@ impl LightFetch {
 /// The lighting pass: one compute entry point (`lighting` in `lighting.wgsl`) with the light
 /// loop written once, built as one pipeline per [`ShadingMode`] × [`LightLoop`] through the
 /// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`, each twice: for light sets
-/// of point lights only, and with the spot and directional loops (`OTHER_LIGHT_TYPES`).
+/// of point lights only, and with the other types' loops (`OTHER_LIGHT_TYPES`). BRDF mode
+/// samples an area light on n × n cells, n the pass's [`LightingPass::area_light_samples`]
+/// (`AREA_LIGHT_SAMPLES`).
 ///
 /// Bind groups: 0 frame + G-buffer, 1 LTC tables, 2 the sums ([`crate::FrameTargets`]), 3 the
 /// light list ([`crate::LightSet`]), all on the layouts of [`FrameInputs`].
@@ -69,6 +71,7 @@ pub struct LightingPass {
     /// same for light sets with other types.
     pipelines: Vec<wgpu::ComputePipeline>,
     fetch: LightFetch,
+    area_samples: u32,
 }
 
 impl LightingPass {
@@ -100,6 +103,19 @@ impl LightingPass {
         tables: &LtcGpuTables,
         fetch: LightFetch,
     ) -> Result<Self, RenderError> {
+        Self::build(device, inputs, tables, fetch, crate::lights::rect::DEFAULT_AREA_SAMPLES)
+    }
+
+    /// Builds the pipelines with a given light fetch and BRDF mode's cells per side of an area
+    /// light (at least 1).
+    pub(crate) fn build(
+        device: &wgpu::Device,
+        inputs: &FrameInputs,
+        tables: &LtcGpuTables,
+        fetch: LightFetch,
+        area_samples: u32,
+    ) -> Result<Self, RenderError> {
+        let area_samples = area_samples.max(1);
         let defs: &[&str] = match fetch {
             LightFetch::Uniform => &[],
             LightFetch::Lanes if device.features().contains(wgpu::Features::SUBGROUP) => &[LIGHT_LANES],
@@ -128,17 +144,23 @@ impl LightingPass {
                     (SHADING_MODE_KEY, f64::from(mode.code())),
                     ("LIGHT_LOOP", f64::from(light_loop.code())),
                     ("OTHER_LIGHT_TYPES", f64::from(u8::from(others))),
+                    (AREA_LIGHT_SAMPLES_KEY, f64::from(area_samples)),
                 ];
                 compute_pipeline(device, &layout, &module, "lighting", &constants)
             })
             .collect();
-        Ok(Self { pipelines, fetch })
+        Ok(Self { pipelines, fetch, area_samples })
     }
 
     /// Returns the light fetch its pipelines were built with.
     #[doc(hidden)]
     pub fn fetch(&self) -> LightFetch {
         self.fetch
+    }
+
+    /// Returns BRDF mode's cells per side of an area light (n × n directions per light).
+    pub fn area_light_samples(&self) -> u32 {
+        self.area_samples
     }
 
     fn pipeline(

@@ -65,7 +65,7 @@ fn random_of_type(
     rng: &mut SplitMix64,
 ) -> Vec<Light> {
     let (min, max) = scene.light_bounds;
-    let local = mix[LightType::Point] + mix[LightType::Spot];
+    let local = mix[LightType::Point] + mix[LightType::Spot] + mix[LightType::Rect];
     let per = if local == 0 { 0.0 } else { scene.light_intensity / local as f32 };
     match t {
         LightType::Point => random_points(seed, mix[t], scene.light_bounds, per),
@@ -80,6 +80,33 @@ fn random_of_type(
                     let inner = outer * 0.8 * rng.next_f32();
                     let dir = (aim - l.position).try_normalize().unwrap_or(Vec3::NEG_Y);
                     Light::spot(l.position, dir, l.color, l.intensity, inner, outer)
+                })
+                .collect()
+        }
+        LightType::Rect => {
+            // Its own generator: the other types' lights do not depend on the rectangles'.
+            let mut r = SplitMix64::new(seed ^ 0x0000_2ec7);
+            let target = scene.bounds().unwrap_or(Bounds { min, max });
+            random_points(seed ^ 0x0000_2ec7, mix[t], scene.light_bounds, per)
+                .into_iter()
+                .map(|l| {
+                    let (width, height) = (0.1 + 0.4 * r.next_f32(), 0.1 + 0.4 * r.next_f32());
+                    let aim = target.min
+                        + (target.max - target.min) * Vec3::new(r.next_f32(), r.next_f32(), r.next_f32());
+                    let dir = (aim - l.position).try_normalize().unwrap_or(Vec3::NEG_Y);
+                    let (u, v) = dir.any_orthonormal_pair();
+                    let turn = std::f32::consts::TAU * r.next_f32();
+                    let x_axis = u * turn.cos() + v * turn.sin();
+                    // L A is the share of intensity a point light would have.
+                    Light::rect(
+                        l.position,
+                        dir,
+                        x_axis,
+                        width,
+                        height,
+                        l.color,
+                        l.intensity / (width * height),
+                    )
                 })
                 .collect()
         }
@@ -110,7 +137,10 @@ impl Scene {
     /// [`Scene::light_bounds`] with saturated random hues, sharing [`Scene::light_intensity`]
     /// (candela), so images stay exposed alike at every count; each spot light is aimed at a
     /// random point of the scene's bounds with an outer cone of 20°–50° and an inner cone of
-    /// 0–80 % of it; directional lights shine from above (30°–75° elevation), sharing an
+    /// 0–80 % of it; rectangle lights have sides of 0.1–0.5 m, face a random point of the
+    /// scene's bounds, turned by a random angle about that direction, each of the luminance that
+    /// makes luminance × area the point lights' share; directional lights shine from above
+    /// (30°–75° elevation), sharing an
     /// illuminance of light_intensity / (half the light box's diagonal)² lux. The same seed
     /// gives the same lights; a type's lights do not depend on the count of the types after it.
     ///

@@ -1,0 +1,356 @@
+//! Form factors for area lights (`docs/method.md`, §9): the vector form factor of a polygon, and
+//! the horizon-clipped form factor of a sphere, tabulated for the shaders ([`FormFactorTable`]).
+//!
+//! A polygon's vector form factor F = 1/(2π) Σ θᵢⱼ (vᵢ × vⱼ)/|vᵢ × vⱼ| (Lambert; Heitz et al. 2016,
+//! Eq. 11 as a vector) gives the clamped cosine's integral over the polygon where it lies above
+//! the horizon, F·ẑ. Where it crosses the horizon, the integral over its part above it is taken
+//! as that of the sphere with the same vector form factor — a cap of sin²σ = |F| around F — whose
+//! clipped integral has a closed form (Hill and Heitz 2016's "horizon-clipped sphere"): no
+//! polygon clipping, and the same function serves every shape whose vector form factor is known.
+
+use glam::DVec3;
+use std::f64::consts::PI;
+
+/// θ / (2π sin θ) for the angle θ between two unit vectors of dot product `x`: on x ≥ 0 a
+/// polynomial of degree 5 in x, fitted here for the least relative error and exact at x = 1 (so a
+/// small light's form factor has none), and π / (2π sin θ) minus it at −x where x < 0
+/// (θ = π − θ′), the split of Hill and Heitz 2016 (whose rational fit, of relative error 2 × 10⁻³,
+/// this replaces: no reciprocal, and two orders of magnitude more accurate, which a light near
+/// the horizon needs, where the edges' terms of F·ẑ cancel). Its relative error is below
+/// 2 × 10⁻⁵ over every angle (tested); the shaders' `ltc_edge_vector` computes it the same way.
+///
+/// ```
+/// let exact = |x: f64| x.acos() / (2.0 * std::f64::consts::PI * (1.0 - x * x).sqrt());
+/// for x in [-0.9, -0.3, 0.2, 0.7, 0.999] {
+///     let r = ltc_fit::form_factor::theta_over_two_pi_sin(x) / exact(x);
+///     assert!((r - 1.0).abs() < 2e-5, "{x}: {r}");
+/// }
+/// assert!((ltc_fit::form_factor::theta_over_two_pi_sin(1.0) - 0.5 / std::f64::consts::PI).abs() < 1e-8);
+/// ```
+pub fn theta_over_two_pi_sin(x: f64) -> f64 {
+    let y = x.abs();
+    let v = 0.249995466
+        + y * (-0.158819105 + y * (0.120801617 + y * (-0.085673100 + y * (0.043194518 - 0.010344451 * y))));
+    if x > 0.0 {
+        v
+    } else {
+        0.5 / (1.0 - x * x).max(1e-7).sqrt() - v
+    }
+}
+
+/// One edge's term of a polygon's vector form factor, for unit vertices a → b:
+/// (a × b) θ / (2π sin θ) ([`theta_over_two_pi_sin`]). The CPU twin of `ltc_edge_vector`.
+pub fn edge_vector(a: DVec3, b: DVec3) -> DVec3 {
+    a.cross(b) * theta_over_two_pi_sin(a.dot(b))
+}
+
+/// Returns the vector form factor of a polygon seen from the origin (its vertices in order;
+/// they need not be unit): the sum of its edges' [`edge_vector`]s. Its z is the clamped
+/// cosine's integral over the polygon where the polygon lies above the plane z = 0; its length
+/// is at most 1.
+///
+/// ```
+/// use glam::DVec3;
+/// // A small square straight above: F points up, |F| its solid angle / π.
+/// let h = 10.0;
+/// let q = [DVec3::new(1.0, 1.0, h), DVec3::new(-1.0, 1.0, h), DVec3::new(-1.0, -1.0, h), DVec3::new(1.0, -1.0, h)];
+/// let f = ltc_fit::form_factor::polygon_vector_form_factor(&q);
+/// assert!((f.z - 4.0 / (std::f64::consts::PI * h * h)).abs() < 2e-4 && f.x.abs() < 1e-12);
+/// ```
+pub fn polygon_vector_form_factor(vertices: &[DVec3]) -> DVec3 {
+    let unit: Vec<DVec3> = vertices.iter().map(|v| v.normalize_or_zero()).collect();
+    (0..unit.len()).map(|i| edge_vector(unit[i], unit[(i + 1) % unit.len()])).sum()
+}
+
+/// Returns the vector form factor of an ellipse seen from the origin: centre `c`, and half axes
+/// `a`, `b` (conjugate: the ellipse is c + a s + b t for s² + t² ≤ 1; a disk's two orthogonal
+/// radii, or their images under a linear map). The cone from the origin over an ellipse is
+/// elliptical; its vector form factor lies along the cone's axis, of length
+/// L₁L₂ / √((1 + L₁²)(1 + L₂²)) for the tangents L₁, L₂ of its half angles (Heitz and Hill 2017),
+/// the exact form factor of the cone towards its axis. Both come from the eigen-decomposition of
+/// the cone's dual conic P = a aᵀ + b bᵀ − c cᵀ (the inverse of the cone's quadric up to a
+/// factor; no inversion, no cubic's discriminant): its negative eigenvalue μ₃ and that one's
+/// eigenvector (the axis), with μ₁μ₂ = det P / μ₃ = −(a·(b × c))² / μ₃ and
+/// (μ₁ − μ₃)(μ₂ − μ₃) = p′(μ₃) for P's characteristic polynomial p, so that
+/// |F| = √(μ₁μ₂ / ((μ₁ − μ₃)(μ₂ − μ₃))) keeps its relative precision for a tiny ellipse, whose μ₁ and
+/// μ₂ are many orders below μ₃. Zero for an ellipse seen edge-on. F points into the cone from
+/// either side of the ellipse: which side the origin is on, for a one-sided light, is the
+/// caller's test.
+///
+/// ```
+/// use glam::DVec3;
+/// // A disk of radius r facing the origin from distance d: |F| = r² / (r² + d²), along +z.
+/// let (r, d) = (0.5, 2.0);
+/// let f = ltc_fit::form_factor::ellipse_vector_form_factor(DVec3::new(0.0, 0.0, d), DVec3::X * r, DVec3::Y * r);
+/// assert!((f - DVec3::Z * (r * r / (r * r + d * d))).length() < 1e-12);
+/// ```
+pub fn ellipse_vector_form_factor(c: DVec3, a: DVec3, b: DVec3) -> DVec3 {
+    // P = a aᵀ + b bᵀ − c cᵀ, symmetric: diagonal (xx, yy, zz), off-diagonal (xy, xz, yz).
+    let outer = |v: DVec3| (v * v, DVec3::new(v.x * v.y, v.x * v.z, v.y * v.z));
+    let ((da, oa), (db, ob), (dc, oc)) = (outer(a), outer(b), outer(c));
+    let (d, o) = (da + db - dc, oa + ob - oc);
+    let mu = smallest_symmetric_eigenvalue(d, o);
+    let det_m = a.dot(b.cross(c));
+    if det_m == 0.0 || mu >= 0.0 {
+        return DVec3::ZERO;
+    }
+    // p'(μ) = 3μ² − 2 tr μ + (sum of the principal 2 × 2 minors).
+    let trace = d.x + d.y + d.z;
+    let minors = d.x * d.y - o.x * o.x + d.x * d.z - o.y * o.y + d.y * d.z - o.z * o.z;
+    let slope = 3.0 * mu * mu - 2.0 * trace * mu + minors;
+    let f = (-(det_m * det_m) / mu / slope).max(0.0).sqrt().min(1.0);
+    symmetric_null_vector(d - DVec3::splat(mu), o, c) * f
+}
+
+/// The smallest eigenvalue of the symmetric matrix of diagonal `d` and off-diagonal
+/// `o` = (xy, xz, yz), by the trigonometric solution of its characteristic cubic (Smith 1961),
+/// the cosine's argument clamped into [−1, 1] so that rounding never makes it NaN.
+pub(crate) fn smallest_symmetric_eigenvalue(d: DVec3, o: DVec3) -> f64 {
+    let q = (d.x + d.y + d.z) / 3.0;
+    let s = d - DVec3::splat(q);
+    let p2 = (s.length_squared() + 2.0 * o.length_squared()) / 6.0;
+    if p2 <= 0.0 {
+        return q;
+    }
+    let p = p2.sqrt();
+    // det((P − qI) / p) / 2.
+    let (bx, by, bz, bxy, bxz, byz) = (s.x / p, s.y / p, s.z / p, o.x / p, o.y / p, o.z / p);
+    let det = bx * (by * bz - byz * byz) - bxy * (bxy * bz - byz * bxz) + bxz * (bxy * byz - by * bxz);
+    let phi = (0.5 * det).clamp(-1.0, 1.0).acos() / 3.0;
+    q + 2.0 * p * (phi + 2.0 * PI / 3.0).cos()
+}
+
+/// A unit vector in the null space of the singular symmetric matrix of diagonal `d` and
+/// off-diagonal `o` (its rank-2 part's rows crossed: the largest of the three cross products),
+/// oriented along `towards`.
+pub(crate) fn symmetric_null_vector(d: DVec3, o: DVec3, towards: DVec3) -> DVec3 {
+    let r0 = DVec3::new(d.x, o.x, o.y);
+    let r1 = DVec3::new(o.x, d.y, o.z);
+    let r2 = DVec3::new(o.y, o.z, d.z);
+    let (c01, c12, c20) = (r0.cross(r1), r1.cross(r2), r2.cross(r0));
+    let (n01, n12, n20) = (c01.length_squared(), c12.length_squared(), c20.length_squared());
+    let v = if n01 >= n12 && n01 >= n20 {
+        c01
+    } else if n12 >= n20 {
+        c12
+    } else {
+        c20
+    };
+    let v = v.normalize_or_zero();
+    if v.dot(towards) < 0.0 {
+        -v
+    } else {
+        v
+    }
+}
+
+/// Returns the clamped cosine's integral over the part above the plane z = 0 of a spherical cap
+/// of half angle σ, sin²σ = `f` (its form factor, 0 ≤ f ≤ 1), whose axis is at `cos_theta` from
+/// +z; divided by π, so that a cap wholly above the plane gives f cos θ. The closed form of the
+/// clipped cap (Snyder 1996; as written by Lagarde and de Rousiers 2014, §4.7.2).
+///
+/// ```
+/// use ltc_fit::form_factor::clipped_sphere_form_factor as ff;
+/// assert!((ff(0.25, 0.9) - 0.225).abs() < 1e-12);   // wholly above: f cos θ
+/// assert_eq!(ff(0.25, -0.9), 0.0);                   // wholly below
+/// assert!(ff(0.25, 0.0) > 0.0 && ff(0.25, 0.0) < 0.25); // half of it above
+/// ```
+pub fn clipped_sphere_form_factor(f: f64, cos_theta: f64) -> f64 {
+    let f = f.clamp(0.0, 1.0);
+    let c = cos_theta.clamp(-1.0, 1.0);
+    if f <= 0.0 {
+        return 0.0;
+    }
+    if c * c > f {
+        // Wholly above (c > 0) or wholly below the plane.
+        return if c > 0.0 { f * c } else { 0.0 };
+    }
+    if f >= 1.0 {
+        // A hemisphere of directions around the axis (the limit x → 0 below).
+        return 0.5 * (1.0 + c);
+    }
+    let sin_theta = (1.0 - c * c).max(0.0).sqrt();
+    let x = (1.0 / f - 1.0).sqrt();
+    let y = (-x * c / sin_theta.max(1e-300)).clamp(-1.0, 1.0);
+    let s = sin_theta * (1.0 - y * y).max(0.0).sqrt();
+    let pi_times = (c * y.acos() - x * s) * f + s.atan2(x);
+    (pi_times / PI).clamp(0.0, 1.0)
+}
+
+/// Nodes per axis of [`FormFactorTable::new`]'s default, the renderer's table.
+pub const FORM_FACTOR_TABLE_SIZE: usize = 32;
+
+/// [`clipped_sphere_form_factor`] over f on an n × n grid of nodes, u = (cos θ + 1)/2 along one
+/// axis and v = 1 − √(1 − f) along the other, both 0..=1, bilinear between them; a lookup is f
+/// times it. Over f it is cos θ wherever the cap is wholly above the plane and 0 wherever it is
+/// wholly below, which the interpolation keeps exactly (so a small light's form factor has no
+/// table error); v spreads the nodes where the function steepens, as the cap nears a hemisphere.
+/// Each cell is stored as the four values at its corners, so that a lookup is one vec4 load on
+/// the GPU (`ltc_horizon_clipped` in `ltc.wgsl`). Its largest error is under 3 × 10⁻³ of the
+/// hemisphere (tested).
+///
+/// ```
+/// use ltc_fit::form_factor::{clipped_sphere_form_factor, FormFactorTable};
+/// let t = FormFactorTable::new(32);
+/// assert!((t.lookup(0.3, 0.8) - 0.24).abs() < 1e-6);
+/// assert!((t.lookup(0.3, 0.1) - clipped_sphere_form_factor(0.3, 0.1)).abs() < 2e-3);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct FormFactorTable {
+    n: usize,
+    cells: Vec<[f32; 4]>,
+}
+
+impl FormFactorTable {
+    /// Tabulates the clipped sphere on `n` × `n` nodes (n ≥ 2).
+    pub fn new(n: usize) -> Self {
+        let n = n.max(2);
+        let node = |i: usize, j: usize| {
+            let (u, v) = (i as f64 / (n - 1) as f64, j as f64 / (n - 1) as f64);
+            let (f, c) = (1.0 - (1.0 - v) * (1.0 - v), 2.0 * u - 1.0);
+            let over_f = if f > 0.0 { clipped_sphere_form_factor(f, c) / f } else { c.max(0.0) };
+            over_f as f32
+        };
+        let mut cells = Vec::with_capacity((n - 1) * (n - 1));
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                cells.push([node(i, j), node(i + 1, j), node(i, j + 1), node(i + 1, j + 1)]);
+            }
+        }
+        Self { n, cells }
+    }
+
+    /// Returns the table the renderer uploads ([`FORM_FACTOR_TABLE_SIZE`] nodes per axis), made
+    /// once per process.
+    pub fn renderer() -> &'static FormFactorTable {
+        static TABLE: std::sync::OnceLock<FormFactorTable> = std::sync::OnceLock::new();
+        TABLE.get_or_init(|| FormFactorTable::new(FORM_FACTOR_TABLE_SIZE))
+    }
+
+    /// Returns the nodes per axis.
+    pub fn size(&self) -> usize {
+        self.n
+    }
+
+    /// Returns the cells, row by row (v), each as its corners' values over f, at (u, v),
+    /// (u + 1, v), (u, v + 1), (u + 1, v + 1): the GPU layout.
+    pub fn cells(&self) -> &[[f32; 4]] {
+        &self.cells
+    }
+
+    /// Looks up the clipped form factor of a sphere of form factor `f` whose axis is at
+    /// `cos_theta` from +z, bilinearly: the CPU twin of `ltc_horizon_clipped`.
+    pub fn lookup(&self, f: f64, cos_theta: f64) -> f64 {
+        let last = (self.n - 1) as f64;
+        let f = f.clamp(0.0, 1.0);
+        let u = ((cos_theta.clamp(-1.0, 1.0) + 1.0) * 0.5 * last).clamp(0.0, last);
+        let v = ((1.0 - (1.0 - f).sqrt()) * last).clamp(0.0, last);
+        let (i, j) = ((u.floor() as usize).min(self.n - 2), (v.floor() as usize).min(self.n - 2));
+        let (fu, fv) = (u - i as f64, v - j as f64);
+        let c = self.cells[i + (self.n - 1) * j].map(f64::from);
+        let lo = c[0] + (c[1] - c[0]) * fu;
+        let hi = c[2] + (c[3] - c[2]) * fu;
+        f * (lo + (hi - lo) * fv)
+    }
+
+    /// Returns the clamped cosine's integral over the part above z = 0 of a shape of vector form
+    /// factor `f`, as that of the sphere with the same vector form factor: the lookup at |F| and
+    /// F.z / |F| (0 for F = 0).
+    pub fn horizon_clipped(&self, f: DVec3) -> f64 {
+        let len = f.length();
+        if len <= 0.0 {
+            return 0.0;
+        }
+        self.lookup(len, f.z / len)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_clipped_cap_is_the_numerical_integral_of_the_clamped_cosine() {
+        for (f, c) in [(0.3f64, 0.2f64), (0.1, -0.1), (0.5, 0.0), (0.05, 0.9), (0.9, -0.5), (0.99, 0.3)] {
+            let sigma = f64::sqrt(f).asin();
+            let axis = DVec3::new((1.0 - c * c).sqrt(), 0.0, c);
+            let (u, w) = axis.any_orthonormal_pair();
+            let n = 600;
+            let mut sum = 0.0;
+            for i in 0..n {
+                for j in 0..n {
+                    // Uniform in solid angle over the cap.
+                    let ct = 1.0 - (1.0 - sigma.cos()) * (i as f64 + 0.5) / n as f64;
+                    let phi = 2.0 * PI * (j as f64 + 0.5) / n as f64;
+                    let st = (1.0 - ct * ct).sqrt();
+                    sum += (axis * ct + u * (st * phi.cos()) + w * (st * phi.sin())).z.max(0.0);
+                }
+            }
+            let solid_angle = 2.0 * PI * (1.0 - sigma.cos());
+            let numeric = sum / (n * n) as f64 * solid_angle / PI;
+            let closed = clipped_sphere_form_factor(f, c);
+            assert!((numeric - closed).abs() < 1e-5, "f {f}, cos {c}: {closed} vs {numeric}");
+        }
+    }
+
+    #[test]
+    fn an_ellipse_s_form_factor_is_its_numerical_integral() {
+        // Ellipses from linear maps of a disk: tilted, off-axis, stretched, tiny, near.
+        let cases = [
+            (DVec3::new(0.3, -0.2, 1.5), DVec3::new(0.4, 0.1, 0.0), DVec3::new(-0.05, 0.3, 0.2)),
+            (DVec3::new(1.2, 0.4, 0.6), DVec3::new(0.2, 0.0, -0.3), DVec3::new(0.0, 0.5, 0.1)),
+            (DVec3::new(0.0, 0.0, 0.3), DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, 2.0, 0.5)),
+            (DVec3::new(0.5, 1.0, 2.0), DVec3::new(1e-3, 0.0, 0.0), DVec3::new(0.0, 0.0, 1e-3)),
+        ];
+        for (c, a, b) in cases {
+            let f = ellipse_vector_form_factor(c, a, b);
+            // (1/π) ∫ ω dω over the ellipse's solid angle, by the midpoint rule in polar
+            // coordinates over the unit disk: dω = |a × b| cos θ' / d² dA, dA = ρ dρ dφ.
+            let (n, nrm) = (800, a.cross(b));
+            let mut num = DVec3::ZERO;
+            for i in 0..n {
+                for j in 0..n {
+                    let rho = (i as f64 + 0.5) / n as f64;
+                    let phi = 2.0 * PI * (j as f64 + 0.5) / n as f64;
+                    let p = c + a * (rho * phi.cos()) + b * (rho * phi.sin());
+                    let d2 = p.length_squared();
+                    let w = p / d2.sqrt();
+                    num += w * (nrm.dot(w).abs() / d2 * rho);
+                }
+            }
+            let num = num * (2.0 * PI / (n * n) as f64) / PI;
+            assert!((f - num).length() < 1e-4 * num.length(), "{c} {a} {b}: {f} vs {num}");
+        }
+        // A tiny ellipse is its point limit, F = ĉ |(a × b)·ĉ| / d², to f64's precision.
+        let (c, a, b) = (DVec3::new(0.5, 1.0, 2.0), DVec3::new(1e-6, 0.0, 0.0), DVec3::new(0.0, 3e-7, 1e-6));
+        let limit = c.normalize() * (a.cross(b).dot(c.normalize()).abs() / c.length_squared());
+        let f = ellipse_vector_form_factor(c, a, b);
+        assert!((f - limit).length() < 1e-6 * limit.length(), "{f} vs {limit}");
+    }
+
+    #[test]
+    fn the_fit_of_theta_over_sin_is_within_its_stated_error() {
+        let mut worst: f64 = 0.0;
+        for k in 0..=20_000 {
+            let x = -0.9999 + 1.9998 * f64::from(k) / 20_000.0;
+            let exact = x.acos() / (2.0 * PI * (1.0 - x * x).sqrt());
+            worst = worst.max((theta_over_two_pi_sin(x) / exact - 1.0).abs());
+        }
+        assert!(worst < 2e-5, "worst relative error {worst}");
+    }
+
+    #[test]
+    fn the_table_matches_the_closed_form_between_its_nodes() {
+        let t = FormFactorTable::new(FORM_FACTOR_TABLE_SIZE);
+        let mut worst: f64 = 0.0;
+        for i in 0..=200 {
+            for j in 0..=200 {
+                let (c, f) = (-1.0 + 2.0 * f64::from(i) / 200.0, f64::from(j) / 200.0);
+                worst = worst.max((t.lookup(f, c) - clipped_sphere_form_factor(f, c)).abs());
+            }
+        }
+        assert!(worst < 3e-3, "worst absolute error {worst}");
+        // A small light, wholly above the horizon: no table error.
+        assert!((t.lookup(1e-6, 0.4) / 4e-7 - 1.0).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,270 @@
+//! Rectangle lights (`EXT_lights_area`'s `rect`) through the renderer, in every shading mode and
+//! both light loops: the GPU against its CPU twin, clustered against brute force with the
+//! one-sided light's plane culling, LTC against the exact BRDF, a tiny rectangle against the
+//! point light it tends to, and hostile placements (across the surface, touching it, of zero
+//! size, at grazing views) with no NaN, no negative value and nothing from behind a light.
+
+#[allow(dead_code)]
+mod common;
+
+use common::assert_clustered_equals_brute_force;
+use common::twin::check_twin;
+use glam::Vec3;
+use ltc_render::{
+    FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, LightType, Scene,
+    ShadingMode, View,
+};
+
+fn gpu() -> GpuContext {
+    GpuContext::new().unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn settings(mode: ShadingMode, light_loop: LightLoop) -> FrameSettings {
+    FrameSettings { mode, light_loop, ..Default::default() }
+}
+
+#[test]
+fn gpu_matches_the_cpu_twin_for_rectangle_lights_in_every_mode_and_loop() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let rects = scene.random_lights(3, LightMix::of(LightType::Rect, 24));
+    let mixed: Vec<Light> = scene
+        .random_lights(
+            4,
+            LightMix::of(LightType::Rect, 12).with(LightType::Point, 12).with(LightType::Spot, 6),
+        )
+        .into_iter()
+        .map(|l| l.with_range(3.0))
+        .collect();
+    for (name, lights) in [("rects", rects), ("mixed-ranges", mixed)] {
+        for &mode in ShadingMode::ALL {
+            for &light_loop in LightLoop::ALL {
+                let lights: Vec<Light> =
+                    lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
+                check_twin(
+                    &gpu,
+                    &scene,
+                    &lights,
+                    mode,
+                    light_loop,
+                    &format!("rect-{name}-{}-{}", mode.name(), light_loop.name()),
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn clustered_rectangle_lights_equal_brute_force_and_are_culled_by_their_plane() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let lights: Vec<Light> = scene
+        .random_lights(9, LightMix::of(LightType::Rect, 150))
+        .into_iter()
+        .map(|l| l.with_range(1.5))
+        .collect();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = common::renderer(&gpu, (160, 96));
+    r.set_lights(&gpu.device, &lights).expect("lights");
+    for &mode in ShadingMode::ALL {
+        assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, "rects");
+    }
+    let rect_refs = r.cluster_stats().expect("stats").total;
+    // The same lights as point lights of the same range reach the clusters behind the panels too.
+    let as_points: Vec<Light> =
+        lights.iter().map(|l| Light::point(l.position, l.color, 1.0).with_range(l.range)).collect();
+    r.set_lights(&gpu.device, &as_points).expect("lights");
+    r.render(
+        &gpu.device,
+        &gpu.queue,
+        &gs,
+        &scene.camera,
+        &settings(ShadingMode::Floor, LightLoop::Clustered),
+    )
+    .expect("points");
+    let point_refs = r.cluster_stats().expect("stats").total;
+    println!("{rect_refs} cluster references as rectangles, {point_refs} as point lights");
+    assert!(
+        (rect_refs as f64) < 0.8 * point_refs as f64,
+        "one-sided lights reach {rect_refs} clusters, spheres {point_refs}"
+    );
+    gpu.check().expect("no validation error");
+}
+
+/// The error of LTC against the exact BRDF over 100 rectangles of 0.1–0.5 m on the built-in
+/// scene, the reference at 24 × 24 cells per light (the default quadrature's distance from it is
+/// the other figure printed).
+#[test]
+fn ltc_rectangles_are_within_three_percent_of_the_exact_brdf() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = common::renderer(&gpu, (128, 128));
+    r.set_lights(&gpu.device, &scene.random_lights(1, LightMix::of(LightType::Rect, 100))).expect("lights");
+    let frame = |r: &mut ltc_render::Renderer, mode, view| {
+        let s = FrameSettings {
+            output: ltc_render::Output { view, ..Default::default() },
+            ..settings(mode, LightLoop::BruteForce)
+        };
+        r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
+        r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
+    };
+    let ltc = frame(&mut r, ShadingMode::Ltc, View::Full);
+    let ltc_spec = frame(&mut r, ShadingMode::Ltc, View::Specular);
+    let default_brdf = frame(&mut r, ShadingMode::Brdf, View::Full);
+    r.set_area_light_samples(&gpu.device, 24).expect("samples");
+    let brdf = frame(&mut r, ShadingMode::Brdf, View::Full);
+    let brdf_spec = frame(&mut r, ShadingMode::Brdf, View::Specular);
+    let rel = |a: &[[f32; 4]], b: &[[f32; 4]]| {
+        let (mut d, mut n) = (0.0f64, 0.0f64);
+        for (p, q) in a.iter().zip(b) {
+            for k in 0..3 {
+                d += (f64::from(p[k]) - f64::from(q[k])).abs();
+                n += f64::from(q[k]).abs();
+            }
+        }
+        d / n.max(1e-30)
+    };
+    let (total, spec, quadrature) = (rel(&ltc, &brdf), rel(&ltc_spec, &brdf_spec), rel(&default_brdf, &brdf));
+    println!("relL1 LTC vs BRDF (24² cells): total {total:.4}, specular {spec:.4}; default BRDF quadrature vs 24²: {quadrature:.4}");
+    assert!(total <= 0.03, "relL1 {total} > 0.03");
+    assert!(quadrature <= 0.005, "the default quadrature is {quadrature} from the converged one");
+    gpu.check().expect("no validation error");
+}
+
+/// A small square far from the surface is the point light of L A cos θ′ at its centre, in LTC
+/// and BRDF mode.
+#[test]
+fn a_tiny_rectangle_is_the_point_light_it_tends_to() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = common::renderer(&gpu, (96, 64));
+    let (centre, side, luminance) = (Vec3::new(0.3, 2.0, 1.0), 2e-3f32, 5e5f32);
+    let dir = (Vec3::new(0.0, 0.0, 0.0) - centre).normalize();
+    let panel = Light::rect(centre, dir, Vec3::X, side, side, Vec3::ONE, luminance);
+    for mode in [ShadingMode::Ltc, ShadingMode::Brdf] {
+        let image = |r: &mut ltc_render::Renderer, lights: &[Light]| {
+            r.set_lights(&gpu.device, lights).expect("lights");
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::BruteForce))
+                .expect("render");
+            r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
+        };
+        let area = image(&mut r, &[panel]);
+        // Each pixel sees the panel at its own angle θ′; a point light of the on-axis intensity
+        // times the pixel's cos θ′ is its limit.
+        let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
+        let point = image(&mut r, &[Light::point(centre, Vec3::ONE, luminance * side * side)]);
+        let (mut d, mut n) = (0.0f64, 0.0f64);
+        for y in 0..g.height {
+            for x in 0..g.width {
+                let Some(sp) = g.surface(x, y, &scene.camera) else { continue };
+                let i = (x + y * g.width) as usize;
+                let cos_light = dir.as_dvec3().dot((sp.position - centre.as_dvec3()).normalize()).max(0.0);
+                for k in 0..3 {
+                    let want = f64::from(point[i][k] - g.emissive[i][k]) * cos_light;
+                    d += (f64::from(area[i][k] - g.emissive[i][k]) - want).abs();
+                    n += want.abs();
+                }
+            }
+        }
+        let e = d / n.max(1e-30);
+        println!("{mode:?}: a {side} m square against its point light: relL1 {e:.5}");
+        assert!(e <= 0.005, "{mode:?}: relL1 {e}");
+    }
+    gpu.check().expect("no validation error");
+}
+
+#[test]
+fn hostile_rectangles_give_finite_non_negative_light_and_none_from_behind() {
+    let gpu = gpu();
+    let mut scene = Scene::sphere_grid();
+    let w = Vec3::ONE;
+    let lights = [
+        // Across the ground plane (y = 0), and lying on it facing up (touching every point).
+        Light::rect(Vec3::new(0.5, 0.0, 1.0), Vec3::NEG_X, Vec3::Z, 0.6, 0.6, w, 20.0),
+        Light::rect(Vec3::new(-0.5, 0.0, 1.0), Vec3::Y, Vec3::X, 0.5, 0.5, w, 20.0),
+        // Of zero size, and a line.
+        Light::rect(Vec3::new(0.0, 1.0, 0.0), Vec3::NEG_Y, Vec3::X, 0.0, 0.0, w, 20.0),
+        Light::rect(Vec3::new(1.0, 1.0, 0.0), Vec3::NEG_Y, Vec3::X, 0.5, 0.0, w, 20.0),
+        // Inside a sphere of the grid, and a large one right above the grid.
+        Light::rect(Vec3::new(-3.0, 0.4, -1.5), Vec3::NEG_Y, Vec3::X, 0.1, 0.1, w, 50.0),
+        Light::rect(Vec3::new(0.0, 0.9, 0.0), Vec3::NEG_Y, Vec3::X, 6.0, 4.0, w, 2.0),
+    ];
+    for (name, eye) in [("default", scene.camera.position), ("grazing", Vec3::new(0.0, 0.05, 6.0))] {
+        scene.camera.position = eye;
+        let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+        let mut r = common::renderer(&gpu, (128, 96));
+        for &light_loop in LightLoop::ALL {
+            let drawn: Vec<Light> = lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
+            r.set_lights(&gpu.device, &drawn).expect("lights");
+            for &mode in ShadingMode::ALL {
+                for view in [View::Specular, View::Diffuse] {
+                    let s = FrameSettings {
+                        output: ltc_render::Output { view, ..Default::default() },
+                        ..settings(mode, light_loop)
+                    };
+                    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
+                    let px =
+                        r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
+                    let bad = px.iter().position(|p| p[..3].iter().any(|x| !x.is_finite() || *x < 0.0));
+                    assert!(
+                        bad.is_none(),
+                        "{name} {mode:?} {light_loop:?} {view:?}: bad radiance at pixel {bad:?}"
+                    );
+                }
+            }
+        }
+        // Nothing from behind: a panel above the grid facing up lights no point below it.
+        let up = Light::rect(Vec3::new(0.0, 2.5, 0.0), Vec3::Y, Vec3::X, 3.0, 3.0, w, 50.0);
+        r.set_lights(&gpu.device, &[up]).expect("lights");
+        for &mode in ShadingMode::ALL {
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::Clustered))
+                .expect("render");
+            let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
+            let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
+            let lit = (0..px.len())
+                .filter(|&i| g.distance[i] > 0.0 && (0..3).any(|k| px[i][k] > g.emissive[i][k]))
+                .count();
+            assert_eq!(lit, 0, "{name} {mode:?}: a panel facing away lit {lit} pixels");
+        }
+    }
+    gpu.check().expect("no validation error");
+}
+
+/// The lights' own surfaces are in the frame: a panel facing the camera shows its luminance
+/// from its emitting side and nothing from behind; `hide_emitters` leaves it out.
+#[test]
+fn a_panel_is_drawn_with_its_luminance_unless_hidden() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let size = (96, 64);
+    let mut r = common::renderer(&gpu, size);
+    let cam = scene.camera;
+    let forward = (cam.target - cam.position).normalize();
+    let colour = Vec3::new(1.0, 0.5, 0.25);
+    let centre = cam.position + forward * 1.5;
+    let centre_pixel = (size.0 / 2 + size.0 * (size.1 / 2)) as usize;
+    for (facing, want) in [(-forward, colour * 8.0), (forward, Vec3::ZERO)] {
+        let panel = Light::rect(centre, facing, forward.cross(Vec3::Y), 0.4, 0.3, colour, 8.0);
+        r.set_lights(&gpu.device, &[panel]).expect("lights");
+        for hide in [false, true] {
+            let s =
+                FrameSettings { hide_emitters: hide, ..settings(ShadingMode::Ltc, LightLoop::BruteForce) };
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
+            let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
+            let got = Vec3::from_slice(&px[centre_pixel][..3]);
+            if hide {
+                // The scene behind the panel: not the panel's luminance.
+                assert!((got - colour * 8.0).length() > 1.0, "hidden panel shows {got}");
+            } else {
+                assert!(
+                    (got - want).length() <= 1e-2 * want.length().max(1e-3),
+                    "facing {facing}: {got} vs {want}"
+                );
+            }
+        }
+    }
+    gpu.check().expect("no validation error");
+}
