@@ -328,6 +328,7 @@ fn report() {
         ));
     }
     md.push_str(&light_types(&mut s, &counts, frames, &mut timestamps, &mut csv));
+    md.push_str(&area_clustered(&mut s, frames, &mut timestamps, &mut csv));
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/light_sweep");
     std::fs::create_dir_all(&dir).expect("target/light_sweep");
     std::fs::write(dir.join("report.md"), &md).expect("report.md");
@@ -399,6 +400,69 @@ fn light_types(
             l / count as f64 / point_ltc
         ));
     }
+    md
+}
+
+/// Area lights in the clustered loop: 2000 of them (half rectangles, half disks) against 2000
+/// point lights, every light with the range the clustered loop derives (`LightRange::Own`), LTC
+/// mode; the whole frame and each pass.
+fn area_clustered(s: &mut Setup, frames: usize, timestamps: &mut bool, csv: &mut String) -> String {
+    let n = 2000;
+    let case = Case {
+        name: "ltc-clustered-derived",
+        mode: ShadingMode::Ltc,
+        light_loop: LightLoop::Clustered,
+        lights: Lights::Local,
+    };
+    let derived = |lights: Vec<Light>| -> Vec<Light> {
+        lights.into_iter().map(|l| ltc_render::LightRange::Own.apply(l, LightLoop::Clustered)).collect()
+    };
+    let sets = [
+        ("point", derived(s.scene.random_lights(SEED, n))),
+        (
+            "rect + disk",
+            derived(
+                s.scene
+                    .random_lights(SEED, LightMix::of(LightType::Rect, n / 2).with(LightType::Disk, n / 2)),
+            ),
+        ),
+    ];
+    let mut md = format!(
+        "\n## Clustered area lights: {n} lights of derived range, LTC\n\n\
+         | lights | frame (ms) | G-buffer (ms) | assignment (ms) | lighting (ms) | resolve (ms) | light refs in clusters | most lights in a cluster |\n|---|---|---|---|---|---|---|---|\n"
+    );
+    let mut totals = vec![];
+    for (name, lights) in sets {
+        s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
+        let t = measure(s, &case, frames.min(5), timestamps);
+        let refs = s.renderer.cluster_stats().unwrap_or_default();
+        csv.push_str(&format!(
+            "area-clustered-{name},{n},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
+            case.name,
+            t.total() * 1e3,
+            t.gbuffer * 1e3,
+            t.assign * 1e3,
+            t.lighting * 1e3,
+            t.resolve * 1e3,
+            1.0 / t.total()
+        ));
+        md.push_str(&format!(
+            "| {n} {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} |\n",
+            t.total() * 1e3,
+            t.gbuffer * 1e3,
+            t.assign * 1e3,
+            t.lighting * 1e3,
+            t.resolve * 1e3,
+            refs.total,
+            refs.max_per_cluster
+        ));
+        totals.push(t);
+    }
+    md.push_str(&format!(
+        "\nFrame ratio area / point lights: {:.2}× (lighting pass {:.2}×).\n",
+        totals[1].total() / totals[0].total(),
+        totals[1].lighting / totals[0].lighting
+    ));
     md
 }
 

@@ -14,7 +14,7 @@ struct ClusterGrid {
     // capacity of the index list, width, height, orthographic (1) or perspective (0)
     limits: vec4<u32>,
     // Where each light type's lights begin in the light list, by LIGHT_* code, and where the
-    // last type's end: [point, spot, directional, end]. dims.w lights, those of the clustered
+        // last type's end: [point, spot, rect, disk, directional, end]. dims.w lights, those of the clustered
     // types (which come first), are in the cluster lists.
     type_begin: array<vec4<u32>, 2>,
 }

@@ -188,7 +188,8 @@ struct EmitterIn {
     @location(12) centre: vec4<f32>,
     @location(13) half_x: vec4<f32>,
     @location(14) half_y: vec4<f32>,
-    // rgb colour x luminance (cd/m^2), w the shape: 0 a rectangle
+        // rgb colour x luminance (cd/m^2), w the shape: 0 a rectangle, 1 a disk (its half axes its
+    // radii: the quad around it, cut to the circle)
     @location(15) luminance: vec4<f32>,
 }
 
@@ -196,7 +197,10 @@ struct EmitterOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
     @location(1) @interpolate(flat) normal: vec3<f32>,
-    @location(2) @interpolate(flat) luminance: vec3<f32>,
+        @location(2) @interpolate(flat) luminance: vec3<f32>,
+    // The point's (s, t) on the light, and whether it is a disk.
+    @location(3) st: vec2<f32>,
+    @location(4) @interpolate(flat) disk: u32,
 }
 
 @vertex
@@ -213,12 +217,17 @@ fn vs_emitter(@builtin(vertex_index) vertex: u32, e: EmitterIn) -> EmitterOut {
     out.clip = camera.view_proj * vec4<f32>(out.world, 1.0);
     let n = cross(e.half_x.xyz, e.half_y.xyz);
     out.normal = -n * inverseSqrt(max(dot(n, n), 1e-30));
-    out.luminance = e.luminance.rgb;
+        out.luminance = e.luminance.rgb;
+    out.st = st;
+    out.disk = select(0u, 1u, e.luminance.w > 0.5);
     return out;
 }
 
 @fragment
 fn fs_emitter(in: EmitterOut, @builtin(front_facing) front: bool) -> GBuffer {
+    if in.disk == 1u && dot(in.st, in.st) > 1.0 {
+        discard;
+    }
     var out: GBuffer;
     out.normal_roughness = vec4<f32>(select(-in.normal, in.normal, front), 1.0);
     out.base_metallic = vec4<f32>(0.0, 0.0, 0.0, 0.0);

@@ -1,6 +1,6 @@
 // What every light type shares (docs/method.md, §4): the record as the shaders see it, a light
 // as one shading point sees it, the two sums and the range window. Each type's own geometry is
-// its module in lights/ (point, spot, directional). No bindings. CPU twin:
+// its module in lights/ (point, spot, rect, disk, directional). No bindings. CPU twin:
 // crates/ltc-render/src/lights/mod.rs.
 //
 // A light's type is not stored: a light set keeps its lights in type order (the LIGHT_* codes)

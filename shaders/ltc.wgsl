@@ -237,7 +237,8 @@ fn ltc_transform(m: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
 // Formed from the edge vector, not from two nearly equal vertices, so that the term of a short
 // edge (a small or distant light) keeps f32's relative precision.
 fn ltc_edge_vector(a: vec3<f32>, e: vec3<f32>, aa: f32, bb: f32) -> vec3<f32> {
-    let r = inverseSqrt(max(aa * bb, 1e-37));
+        // Each factor on its own: aa bb overflows f32 for a light 1e10 m away.
+    let r = inverseSqrt(max(aa, 1e-30)) * inverseSqrt(max(bb, 1e-30));
     let x = clamp(dot(a, a + e) * r, -1.0, 1.0);
     let y = abs(x);
     let v = 0.249995466 + y * (-0.158819105 + y * (0.120801617 + y * (-0.085673100 + y * (0.043194518 - 0.010344451 * y))));
@@ -284,6 +285,83 @@ fn ltc_quad_weights(px: LtcPixel, centre: vec3<f32>, hx: vec3<f32>, hy: vec3<f32
     let x = ltc_direction_local(px, hx);
     let y = ltc_direction_local(px, hy);
     let integrals = vec2<f32>(ltc_quad_integral(px.spec, c, x, y), ltc_quad_integral(px.diff, c, x, y));
+    return integrals * px.area_scale;
+}
+
+// The smallest eigenvalue of the symmetric matrix of diagonal d and off-diagonal o = (xy, xz,
+// yz): the trigonometric solution of its characteristic cubic (Smith 1961), its cosine's argument
+// clamped into [-1, 1], so that rounding never makes it NaN (the negative discriminant of a
+// general cubic solver). CPU twin: ltc_fit::form_factor (smallest_symmetric_eigenvalue).
+fn ltc_smallest_eigenvalue(d: vec3<f32>, o: vec3<f32>) -> f32 {
+    let q = (d.x + d.y + d.z) / 3.0;
+    let s = d - vec3<f32>(q);
+    let p = sqrt(max((dot(s, s) + 2.0 * dot(o, o)) / 6.0, 1e-37));
+    let inv_p = 1.0 / p;
+    let b = s * inv_p;
+    let c = o * inv_p;
+    let det = b.x * (b.y * b.z - c.z * c.z) - c.x * (c.x * b.z - c.z * c.y) + c.y * (c.x * c.z - b.y * c.y);
+    let phi = acos(clamp(0.5 * det, -1.0, 1.0)) / 3.0;
+    return q + 2.0 * p * cos(phi + 2.0943951);
+}
+
+// A unit vector in the null space of the singular symmetric matrix of diagonal d and
+// off-diagonal o: the largest of its rows' three cross products.
+fn ltc_null_vector(d: vec3<f32>, o: vec3<f32>) -> vec3<f32> {
+    let r0 = vec3<f32>(d.x, o.x, o.y);
+    let r1 = vec3<f32>(o.x, d.y, o.z);
+    let r2 = vec3<f32>(o.y, o.z, d.z);
+    let c01 = cross(r0, r1);
+    let c12 = cross(r1, r2);
+    let c20 = cross(r2, r0);
+    let n01 = dot(c01, c01);
+    let n12 = dot(c12, c12);
+    let n20 = dot(c20, c20);
+    let v = select(select(c20, c12, n12 >= n20), c01, n01 >= max(n12, n20));
+    return v * inverseSqrt(max(dot(v, v), 1e-37));
+}
+
+// The integral of one LTC lobe (M^-1 as LtcPixel holds it) over an ellipse seen from the
+// shading point: its centre c relative to the point and two conjugate half axes a, b (a disk's
+// orthogonal radii), in the pixel's local frame, for a point in front of it (the caller's test),
+// scaled so that |c| is about 1 (ltc_disk_weights does: P's entries are fourth powers of lengths).
+// M^-1 maps the ellipse to another; the cone from the origin over it is elliptical, and its
+// vector form factor lies along the cone's axis with length L1 L2 / sqrt((1 + L1^2)(1 + L2^2)),
+// L1, L2 the tangents of its half angles (Heitz and Hill 2017), both from the eigen-decomposition
+// of the cone's dual conic P = a a^T + b b^T - c c^T: its negative eigenvalue mu and that one's
+// eigenvector, |F|^2 = mu1 mu2 / ((mu1 - mu)(mu2 - mu)) = -(a.(b x c))^2 / (mu p'(mu)) for P's
+// characteristic polynomial p, which keeps its precision for a tiny disk. Horizon-clipped as the
+// sphere of the same F (ltc_horizon_clipped). CPU twin:
+// ltc_fit::form_factor::ellipse_vector_form_factor, ltc_fit::Ltc::integrate_ellipse_clipless.
+fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> f32 {
+            let tc = ltc_transform(m, c);
+    let ta = ltc_transform(m, a);
+    let tb = ltc_transform(m, b);
+    let d = ta * ta + tb * tb - tc * tc;
+    let o = vec3<f32>(ta.x * ta.y, ta.x * ta.z, ta.y * ta.z) + vec3<f32>(tb.x * tb.y, tb.x * tb.z, tb.y * tb.z)
+        - vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
+            let mu = ltc_smallest_eigenvalue(d, o);
+    let det_m = dot(ta, cross(tb, tc));
+    let trace = d.x + d.y + d.z;
+    let minors = d.x * d.y - o.x * o.x + d.x * d.z - o.y * o.y + d.y * d.z - o.z * o.z;
+    let slope = (3.0 * mu - 2.0 * trace) * mu + minors;
+    // mu < 0 < slope wherever the ellipse is not seen edge-on (det_m = 0: no light).
+    let f = select(0.0, sqrt(clamp(det_m * det_m / max(-mu * slope, 1e-37), 0.0, 1.0)), mu < 0.0);
+    let axis = ltc_null_vector(d - vec3<f32>(mu), o);
+    return ltc_horizon_clipped(axis * select(f, -f, dot(axis, tc) < 0.0));
+}
+
+// A disk light's (specular, diffuse) weights at the pixel, for its centre and two orthogonal
+// radii in world space (a x b its +Z; it emits along -Z) and a pixel in front of it (the
+// caller's test), in the units of ltc_quad_weights.
+fn ltc_disk_weights(px: LtcPixel, centre: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> vec2<f32> {
+    // F does not change when the disk is scaled about the point: scaled to a unit distance,
+    // ltc_disk_integral's products stay far from f32's range however far the light is.
+    let local = ltc_light_local(px, centre);
+    let k = inverseSqrt(max(dot(local, local), 1e-30));
+    let c = local * k;
+    let x = ltc_direction_local(px, a) * k;
+    let y = ltc_direction_local(px, b) * k;
+    let integrals = vec2<f32>(ltc_disk_integral(px.spec, c, x, y), ltc_disk_integral(px.diff, c, x, y));
     return integrals * px.area_scale;
 }
 

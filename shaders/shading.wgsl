@@ -19,7 +19,7 @@
 #import ltc_render::constants::{MODE_LTC, MODE_BRDF, MODE_FLOOR}
 #import ltc_render::frame::{Surface, shading_n_dot_v}
 #import ltc_render::brdf::{PI, alpha_from_roughness, d_ggx, v_smith_ggx_correlated, fresnel_schlick, diffuse_burley}
-#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights, ltc_quad_weights}
+#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights, ltc_quad_weights, ltc_disk_weights}
 #import ltc_render::lights::{LightSample, Sums}
 
 @id(0) override SHADING_MODE: u32 = MODE_LTC;
@@ -131,22 +131,46 @@ fn brdf_specular_at(px: BrdfPixel, l: vec3<f32>, h: vec3<f32>, nl: f32) -> BrdfA
     return BrdfAt(f * nl, d * nh / max(4.0 * lh, 1e-8));
 }
 
-// A rectangle light (centre c, half axes hx and hy, orthogonal; it emits along -(hx x hy)) of
-// luminance `luminance` (cd/m^2) by the exact BRDF (Eq. 28) integrated over its solid angle, the
-// reference of the LTC's closed form (ltc_quad_weights), by a deterministic quadrature of n x n
-// cells twice over: the light's area at each cell's midpoint (solid-angle density
-// d^2 / (A cos(theta'))) and GGX's half vectors at each cell's midpoint, their reflected rays
-// that hit the light's emitting side; specular combined by the balance heuristic (Veach 1997),
-// so that a sharp highlight converges as fast as a broad one; diffuse from the area cells.
-// Above the surface's horizon only. Adds the specular sum and the diffuse sum / c, as
-// brdf_light does. CPU twin: ltc_render::cpu::shade_quad_brdf.
-fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
+// Point (x, y) of the unit disk at cell (u, w) of the unit square, by Shirley and Chiu's
+// concentric map (area-preserving, so each cell is an equal share of the disk).
+fn concentric_disk(u: f32, w: f32) -> vec2<f32> {
+    let a = 2.0 * u - 1.0;
+    let b = 2.0 * w - 1.0;
+    if a == 0.0 && b == 0.0 {
+        return vec2<f32>(0.0);
+    }
+    if abs(a) > abs(b) {
+        let phi = 0.25 * PI * (b / a);
+        return a * vec2<f32>(cos(phi), sin(phi));
+    }
+    let phi = 0.5 * PI - 0.25 * PI * (a / b);
+    return b * vec2<f32>(cos(phi), sin(phi));
+}
+
+// The light's point at cell (u, w), relative to its centre: a rectangle's (2u - 1, 2w - 1) or a
+// disk's concentric point, along its half axes.
+fn area_point(hx: vec3<f32>, hy: vec3<f32>, disk: bool, u: f32, w: f32) -> vec3<f32> {
+    let st = select(vec2<f32>(2.0 * u - 1.0, 2.0 * w - 1.0), concentric_disk(u, w), disk);
+    return hx * st.x + hy * st.y;
+}
+
+// A planar light (centre c, orthogonal half axes hx and hy: a rectangle's, or a disk's radii; it
+// emits along -(hx x hy)) of luminance `luminance` (cd/m^2) by the exact BRDF (Eq. 28)
+// integrated over its solid angle, the reference of the LTC's closed forms, by a deterministic
+// quadrature of n x n cells twice over: the light's area at each cell's point (solid-angle
+// density d^2 / (A cos(theta'))) and GGX's half vectors at each cell's midpoint, their reflected
+// rays that hit the light's emitting side; specular combined by the balance heuristic (Veach
+// 1997), so that a sharp highlight converges as fast as a broad one; diffuse from the area cells.
+// Above the surface's horizon only. Adds the specular sum and the diffuse sum / c, as brdf_light
+// does. CPU twins: ltc_render::cpu::{shade_quad_brdf, shade_disk_brdf}.
+fn brdf_area_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, disk: bool, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
     let normal = cross(hx, hy);
-    let area = 4.0 * length(normal);
+    let len = length(normal);
+    let area = select(4.0, PI, disk) * len;
     if area <= 0.0 {
         return;
     }
-    let z = normal * (4.0 / area);
+    let z = normal / len;
     let to_centre = c - px.position;
     let cells = f32(n * n);
     var spec = vec3<f32>(0.0);
@@ -156,7 +180,7 @@ fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, lu
             let u = (f32(i) + 0.5) / f32(n);
             let w = (f32(j) + 0.5) / f32(n);
             // The light's area at the cell.
-            let to = to_centre + hx * (2.0 * u - 1.0) + hy * (2.0 * w - 1.0);
+            let to = to_centre + area_point(hx, hy, disk, u, w);
             let d2 = max(dot(to, to), BRDF_MIN_D2);
             let l = to * inverseSqrt(d2);
             let nl = dot(px.n, l);
@@ -177,7 +201,8 @@ fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, lu
             if vh > 0.0 && nr > 0.0 && toward > 0.0 {
                 let t = dot(to_centre, z) / toward;
                 let q = r * t - to_centre;
-                let inside = abs(dot(q, hx)) <= dot(hx, hx) && abs(dot(q, hy)) <= dot(hy, hy);
+                let s = vec2<f32>(dot(q, hx) / dot(hx, hx), dot(q, hy) / dot(hy, hy));
+                let inside = select(max(abs(s.x), abs(s.y)) <= 1.0, dot(s, s) <= 1.0, disk);
                 if t > 0.0 && inside {
                     let pdf_area = t * t / (area * toward);
                     let b = brdf_specular_at(px, r, h, nr);
@@ -188,6 +213,11 @@ fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, lu
     }
     (*acc).spec += luminance * (spec / cells);
     (*acc).diff += luminance * (diff / cells);
+}
+
+// A rectangle light by brdf_area_light (the tests' entry of the GPU reference).
+fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
+    brdf_area_light(px, c, hx, hy, false, luminance, n, acc);
 }
 
 // A light as the floor sees it: L and n.L, unnormalized.
@@ -256,26 +286,42 @@ fn shade_light(px: ShadingPoint, s: LightSample, intensity: vec3<f32>, acc: ptr<
     }
 }
 
-// The term of a rectangle light (centre c, orthogonal half axes hx and hy; it emits along
-// -(hx x hy)) of luminance `luminance` (cd/m^2, with its window) in the mode: LTC, both lobes'
-// closed-form integrals (ltc_quad_weights); BRDF, the exact BRDF by brdf_rect_light's quadrature
-// (AREA_LIGHT_SAMPLES per side); the floor, its point-light equivalent at its centre,
-// L A cos(theta') E n.l. CPU twins: ltc_render::cpu::{shade_quad_ltc, shade_quad_brdf} and
+// The term of a planar light (centre c, orthogonal half axes hx and hy: a rectangle's, or a
+// disk's radii; it emits along -(hx x hy)) of luminance `luminance` (cd/m^2, with its window) in
+// the mode: LTC, both lobes' closed-form integrals (ltc_quad_weights, ltc_disk_weights); BRDF,
+// the exact BRDF by brdf_area_light's quadrature (AREA_LIGHT_SAMPLES per side); the floor, its
+// point-light equivalent at its centre, L A cos(theta') E n.l. CPU twins:
+// ltc_render::cpu::{shade_quad_ltc, shade_disk_ltc, shade_quad_brdf, shade_disk_brdf} and
 // Light::incidence.
-fn shade_rect_area(px: ShadingPoint, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, luminance: vec3<f32>, acc: ptr<function, Sums>) {
+fn shade_area(px: ShadingPoint, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, disk: bool, luminance: vec3<f32>, acc: ptr<function, Sums>) {
     switch SHADING_MODE {
         case MODE_LTC: {
-            let w = ltc_quad_weights(px.ltc, c, hx, hy);
+            var w: vec2<f32>;
+            if disk {
+                w = ltc_disk_weights(px.ltc, c, hx, hy);
+            } else {
+                w = ltc_quad_weights(px.ltc, c, hx, hy);
+            }
             (*acc).spec += luminance * w.x;
             (*acc).diff += luminance * w.y;
         }
-        case MODE_BRDF: { brdf_rect_light(px.brdf, c, hx, hy, luminance, AREA_LIGHT_SAMPLES, acc); }
+        case MODE_BRDF: { brdf_area_light(px.brdf, c, hx, hy, disk, luminance, AREA_LIGHT_SAMPLES, acc); }
         case MODE_FLOOR, default: {
-            // A N = 4 hx x hy, L = c - p: L_v A cos(theta') n.l / d^2 = L_v (A N.L)(n.L) / d^4.
-            let area_normal = 4.0 * cross(hx, hy);
+            // A N = A (hx x hy) / |hx x hy|, L = c - p: L_v A cos(theta') n.l / d^2 = L_v (A N.L)(n.L) / d^4.
+            let area_normal = select(4.0, PI, disk) * cross(hx, hy);
             let l = c - px.position;
             let d2 = max(dot(l, l), BRDF_MIN_D2);
             (*acc).diff += luminance * (max(dot(area_normal, l), 0.0) * max(dot(px.n, l), 0.0) / (d2 * d2));
         }
     }
+}
+
+// A rectangle light's term (shade_area).
+fn shade_rect_area(px: ShadingPoint, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, luminance: vec3<f32>, acc: ptr<function, Sums>) {
+    shade_area(px, c, hx, hy, false, luminance, acc);
+}
+
+// A disk light's term (shade_area), for two orthogonal radii.
+fn shade_disk_area(px: ShadingPoint, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>, luminance: vec3<f32>, acc: ptr<function, Sums>) {
+    shade_area(px, c, a, b, true, luminance, acc);
 }

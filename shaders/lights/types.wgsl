@@ -3,13 +3,15 @@
 // them with a constant code, so each type's loop compiles to its own module's code only.
 #define_import_path ltc_render::lights::types
 
-#import ltc_render::constants::{LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DIRECTIONAL}
+#import ltc_render::constants::{LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DISK, LIGHT_DIRECTIONAL}
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}
 #import ltc_render::shading::ShadingPoint
 #import ltc_render::clusters::{ClusterGrid, FroxelBox, LightVolume}
 #import ltc_render::lights::point::{point_light_sample, point_light_reaches, point_light_window, point_light_volume}
 #import ltc_render::lights::spot::{spot_light_sample, spot_light_reaches, spot_light_window, spot_light_volume, spot_light_touches_froxel}
-#import ltc_render::lights::rect::{rect_light_sample, rect_light_reaches, rect_light_window, rect_light_volume, rect_light_touches_froxel, shade_rect_light}
+#import ltc_render::lights::area::{area_light_reaches, area_light_window, area_light_volume, area_light_touches_froxel}
+#import ltc_render::lights::rect::{rect_light_sample, shade_rect_light}
+#import ltc_render::lights::disk::{disk_light_sample, shade_disk_light}
 #import ltc_render::lights::directional::{directional_light_sample, directional_light_reaches}
 
 // Whether lights of the type read their shape entry (the array beside the lights).
@@ -20,7 +22,7 @@ fn light_reads_shape(kind: u32) -> bool {
 // Whether lights of the type have an area: their term is an integral over it (shade_area_light),
 // not the point lights' shade_light.
 fn light_is_area(kind: u32) -> bool {
-    return kind == LIGHT_RECT;
+    return kind == LIGHT_RECT || kind == LIGHT_DISK;
 }
 
 // A light at the shading point, as the shading mode needs it: for the types with a cone, its
@@ -31,6 +33,9 @@ fn light_at_point(kind: u32, px: ShadingPoint, light: Light, shape: LightShape) 
     }
     if kind == LIGHT_RECT {
         return rect_light_sample(px, light, shape);
+    }
+    if kind == LIGHT_DISK {
+        return disk_light_sample(px, light, shape);
     }
     if kind == LIGHT_DIRECTIONAL {
         return directional_light_sample(px, shape);
@@ -43,8 +48,8 @@ fn light_reaches(kind: u32, s: LightSample, light: Light) -> bool {
     if kind == LIGHT_SPOT {
         return spot_light_reaches(s, light);
     }
-    if kind == LIGHT_RECT {
-        return rect_light_reaches(s, light);
+    if light_is_area(kind) {
+        return area_light_reaches(s, light);
     }
     if kind == LIGHT_DIRECTIONAL {
         return directional_light_reaches(s, light);
@@ -57,8 +62,8 @@ fn light_windowed(kind: u32, s: LightSample, light: Light) -> LightSample {
     var w = s;
     if kind == LIGHT_SPOT {
         w.window = spot_light_window(s, light);
-    } else if kind == LIGHT_RECT {
-        w.window = rect_light_window(s, light);
+    } else if light_is_area(kind) {
+        w.window = area_light_window(s, light);
     } else if kind == LIGHT_POINT {
         w.window = point_light_window(s, light);
     }
@@ -69,6 +74,8 @@ fn light_windowed(kind: u32, s: LightSample, light: Light) -> LightSample {
 fn shade_area_light(kind: u32, px: ShadingPoint, s: LightSample, light: Light, shape: LightShape, acc: ptr<function, Sums>) {
     if kind == LIGHT_RECT {
         shade_rect_light(px, s, light, shape, acc);
+    } else if kind == LIGHT_DISK {
+        shade_disk_light(px, s, light, shape, acc);
     }
 }
 
@@ -76,7 +83,7 @@ fn shade_area_light(kind: u32, px: ShadingPoint, s: LightSample, light: Light, s
 fn light_volume(kind: u32, g: ClusterGrid, light: Light, shape: LightShape) -> LightVolume {
     switch kind {
         case LIGHT_SPOT: { return spot_light_volume(g, light, shape); }
-        case LIGHT_RECT: { return rect_light_volume(g, light, shape); }
+        case LIGHT_RECT, LIGHT_DISK: { return area_light_volume(g, light, shape); }
         case LIGHT_POINT, default: { return point_light_volume(light); }
     }
 }
@@ -85,7 +92,7 @@ fn light_volume(kind: u32, g: ClusterGrid, light: Light, shape: LightShape) -> L
 fn light_touches_froxel(kind: u32, f: FroxelBox, v: LightVolume) -> bool {
     switch kind {
         case LIGHT_SPOT: { return spot_light_touches_froxel(f, v); }
-        case LIGHT_RECT: { return rect_light_touches_froxel(f, v); }
+        case LIGHT_RECT, LIGHT_DISK: { return area_light_touches_froxel(f, v); }
         case LIGHT_POINT, default: { return true; }
     }
 }

@@ -162,7 +162,7 @@ pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
 
 /// Reads the twelve kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`] (for point
 /// lights only, then for sets with every type): one row per light type, the point lights' from
-/// the point-only kernel, the spot and directional lights' from the kernel with every type.
+/// the point-only kernel, the other types' from the kernel with every type.
 pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
     let shaders: Vec<aco::Shader> =
         aco::parse_dump(dump).into_iter().filter(|s| s.stage.contains("(CS)")).collect();
@@ -214,11 +214,13 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
          sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
          memory latency are not modelled. Set-up: the per-pixel code outside the loops, with the \
-         up to three lights of each type that do not fill a group (shaded before its loop). \
+         up to three lights of each punctual type that do not fill a group (shaded before its loop; \
+         an area light's loop takes one light per iteration, counted as such). \
          The kernels are those a GPU runs (the wave-uniform light fetch). Waves / \
          SIMD: the driver's occupancy figure for the kernel's registers. Each light type has its \
          own loop: a kernel's plain row is the point lights' loop of its pipeline for point lights \
-         only, the `/spot` and `/directional` rows the loops of its pipeline for sets with every \
+         only, the other types' rows (`/spot`, `/rect`, `/disk`, `/directional`) the loops of its \
+         pipeline for sets with every \
          type (which also loops over the point lights, and is used only for such sets). A \
          light with a range takes the same path as one without (the range window has no branch), \
          so it has no row of its own.\n\n\

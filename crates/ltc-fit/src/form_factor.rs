@@ -11,7 +11,7 @@
 use glam::DVec3;
 use std::f64::consts::PI;
 
-/// θ / (2π sin θ) for the angle θ between two unit vectors of dot product `x`: on x ≥ 0 a
+/// Returns θ / (2π sin θ) for the angle θ between two unit vectors of dot product `x`: on x ≥ 0 a
 /// polynomial of degree 5 in x, fitted here for the least relative error and exact at x = 1 (so a
 /// small light's form factor has none), and π / (2π sin θ) minus it at −x where x < 0
 /// (θ = π − θ′), the split of Hill and Heitz 2016 (whose rational fit, of relative error 2 × 10⁻³,
@@ -38,7 +38,7 @@ pub fn theta_over_two_pi_sin(x: f64) -> f64 {
     }
 }
 
-/// One edge's term of a polygon's vector form factor, for unit vertices a → b:
+/// Returns one edge's term of a polygon's vector form factor, for unit vertices a → b:
 /// (a × b) θ / (2π sin θ) ([`theta_over_two_pi_sin`]). The CPU twin of `ltc_edge_vector`.
 pub fn edge_vector(a: DVec3, b: DVec3) -> DVec3 {
     a.cross(b) * theta_over_two_pi_sin(a.dot(b))
@@ -85,6 +85,9 @@ pub fn polygon_vector_form_factor(vertices: &[DVec3]) -> DVec3 {
 /// assert!((f - DVec3::Z * (r * r / (r * r + d * d))).length() < 1e-12);
 /// ```
 pub fn ellipse_vector_form_factor(c: DVec3, a: DVec3, b: DVec3) -> DVec3 {
+    // Scaled to a unit centre, as the shaders do (F does not change).
+    let k = 1.0 / c.length().max(1e-300);
+    let (c, a, b) = (c * k, a * k, b * k);
     // P = a aᵀ + b bᵀ − c cᵀ, symmetric: diagonal (xx, yy, zz), off-diagonal (xy, xz, yz).
     let outer = |v: DVec3| (v * v, DVec3::new(v.x * v.y, v.x * v.z, v.y * v.z));
     let ((da, oa), (db, ob), (dc, oc)) = (outer(a), outer(b), outer(c));

@@ -149,6 +149,33 @@ impl Ltc {
         table.horizon_clipped(crate::form_factor::polygon_vector_form_factor(&transformed))
     }
 
+    /// Integrates the lobe over an ellipse as the shaders do (`ltc_disk_integral`,
+    /// `docs/method.md` §9): the vector form factor of the ellipse transformed by M⁻¹
+    /// ([`crate::form_factor::ellipse_vector_form_factor`]), horizon-clipped as the sphere of the
+    /// same F. `centre`, `a` and `b` (conjugate half axes: a disk's orthogonal radii) relative to
+    /// the shading point in the lobe's frame; the point must be in front of the ellipse (the
+    /// caller's test).
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use ltc_fit::{form_factor::FormFactorTable, Ltc};
+    /// // A disk of radius 1 m, 1 m above the point, facing it: form factor 1/2.
+    /// let t = FormFactorTable::new(32);
+    /// let i = Ltc::IDENTITY.integrate_ellipse_clipless(DVec3::Z, DVec3::X, DVec3::Y, &t);
+    /// assert!((i - 0.5).abs() < 1e-6);
+    /// ```
+    pub fn integrate_ellipse_clipless(
+        &self,
+        centre: DVec3,
+        a: DVec3,
+        b: DVec3,
+        table: &crate::form_factor::FormFactorTable,
+    ) -> f64 {
+        let (c, a, b) =
+            (self.transform_inverse(centre), self.transform_inverse(a), self.transform_inverse(b));
+        table.horizon_clipped(crate::form_factor::ellipse_vector_form_factor(c, a, b))
+    }
+
     /// Finds the max of `eval` over directions in the plane of incidence (y = 0), by a grid and a
     /// golden-section refinement: the peak of the lobe, used by the accuracy report.
     pub fn peak_in_plane(&self) -> f64 {

@@ -3,7 +3,8 @@
 use crate::lights::{LightMix, LightType, PerType};
 
 /// The random light set of a command-line tool, as flags: a count per light type
-/// (`--lights`, `--spot-lights`, `--rect-lights`, `--directional-lights`, from the type table),
+/// (`--lights`, `--spot-lights`, `--rect-lights`, `--disk-lights`, `--directional-lights`, from
+/// the type table),
 /// `--seed`, `--light-range` and `--hide-emitters`. Flatten it into a tool's `clap::Parser`.
 ///
 /// ```
@@ -95,7 +96,8 @@ impl clap::Args for LightArgs {
 }
 
 impl LightArgs {
-    /// Names the count flags, for messages: `--lights, --spot-lights and --directional-lights`.
+    /// Names the count flags, for messages: `--lights, --spot-lights, --rect-lights,
+    /// --disk-lights and --directional-lights`.
     pub fn count_flags() -> String {
         let flags: Vec<String> = LightType::ALL.iter().map(|t| format!("--{}", t.info().cli.0)).collect();
         match flags.split_last() {

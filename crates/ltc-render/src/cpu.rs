@@ -5,6 +5,8 @@
 //! LTC in its textbook form, E·D_o(ω) with D_o from [`ltc_fit::Ltc::eval`], rather than the
 //! shaders' unnormalized-vector algebra, so the two check each other.
 
+use crate::lights::area::Planar;
+pub use crate::lights::area::{DiskLight, QuadLight};
 use crate::lights::rect::DEFAULT_AREA_SAMPLES;
 use crate::{Camera, Light, ShadingMode};
 use glam::DVec3;
@@ -100,7 +102,8 @@ pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
 }
 
 /// Computes the specular and diffuse radiance of one surface point lit by `lights` (any type:
-/// punctual lights through [`Light::incidence`], area lights through [`Light::quad`]), in a
+/// punctual lights through [`Light::incidence`], area lights through [`Light::quad`] and
+/// [`Light::disk_light`]), in a
 /// shading mode; BRDF mode samples an area light on [`DEFAULT_AREA_SAMPLES`]² cells
 /// ([`shade_with_area_samples`] for another count).
 pub fn shade(
@@ -150,6 +153,13 @@ pub fn shade_with_area_samples(
                     diff += lum * ld.ltc.integrate_polygon_clipless(&local, table);
                     continue;
                 }
+                if let Some(d) = l.disk_light() {
+                    let (sp, di) = disk_ltc_sums(s, &d, specular, diffuse);
+                    let window = area_window(l, s.position);
+                    spec += sp * window;
+                    diff += di * window;
+                    continue;
+                }
                 let (w, irradiance) = l.incidence(s.position);
                 if n.dot(w) <= 0.0 {
                     continue;
@@ -170,6 +180,13 @@ pub fn shade_with_area_samples(
                 if let Some(mut q) = l.quad() {
                     q.luminance *= area_window(l, s.position);
                     let (sp, di) = quad_brdf_sums(s, &q, area_samples);
+                    spec += sp;
+                    diff += di;
+                    continue;
+                }
+                if let Some(d) = l.disk_light() {
+                    let lum = d.luminance * area_window(l, s.position);
+                    let (sp, di) = area_brdf_sums(s, &d.planar(), lum, area_samples);
                     spec += sp;
                     diff += di;
                     continue;
@@ -224,69 +241,61 @@ pub fn shade_image(
 }
 
 /// Whether a light may light the surface point: every punctual light (their own terms test
-/// the horizon), an area light where [`QuadLight::can_light`] says so (the shaders' test, in
-/// every mode).
+/// the horizon), an area light where [`QuadLight::can_light`] or [`DiskLight::can_light`] says
+/// so (the shaders' test, in every mode).
 fn area_lights(l: &Light, s: &SurfacePoint) -> bool {
-    l.quad().is_none_or(|q| q.can_light(s.position, s.normal))
+    let rect = l.quad().is_none_or(|q| q.can_light(s.position, s.normal));
+    rect && l.disk_light().is_none_or(|d| d.can_light(s.position, s.normal))
 }
 
 /// The range window of an area light at `p`: of the distance to its centre, as the shaders'
-/// (`rect_light_window`).
+/// (`area_light_window`).
 fn area_window(l: &Light, p: DVec3) -> f64 {
     crate::lights::range_window((l.position.as_dvec3() - p).length_squared(), f64::from(l.range))
 }
 
-/// A rectangle light as the area-light functions take it: its corners in
-/// world space, counter-clockwise about its own +Z (it emits along −Z, as `EXT_lights_area`
-/// lights do), and its luminance in cd/m² (colour × intensity).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct QuadLight {
-    /// The corners, counter-clockwise about the light's +Z.
-    pub corners: [DVec3; 4],
-    /// Luminance, cd/m², per channel.
-    pub luminance: DVec3,
+/// Computes the specular and diffuse radiance of a disk light at a surface point by LTC
+/// (`docs/method.md` §9): each lobe's integral over the ellipse its M⁻¹ makes of the disk
+/// ([`ltc_fit::Ltc::integrate_ellipse_clipless`]), with the magnitudes and Fresnel factors of the
+/// point lights; nothing where the light cannot light the point ([`DiskLight::can_light`]).
+pub fn shade_disk_ltc(
+    s: &SurfacePoint,
+    d: &DiskLight,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> (DVec3, DVec3) {
+    let (sums_spec, sums_diff) = disk_ltc_sums(s, d, specular, diffuse);
+    let (nv, m) = (shading_n_dot_v(s), s.material);
+    let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
+    let f0 = m.f0();
+    let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
+    (scale * sums_spec, m.diffuse_color() * ld.magnitude * sums_diff)
 }
 
-impl QuadLight {
-    /// Makes a `width` × `height` rectangle at `centre` with its width along `x_axis` and its
-    /// emitting side towards −`z_axis` (both unit, perpendicular).
-    ///
-    /// ```
-    /// use glam::DVec3;
-    /// let q = ltc_render::cpu::QuadLight::rectangle(DVec3::Y, DVec3::X, DVec3::Y, 2.0, 1.0, DVec3::ONE);
-    /// assert_eq!(q.corners[0], DVec3::new(1.0, 1.0, -0.5));
-    /// ```
-    pub fn rectangle(
-        centre: DVec3,
-        x_axis: DVec3,
-        z_axis: DVec3,
-        width: f64,
-        height: f64,
-        luminance: DVec3,
-    ) -> Self {
-        let x = x_axis * (0.5 * width);
-        let y = z_axis.cross(x_axis) * (0.5 * height);
-        Self { corners: [centre + x + y, centre - x + y, centre - x - y, centre + x - y], luminance }
+/// The two sums of a disk light by LTC (before the resolve's factors).
+fn disk_ltc_sums(s: &SurfacePoint, d: &DiskLight, specular: &LtcTable, diffuse: &LtcTable) -> (DVec3, DVec3) {
+    let (n, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
+    if !d.can_light(s.position, n) {
+        return (DVec3::ZERO, DVec3::ZERO);
     }
+    let t1 = tangent_t1(n, s.view);
+    let t2 = n.cross(t1);
+    let local = |v: DVec3| DVec3::new(t1.dot(v), t2.dot(v), n.dot(v));
+    let (c, a, b) = (local(d.centre - s.position), local(d.radius_x), local(d.radius_y));
+    let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
+    let table = FormFactorTable::renderer();
+    (
+        d.luminance * ls.ltc.integrate_ellipse_clipless(c, a, b, table),
+        d.luminance * ld.ltc.integrate_ellipse_clipless(c, a, b, table),
+    )
+}
 
-    /// Returns the centre and the half axes along the width and the height.
-    pub fn centre_and_half_axes(&self) -> (DVec3, DVec3, DVec3) {
-        let [c0, c1, c2, _] = self.corners;
-        ((c0 + c2) * 0.5, (c0 - c1) * 0.5, (c1 - c2) * 0.5)
-    }
-
-    /// Tells whether the light can light a point `p` of normal `n`: `p` is in front of its plane
-    /// (by more than 1e-4 of its distance to the centre) and some of it is above `p`'s tangent
-    /// plane (the twin of `rect_light_sample`'s test).
-    pub fn can_light(&self, p: DVec3, n: DVec3) -> bool {
-        let (c, hx, hy) = self.centre_and_half_axes();
-        let (to_light, normal) = (c - p, hx.cross(hy));
-        let height = to_light.dot(normal);
-        let in_front =
-            height > 0.0 && height * height > 1e-8 * normal.length_squared() * to_light.length_squared();
-        let top = n.dot(to_light) + n.dot(hx).abs() + n.dot(hy).abs();
-        in_front && top > 0.0
-    }
+/// Computes the specular and diffuse radiance of a disk light at a surface point by the exact
+/// BRDF of Eq. 28 integrated over its solid angle, by the quadrature of [`shade_quad_brdf`] with
+/// its area cells on the disk by the concentric map. The CPU twin of `brdf_area_light` for a disk.
+pub fn shade_disk_brdf(s: &SurfacePoint, d: &DiskLight, n: u32) -> (DVec3, DVec3) {
+    let (spec, diff) = area_brdf_sums(s, &d.planar(), d.luminance, n);
+    (spec, s.material.diffuse_color() * diff)
 }
 
 /// Computes the specular and diffuse radiance of a quad light at a surface point by LTC
@@ -363,13 +372,19 @@ fn orthonormal_tangent(n: DVec3) -> DVec3 {
 /// [`shade_quad_brdf`]'s specular radiance and its diffuse sum before the diffuse colour (the
 /// shaders' two sums).
 fn quad_brdf_sums(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
-    let (c, hx, hy) = q.centre_and_half_axes();
+    area_brdf_sums(s, &q.planar(), q.luminance, n)
+}
+
+/// The BRDF quadrature's two sums (the diffuse one before the diffuse colour) of a planar light
+/// of luminance `luminance`: the twin of `brdf_area_light`.
+fn area_brdf_sums(s: &SurfacePoint, light: &Planar, luminance: DVec3, n: u32) -> (DVec3, DVec3) {
+    let (c, hx, hy) = (light.c, light.hx, light.hy);
     let normal = hx.cross(hy);
-    let area = 4.0 * normal.length();
+    let area = light.area();
     if area <= 0.0 {
         return (DVec3::ZERO, DVec3::ZERO);
     }
-    let z = normal * (4.0 / area);
+    let z = normal / normal.length();
     let to_centre = c - s.position;
     let (nrm, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
     let alpha = alpha_from_roughness(m.roughness);
@@ -378,7 +393,7 @@ fn quad_brdf_sums(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
         for j in 0..n {
             let (u, w) = ((f64::from(i) + 0.5) / f64::from(n), (f64::from(j) + 0.5) / f64::from(n));
             // The light's area at the cell.
-            let to = to_centre + hx * (2.0 * u - 1.0) + hy * (2.0 * w - 1.0);
+            let to = to_centre + light.point(u, w);
             let d2 = to.length_squared();
             if d2 > 0.0 {
                 let l = to / d2.sqrt();
@@ -399,8 +414,7 @@ fn quad_brdf_sums(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
             if vh > 0.0 && nr > 0.0 && toward > 0.0 {
                 let t = to_centre.dot(z) / toward;
                 let p = r * t - to_centre;
-                if t > 0.0 && p.dot(hx).abs() <= hx.length_squared() && p.dot(hy).abs() <= hy.length_squared()
-                {
+                if t > 0.0 && light.contains(p) {
                     let pdf_area = t * t / (area * toward);
                     let (f, pdf) = specular_at(s, alpha, nv, r, h, nr);
                     spec += f / (pdf_area + pdf);
@@ -409,5 +423,5 @@ fn quad_brdf_sums(s: &SurfacePoint, q: &QuadLight, n: u32) -> (DVec3, DVec3) {
         }
     }
     let cells = f64::from(n * n);
-    (q.luminance * spec / cells, q.luminance * diff / cells)
+    (luminance * spec / cells, luminance * diff / cells)
 }

@@ -1,7 +1,7 @@
 //! # ltc-render
 //!
 //! A wgpu renderer that shades many lights — point, spot and directional, every type of
-//! KHR_lights_punctual ([`Light`]) — with Linearly Transformed Cosines (Heitz et al. 2016, as
+//! KHR_lights_punctual, and the rectangle and disk area lights of `EXT_lights_area` ([`Light`]) — with Linearly Transformed Cosines (Heitz et al. 2016, as
 //! the source chapter applies them to point lights, Eq. 27), and, in the same pipeline, with the
 //! exact microfacet BRDF (Eq. 28), so both can be compared pixel for pixel and timed side by
 //! side. Renderers with their own light loop import the LTC functions as WGSL ([`composable`]).

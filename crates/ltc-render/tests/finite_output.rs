@@ -109,10 +109,13 @@ fn extremes(make: impl Fn(Vec3, Vec3, f32) -> Light) -> Vec<(String, Light)> {
 fn extreme_lights_of_every_type_give_finite_non_negative_pixels_in_every_mode_and_loop() {
     let (gpu, scene, gs, mut r) = fixture((32, 32));
     let down = Vec3::NEG_Y;
-    let kinds: [(&str, Box<MakeLight>); 3] = [
+    let kinds: [(&str, Box<MakeLight>); 6] = [
         ("point", Box::new(Light::point)),
         ("spot", Box::new(move |p, c, i| Light::spot(p, down, c, i, 0.0, 1.5))),
         ("spot, zero cone", Box::new(move |p, c, i| Light::spot(p, down, c, i, 0.0, 0.0))),
+        ("rect", Box::new(move |p, c, i| Light::rect(p, down, Vec3::X, 0.5, 0.3, c, i))),
+        ("rect, 1e6 m wide", Box::new(move |p, c, i| Light::rect(p, down, Vec3::X, 1e6, 1e6, c, i))),
+        ("disk", Box::new(move |p, c, i| Light::disk(p, down, 0.3, c, i))),
     ];
     for (kind, make) in &kinds {
         let all = extremes(make);

@@ -165,6 +165,8 @@ fn ext_lights_area_rectangles_are_placed_by_their_nodes() {
     let mut w = GltfWriter::default();
     let (p, n, _, i) = quad();
     let (pos, nor, idx) = (w.floats(&p, "VEC3"), w.floats(&n, "VEC3"), w.indices(&i, 16));
+    // A quarter turn about z: (0, 0, sin 45°, cos 45°).
+    let quarter = std::f64::consts::FRAC_1_SQRT_2;
     let root = json!({
         "scene": 0,
         "scenes": [{ "nodes": [0, 1, 2, 3, 4] }],
@@ -178,7 +180,7 @@ fn ext_lights_area_rectangles_are_placed_by_their_nodes() {
             { "camera": 0, "translation": [0.0, 0.0, 2.6] },
             // Above the quad, facing it along its -Z (the quad faces +z), turned a quarter about
             // z (its width along +y), scaled by 2 (the largest |component|).
-            { "translation": [0.2, 0.1, 0.8], "rotation": [0.0, 0.0, 0.70710678, 0.70710678], "scale": [2.0, -1.0, 1.0],
+            { "translation": [0.2, 0.1, 0.8], "rotation": [0.0, 0.0, quarter, quarter], "scale": [2.0, -1.0, 1.0],
               "extensions": { "EXT_lights_area": { "light": 0 } } },
             { "extensions": { "EXT_lights_area": { "light": 1 } } },
             { "extensions": { "EXT_lights_area": { "light": 7 } } },

@@ -24,7 +24,7 @@ struct Args {
     #[arg(long, default_value_t = 256)]
     height: u32,
     /// A glTF 2.0 scene (.gltf or .glb) instead of the built-in sphere grid; its lights
-    /// (KHR_lights_punctual: point, spot, directional; EXT_lights_area: rect) are added to the random ones.
+    /// (KHR_lights_punctual: point, spot, directional; EXT_lights_area: rect, disk) are added to the random ones.
     #[arg(long)]
     scene: Option<PathBuf>,
     #[command(flatten)]

@@ -1,5 +1,5 @@
 //! glTF's draft `EXT_lights_area` (KhronosGroup/glTF, extensions/2.0/Vendor/EXT_lights_area):
-//! one-sided rectangle lights of uniform luminance, defined in the root extension's `lights`
+//! one-sided rectangle and disk lights of uniform luminance, defined in the root extension's `lights`
 //! array and placed by the nodes that name one. The gltf crate does not know the extension; its
 //! JSON is read here.
 
@@ -78,7 +78,11 @@ pub(super) fn place(defs: &[AreaLightDef], index: &Value, world: Mat4) -> Result
     let size = def.size * scale;
     let light = match def.kind.as_str() {
         "rect" => Light::rect(position, direction, x_axis, size * def.aspect, size, def.color, def.intensity),
-        other => return Err(format!("{name} has type '{other}' (rect expected); the light is not drawn")),
+        // `size` is a disk's diameter.
+        "disk" => Light::disk(position, direction, 0.5 * size, def.color, def.intensity),
+        other => {
+            return Err(format!("{name} has type '{other}' (rect or disk expected); the light is not drawn"))
+        }
     };
     light.validate().map_err(|e| format!("{name}: {e}; the light is not drawn"))?;
     Ok(light)

@@ -1,7 +1,7 @@
 //! glTF 2.0 scenes (`.gltf` with external or embedded buffers and images, and `.glb`) as
 //! [`Scene`]s: meshes, metallic-roughness materials with their textures (TEXCOORD_0 or
 //! TEXCOORD_1, through `KHR_texture_transform`), every `KHR_lights_punctual` light (point, spot,
-//! directional), the rectangle lights of the draft `EXT_lights_area` and the first camera
+//! directional), the rectangle and disk lights of the draft `EXT_lights_area` and the first camera
 //! (perspective or orthographic).
 //!
 //! A bad file gives one [`GltfError`] that names the file and the problem; what can still be

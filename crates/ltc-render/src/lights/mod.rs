@@ -2,13 +2,15 @@
 //! ([`LightType`]: one module per type, each beside its WGSL module in `shaders/lights/`), their
 //! GPU layout and their JSON names.
 //!
-//! A light type is [`point`], [`spot`], [`rect`] or [`directional`]: its constructor, its GPU
+//! A light type is [`point`], [`spot`], [`rect`], [`disk`] or [`directional`]: its constructor, its GPU
 //! shape entry, its CPU twin of the shaders' geometry ([`Light::incidence`]) and its entry of the
 //! type table (name, WGSL code, whether it is clustered, its WGSL module). Everything else — the
 //! light set, the light assignment, the lighting loop, the ISA report, the CLI, the viewer and
 //! the sweep — iterates over [`LightType::ALL`].
 
+pub mod area;
 pub mod directional;
+pub mod disk;
 pub mod point;
 pub mod rect;
 pub mod spot;
@@ -18,7 +20,7 @@ use glam::{DVec3, Vec3};
 pub(crate) use spot::cone_in_domain;
 
 /// The type of a light, with its type's own parameters (KHR_lights_punctual's `type` and `spot`,
-/// `EXT_lights_area`'s `rect`).
+/// `EXT_lights_area`'s `rect` and `disk`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum LightKind {
     /// A point light ([`point`]): intensity in candela, E = I/d².
@@ -43,6 +45,12 @@ pub enum LightKind {
         /// Height in metres, along its local +Y (−direction × `x_axis`).
         height: f32,
     },
+    /// A one-sided disk light ([`disk`]) of uniform luminance (cd/m²), centred at the light's
+    /// position and emitting along its direction.
+    Disk {
+        /// Radius in metres.
+        radius: f32,
+    },
     /// A directional light ([`directional`]): illuminance in lux along its direction, no
     /// distance falloff, no range, no position.
     Directional,
@@ -55,6 +63,7 @@ impl LightKind {
             LightKind::Point => LightType::Point,
             LightKind::Spot { .. } => LightType::Spot,
             LightKind::Rect { .. } => LightType::Rect,
+            LightKind::Disk { .. } => LightType::Disk,
             LightKind::Directional => LightType::Directional,
         }
     }
@@ -65,7 +74,7 @@ impl LightKind {
 /// ```
 /// use ltc_render::LightType;
 /// let names: Vec<&str> = LightType::ALL.iter().map(|t| t.name()).collect();
-/// assert_eq!(names, ["point", "spot", "rect", "directional"]);
+/// assert_eq!(names, ["point", "spot", "rect", "disk", "directional"]);
 /// assert!(LightType::Spot.is_clustered() && !LightType::Directional.is_clustered());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -76,8 +85,10 @@ pub enum LightType {
     Spot = 1,
     /// [`rect`].
     Rect = 2,
+    /// [`disk`].
+    Disk = 3,
     /// [`directional`].
-    Directional = 3,
+    Directional = 4,
 }
 
 /// What the renderer knows of a light type: the one table that every layer iterates over.
@@ -98,7 +109,8 @@ pub(crate) struct LightTypeInfo {
 }
 
 /// The type table, in [`LightType`] order.
-const TYPES: [LightTypeInfo; LightType::COUNT] = [point::TYPE, spot::TYPE, rect::TYPE, directional::TYPE];
+const TYPES: [LightTypeInfo; LightType::COUNT] =
+    [point::TYPE, spot::TYPE, rect::TYPE, disk::TYPE, directional::TYPE];
 
 // The clustered types come first in the type order: the cluster lists hold the lights at the
 // start of the light list, and the shaders tell a clustered type by its code
@@ -116,8 +128,8 @@ const _: () = {
 
 impl LightType {
     /// Every light type, in the order a light set keeps them.
-    pub const ALL: [LightType; 4] =
-        [LightType::Point, LightType::Spot, LightType::Rect, LightType::Directional];
+    pub const ALL: [LightType; 5] =
+        [LightType::Point, LightType::Spot, LightType::Rect, LightType::Disk, LightType::Directional];
 
     /// The number of light types.
     pub const COUNT: usize = Self::ALL.len();
@@ -127,7 +139,7 @@ impl LightType {
         self as u32
     }
 
-    /// Returns the glTF name of the type: `point`, `spot`, `rect` or `directional`.
+    /// Returns the glTF name of the type: `point`, `spot`, `rect`, `disk` or `directional`.
     pub fn name(self) -> &'static str {
         self.info().name
     }
@@ -146,7 +158,7 @@ impl LightType {
     /// Tells whether the type's lights have an area (luminance in cd/m² as their intensity;
     /// LTC mode integrates over them, BRDF mode samples them).
     pub fn is_area(self) -> bool {
-        self == LightType::Rect
+        matches!(self, LightType::Rect | LightType::Disk)
     }
 
     /// Counts the clustered types (they come first in the type order): the cluster lists'
@@ -353,6 +365,7 @@ impl Light {
             LightKind::Rect { x_axis, width, height } => {
                 rect::validate(x_axis, width, height, self.direction)?
             }
+            LightKind::Disk { radius } => disk::validate(radius)?,
             LightKind::Point | LightKind::Directional => {}
         }
         Ok(())
@@ -418,6 +431,7 @@ impl Light {
     pub fn area(&self) -> f32 {
         match self.kind {
             LightKind::Rect { width, height, .. } => width * height,
+            LightKind::Disk { radius } => disk::area(radius) as f32,
             _ => 1.0,
         }
     }
@@ -436,6 +450,7 @@ impl Light {
             LightKind::Rect { x_axis, width, height } => {
                 LightKind::Rect { x_axis, width: width * k, height: height * k }
             }
+            LightKind::Disk { radius } => LightKind::Disk { radius: radius * k },
             other => other,
         };
         Self { kind, ..self }
@@ -446,16 +461,27 @@ impl Light {
     pub fn half_extent(&self) -> f32 {
         match self.kind {
             LightKind::Rect { width, height, .. } => 0.5 * width.hypot(height),
+            LightKind::Disk { radius } => radius,
             _ => 0.0,
         }
     }
 
-    /// Returns an area light as a quad of world-space corners and luminance, for the CPU's
+    /// Returns a rectangle light as a quad of world-space corners and luminance, for the CPU's
     /// area-light functions ([`crate::cpu::shade_quad_ltc`], [`crate::cpu::shade_quad_brdf`]);
-    /// `None` for a punctual light.
-    pub fn quad(&self) -> Option<crate::cpu::QuadLight> {
+    /// `None` for the other types.
+    pub fn quad(&self) -> Option<area::QuadLight> {
         match self.kind {
             LightKind::Rect { x_axis, width, height } => Some(rect::quad(self, x_axis, width, height)),
+            _ => None,
+        }
+    }
+
+    /// Returns a disk light as its centre, radii and luminance, for the CPU's area-light
+    /// functions ([`crate::cpu::shade_disk_ltc`], [`crate::cpu::shade_disk_brdf`]); `None` for the
+    /// other types.
+    pub fn disk_light(&self) -> Option<area::DiskLight> {
+        match self.kind {
+            LightKind::Disk { radius } => Some(disk::disk(self, radius)),
             _ => None,
         }
     }
@@ -478,6 +504,7 @@ impl Light {
                 spot::incidence(self, p, inner_cone_angle, outer_cone_angle)
             }
             LightKind::Rect { .. } => rect::incidence(self, p, f64::from(self.area())),
+            LightKind::Disk { radius } => rect::incidence(self, p, disk::area(radius)),
             LightKind::Directional => directional::incidence(self),
         }
     }
@@ -492,7 +519,8 @@ impl Light {
 /// A light as JSON, in the KHR_lights_punctual vocabulary (`type`, `color`, `intensity`,
 /// `range`, `spot.innerConeAngle` / `outerConeAngle`), with its world `position` and `direction`;
 /// an area light's `intensity` is its luminance (nits), `direction` its unit emitting normal,
-/// and a rectangle's size is `x_axis` (unit, along the width), `width` and `height`.
+/// a rectangle's size is `x_axis` (unit, along the width), `width` and `height`, a disk's its
+/// `radius`.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
 struct KhrLight {
@@ -514,6 +542,8 @@ struct KhrLight {
     width: Option<f32>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     height: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    radius: Option<f32>,
 }
 
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
@@ -553,6 +583,10 @@ impl From<Light> for KhrLight {
             x_axis,
             width,
             height,
+            radius: match l.kind {
+                LightKind::Disk { radius } => Some(radius),
+                _ => None,
+            },
         }
     }
 }
@@ -580,6 +614,10 @@ impl TryFrom<KhrLight> for Light {
                 let size = |v: Option<f32>, name| v.ok_or(format!("a rect light without its `{name}`"));
                 let (width, height) = (size(k.width, "width")?, size(k.height, "height")?);
                 Light::rect(position, direction, x_axis, width, height, color, k.intensity)
+            }
+            LightType::Disk => {
+                let radius = k.radius.ok_or("a disk light without its `radius`")?;
+                Light::disk(position, direction, radius, color, k.intensity)
             }
             LightType::Directional => return Ok(Light::directional(direction, color, k.intensity)),
         };
@@ -664,8 +702,8 @@ impl From<&Light> for GpuLight {
 
 /// The shape entry of a light, beside its [`GpuLight`] (two vec4, the same index; `LightShape`
 /// in `lights.wgsl`): the type's own ([`spot`]: the scaled axis and the cone offset, then zero;
-/// [`directional`]: the unit direction, then zero; [`rect`]: its two half axes); zero for a point
-/// light.
+/// [`directional`]: the unit direction, then zero; [`rect`]: its two half axes; [`disk`]: two
+/// orthogonal radii); zero for a point light.
 pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
     match l.kind {
         LightKind::Point => [[0.0; 4]; 2],
@@ -673,21 +711,24 @@ pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
             [spot::gpu_cone(l.direction, inner_cone_angle, outer_cone_angle), [0.0; 4]]
         }
         LightKind::Rect { x_axis, width, height } => rect::gpu_shape(l.direction, x_axis, width, height),
+        LightKind::Disk { radius } => disk::gpu_shape(l.direction, radius),
         LightKind::Directional => [directional::gpu_cone(l.direction), [0.0; 4]],
     }
 }
 
 /// An area light's surface as the G-buffer pass draws it (`EmitterIn` in `gbuffer.wgsl`): its
-/// centre, half axes, and colour × luminance with its shape's code; `None` for a punctual light.
+/// centre, half axes, and colour × luminance with its shape's code (0 a rectangle, 1 a disk);
+/// `None` for a punctual light.
 pub(crate) fn gpu_emitter(l: &Light) -> Option<[[f32; 4]; 4]> {
-    match l.kind {
+    let ([x, y], shape) = match l.kind {
         LightKind::Rect { x_axis, width, height } => {
-            let [x, y] = rect::gpu_shape(l.direction, x_axis, width, height);
-            let lum = l.color * l.intensity;
-            Some([[l.position.x, l.position.y, l.position.z, 1.0], x, y, [lum.x, lum.y, lum.z, 0.0]])
+            (rect::gpu_shape(l.direction, x_axis, width, height), 0.0)
         }
-        _ => None,
-    }
+        LightKind::Disk { radius } => (disk::gpu_shape(l.direction, radius), 1.0),
+        _ => return None,
+    };
+    let lum = l.color * l.intensity;
+    Some([[l.position.x, l.position.y, l.position.z, 1.0], x, y, [lum.x, lum.y, lum.z, shape]])
 }
 
 #[cfg(test)]
@@ -701,6 +742,7 @@ mod tests {
             Light::spot(Vec3::Y, Vec3::NEG_Y, Vec3::new(1.0, 0.5, 0.25), 8.0, 0.1, 0.6),
             Light::directional(Vec3::NEG_Y, Vec3::ONE, 2.0),
             Light::rect(Vec3::Y, Vec3::NEG_Y, Vec3::Z, 0.5, 0.25, Vec3::ONE, 40.0).with_range(3.0),
+            Light::disk(Vec3::X, Vec3::NEG_X, 0.2, Vec3::ONE, 30.0),
         ];
         let json = serde_json::to_value(lights).expect("serialises");
         assert_eq!(json[1]["type"], "spot");
@@ -709,6 +751,10 @@ mod tests {
         assert!(json[2].get("position").is_none() && json[2].get("range").is_none());
         assert_eq!((json[3]["type"].as_str(), json[3]["width"].as_f64()), (Some("rect"), Some(0.5)));
         assert_eq!(json[3]["x_axis"], serde_json::json!([0.0, 0.0, 1.0]));
+        assert_eq!(
+            (json[4]["type"].as_str(), json[4]["radius"].as_f64().map(|r| r as f32)),
+            (Some("disk"), Some(0.2))
+        );
         let back: Vec<Light> = serde_json::from_value(json).expect("deserialises");
         assert_eq!(back, lights);
         let bad = serde_json::from_str::<Light>(r#"{"type":"area","color":[1,1,1],"intensity":1}"#);

@@ -5,8 +5,8 @@
 //! (`docs/method.md`, §9); BRDF mode integrates the exact BRDF over its area by the midpoint rule
 //! on n × n cells ([`DEFAULT_AREA_SAMPLES`]), the reference.
 
+use super::area::QuadLight;
 use super::{range_window, InvalidLight, Light, LightKind, LightTypeInfo};
-use crate::cpu::QuadLight;
 use glam::{DVec3, Vec3};
 
 /// The rectangle light's entry of the type table.
@@ -18,7 +18,7 @@ pub(super) const TYPE: LightTypeInfo = LightTypeInfo {
     cli: (
         "rect-lights",
         "0",
-        "Number of random rectangle lights (0.1-0.5 m sides, each facing a random point of the scene; they share the random lights' total intensity with the point and spot lights)",
+        "Number of random rectangle lights (0.1-0.5 m sides, each facing a random point of the scene; they share the random lights' total intensity with the point, spot and disk lights)",
     ),
 };
 
@@ -109,8 +109,8 @@ pub(super) fn quad(light: &Light, x_axis: Vec3, width: f32, height: f32) -> Quad
     )
 }
 
-/// The area light's point-light equivalent at `p` (the CPU twin of the floor's term,
-/// `rect_light_floor`): the unit direction to its centre and L A cos θ′ / d², θ′ the angle from
+/// The area light's point-light equivalent at `p` (the CPU twin of the floor's term in
+/// `shade_area`, shading.wgsl): the unit direction to its centre and L A cos θ′ / d², θ′ the angle from
 /// its emitting normal, times the range window; nothing behind it.
 pub(super) fn incidence(light: &Light, p: DVec3, area: f64) -> (DVec3, f64) {
     let d = light.position.as_dvec3() - p;

@@ -65,7 +65,7 @@ fn random_of_type(
     rng: &mut SplitMix64,
 ) -> Vec<Light> {
     let (min, max) = scene.light_bounds;
-    let local = mix[LightType::Point] + mix[LightType::Spot] + mix[LightType::Rect];
+    let local = mix[LightType::Point] + mix[LightType::Spot] + mix[LightType::Rect] + mix[LightType::Disk];
     let per = if local == 0 { 0.0 } else { scene.light_intensity / local as f32 };
     match t {
         LightType::Point => random_points(seed, mix[t], scene.light_bounds, per),
@@ -110,6 +110,22 @@ fn random_of_type(
                 })
                 .collect()
         }
+        LightType::Disk => {
+            // Its own generator, as the rectangles'.
+            let mut r = SplitMix64::new(seed ^ 0x0000_d15c);
+            let target = scene.bounds().unwrap_or(Bounds { min, max });
+            random_points(seed ^ 0x0000_d15c, mix[t], scene.light_bounds, per)
+                .into_iter()
+                .map(|l| {
+                    let radius = 0.05 + 0.2 * r.next_f32();
+                    let aim = target.min
+                        + (target.max - target.min) * Vec3::new(r.next_f32(), r.next_f32(), r.next_f32());
+                    let dir = (aim - l.position).try_normalize().unwrap_or(Vec3::NEG_Y);
+                    let area = std::f32::consts::PI * radius * radius;
+                    Light::disk(l.position, dir, radius, l.color, l.intensity / area)
+                })
+                .collect()
+        }
         LightType::Directional => {
             let half_diagonal2 = ((max - min) * 0.5).length_squared().max(1e-12);
             let n = mix[t];
@@ -137,9 +153,10 @@ impl Scene {
     /// [`Scene::light_bounds`] with saturated random hues, sharing [`Scene::light_intensity`]
     /// (candela), so images stay exposed alike at every count; each spot light is aimed at a
     /// random point of the scene's bounds with an outer cone of 20°–50° and an inner cone of
-    /// 0–80 % of it; rectangle lights have sides of 0.1–0.5 m, face a random point of the
-    /// scene's bounds, turned by a random angle about that direction, each of the luminance that
-    /// makes luminance × area the point lights' share; directional lights shine from above
+    /// 0–80 % of it; rectangle lights have sides of 0.1–0.5 m and disk lights diameters of
+    /// 0.1–0.5 m, each facing a random point of the scene's bounds (a rectangle turned by a
+    /// random angle about that direction), of the luminance that makes luminance × area the
+    /// point lights' share; directional lights shine from above
     /// (30°–75° elevation), sharing an
     /// illuminance of light_intensity / (half the light box's diagonal)² lux. The same seed
     /// gives the same lights; a type's lights do not depend on the count of the types after it.

@@ -40,6 +40,19 @@ pub fn check_twin(
     light_loop: LightLoop,
     name: &str,
 ) {
+    check_twin_within(gpu, scene, lights, mode, light_loop, name, 1e-3);
+}
+
+/// [`check_twin`] with another relative tolerance per pixel and channel.
+pub fn check_twin_within(
+    gpu: &GpuContext,
+    scene: &Scene,
+    lights: &[Light],
+    mode: ShadingMode,
+    light_loop: LightLoop,
+    name: &str,
+    tolerance: f64,
+) {
     let size = (96, 64);
     let mut r =
         Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
@@ -80,9 +93,9 @@ pub fn check_twin(
                 }
             }
         }
-        if worst.0 > 1e-3 {
+        if worst.0 > tolerance {
             let msg = save_failure(&format!("{name}-{view:?}"), size, &got, &want);
-            panic!("{name} {view:?}: relative error {} at pixel {} > 1e-3; {msg}", worst.0, worst.1);
+            panic!("{name} {view:?}: relative error {} at pixel {} > {tolerance}; {msg}", worst.0, worst.1);
         }
     }
     gpu.check().expect("no validation error");

@@ -1,14 +1,15 @@
-//! Rectangle lights (`EXT_lights_area`'s `rect`) through the renderer, in every shading mode and
-//! both light loops: the GPU against its CPU twin, clustered against brute force with the
-//! one-sided light's plane culling, LTC against the exact BRDF, a tiny rectangle against the
-//! point light it tends to, and hostile placements (across the surface, touching it, of zero
-//! size, at grazing views) with no NaN, no negative value and nothing from behind a light.
+//! Area lights (`EXT_lights_area`'s `rect` and `disk`) through the renderer, in every shading
+//! mode and both light loops: the GPU against its CPU twin, clustered against brute force with
+//! the one-sided lights' plane culling, LTC against the exact BRDF per shape, a tiny rectangle and
+//! a tiny disk against the point light they tend to, hostile placements (across the surface,
+//! touching it, of zero size, at grazing views) with no NaN, no negative value and nothing from
+//! behind a light, and the lights' own surfaces in the frame.
 
 #[allow(dead_code)]
 mod common;
 
 use common::assert_clustered_equals_brute_force;
-use common::twin::check_twin;
+use common::twin::check_twin_within;
 use glam::Vec3;
 use ltc_render::{
     FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, LightType, Scene,
@@ -24,30 +25,38 @@ fn settings(mode: ShadingMode, light_loop: LightLoop) -> FrameSettings {
 }
 
 #[test]
-fn gpu_matches_the_cpu_twin_for_rectangle_lights_in_every_mode_and_loop() {
+fn gpu_matches_the_cpu_twin_for_area_lights_in_every_mode_and_loop() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
-    let rects = scene.random_lights(3, LightMix::of(LightType::Rect, 24));
+    let rects = scene.random_lights(3, LightMix::of(LightType::Rect, 8));
+    let disks = scene.random_lights(5, LightMix::of(LightType::Disk, 8));
     let mixed: Vec<Light> = scene
         .random_lights(
             4,
-            LightMix::of(LightType::Rect, 12).with(LightType::Point, 12).with(LightType::Spot, 6),
+            LightMix::of(LightType::Rect, 6)
+                .with(LightType::Disk, 6)
+                .with(LightType::Point, 12)
+                .with(LightType::Spot, 6),
         )
         .into_iter()
         .map(|l| l.with_range(3.0))
         .collect();
-    for (name, lights) in [("rects", rects), ("mixed-ranges", mixed)] {
+    // The rectangles alone, the disks alone, and both with punctual lights and ranges.
+    for (name, lights) in [("rects", rects), ("disks", disks), ("mixed-ranges", mixed)] {
         for &mode in ShadingMode::ALL {
             for &light_loop in LightLoop::ALL {
                 let lights: Vec<Light> =
                     lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
-                check_twin(
+                // A disk's f32 eigen-decomposition carries 1e-3 more than a polygon's edge sum.
+                let tolerance = if name == "rects" { 1e-3 } else { 2e-3 };
+                check_twin_within(
                     &gpu,
                     &scene,
                     &lights,
                     mode,
                     light_loop,
-                    &format!("rect-{name}-{}-{}", mode.name(), light_loop.name()),
+                    &format!("area-{name}-{}-{}", mode.name(), light_loop.name()),
+                    tolerance,
                 );
             }
         }
@@ -55,11 +64,11 @@ fn gpu_matches_the_cpu_twin_for_rectangle_lights_in_every_mode_and_loop() {
 }
 
 #[test]
-fn clustered_rectangle_lights_equal_brute_force_and_are_culled_by_their_plane() {
+fn clustered_area_lights_equal_brute_force_and_are_culled_by_their_plane() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let lights: Vec<Light> = scene
-        .random_lights(9, LightMix::of(LightType::Rect, 150))
+        .random_lights(9, LightMix::of(LightType::Rect, 80).with(LightType::Disk, 80))
         .into_iter()
         .map(|l| l.with_range(1.5))
         .collect();
@@ -67,7 +76,7 @@ fn clustered_rectangle_lights_equal_brute_force_and_are_culled_by_their_plane() 
     let mut r = common::renderer(&gpu, (160, 96));
     r.set_lights(&gpu.device, &lights).expect("lights");
     for &mode in ShadingMode::ALL {
-        assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, "rects");
+        assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, "area lights");
     }
     let rect_refs = r.cluster_stats().expect("stats").total;
     // The same lights as point lights of the same range reach the clusters behind the panels too.
@@ -83,7 +92,7 @@ fn clustered_rectangle_lights_equal_brute_force_and_are_culled_by_their_plane() 
     )
     .expect("points");
     let point_refs = r.cluster_stats().expect("stats").total;
-    println!("{rect_refs} cluster references as rectangles, {point_refs} as point lights");
+    println!("{rect_refs} cluster references as area lights, {point_refs} as point lights");
     assert!(
         (rect_refs as f64) < 0.8 * point_refs as f64,
         "one-sided lights reach {rect_refs} clusters, spheres {point_refs}"
@@ -91,16 +100,22 @@ fn clustered_rectangle_lights_equal_brute_force_and_are_culled_by_their_plane() 
     gpu.check().expect("no validation error");
 }
 
-/// The error of LTC against the exact BRDF over 100 rectangles of 0.1–0.5 m on the built-in
-/// scene, the reference at 24 × 24 cells per light (the default quadrature's distance from it is
-/// the other figure printed).
+/// The error of LTC against the exact BRDF over 100 lights of one shape sized 0.1–0.5 m on the
+/// built-in scene, the reference at 24 × 24 cells per light (the default quadrature's distance
+/// from it is the other figure printed).
 #[test]
-fn ltc_rectangles_are_within_three_percent_of_the_exact_brdf() {
+fn ltc_area_lights_are_within_three_percent_of_the_exact_brdf() {
+    for shape in [LightType::Rect, LightType::Disk] {
+        ltc_against_brdf(shape);
+    }
+}
+
+fn ltc_against_brdf(shape: LightType) {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = common::renderer(&gpu, (128, 128));
-    r.set_lights(&gpu.device, &scene.random_lights(1, LightMix::of(LightType::Rect, 100))).expect("lights");
+    r.set_lights(&gpu.device, &scene.random_lights(1, LightMix::of(shape, 100))).expect("lights");
     let frame = |r: &mut ltc_render::Renderer, mode, view| {
         let s = FrameSettings {
             output: ltc_render::Output { view, ..Default::default() },
@@ -126,24 +141,30 @@ fn ltc_rectangles_are_within_three_percent_of_the_exact_brdf() {
         d / n.max(1e-30)
     };
     let (total, spec, quadrature) = (rel(&ltc, &brdf), rel(&ltc_spec, &brdf_spec), rel(&default_brdf, &brdf));
-    println!("relL1 LTC vs BRDF (24² cells): total {total:.4}, specular {spec:.4}; default BRDF quadrature vs 24²: {quadrature:.4}");
-    assert!(total <= 0.03, "relL1 {total} > 0.03");
-    assert!(quadrature <= 0.005, "the default quadrature is {quadrature} from the converged one");
+    let name = shape.name();
+    println!(
+        "{name}: relL1 LTC vs BRDF (24² cells): total {total:.4}, specular {spec:.4}; default BRDF quadrature vs 24²: {quadrature:.4}"
+    );
+    assert!(total <= 0.03, "{name}: relL1 {total} > 0.03");
+    assert!(quadrature <= 0.005, "{name}: the default quadrature is {quadrature} from the converged one");
     gpu.check().expect("no validation error");
 }
 
-/// A small square far from the surface is the point light of L A cos θ′ at its centre, in LTC
-/// and BRDF mode.
+/// A small square, and a disk of radius 1 mm, far from the surface are the point light of
+/// L A cos θ′ at their centre, in LTC and BRDF mode.
 #[test]
-fn a_tiny_rectangle_is_the_point_light_it_tends_to() {
+fn a_tiny_rectangle_and_a_tiny_disk_are_the_point_light_they_tend_to() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = common::renderer(&gpu, (96, 64));
-    let (centre, side, luminance) = (Vec3::new(0.3, 2.0, 1.0), 2e-3f32, 5e5f32);
+    let (centre, luminance) = (Vec3::new(0.3, 2.0, 1.0), 5e5f32);
     let dir = (Vec3::new(0.0, 0.0, 0.0) - centre).normalize();
-    let panel = Light::rect(centre, dir, Vec3::X, side, side, Vec3::ONE, luminance);
-    for mode in [ShadingMode::Ltc, ShadingMode::Brdf] {
+    let square = Light::rect(centre, dir, Vec3::X, 2e-3, 2e-3, Vec3::ONE, luminance);
+    let disk = Light::disk(centre, dir, 1e-3, Vec3::ONE, luminance);
+    let cases = [square, disk].into_iter().flat_map(|p| [(p, ShadingMode::Ltc), (p, ShadingMode::Brdf)]);
+    for (panel, mode) in cases {
+        let shape = panel.kind.light_type().name();
         let image = |r: &mut ltc_render::Renderer, lights: &[Light]| {
             r.set_lights(&gpu.device, lights).expect("lights");
             r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::BruteForce))
@@ -154,7 +175,7 @@ fn a_tiny_rectangle_is_the_point_light_it_tends_to() {
         // Each pixel sees the panel at its own angle θ′; a point light of the on-axis intensity
         // times the pixel's cos θ′ is its limit.
         let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
-        let point = image(&mut r, &[Light::point(centre, Vec3::ONE, luminance * side * side)]);
+        let point = image(&mut r, &[Light::point(centre, Vec3::ONE, luminance * panel.area())]);
         let (mut d, mut n) = (0.0f64, 0.0f64);
         for y in 0..g.height {
             for x in 0..g.width {
@@ -169,8 +190,8 @@ fn a_tiny_rectangle_is_the_point_light_it_tends_to() {
             }
         }
         let e = d / n.max(1e-30);
-        println!("{mode:?}: a {side} m square against its point light: relL1 {e:.5}");
-        assert!(e <= 0.005, "{mode:?}: relL1 {e}");
+        println!("{mode:?}: a tiny {shape} against its point light: relL1 {e:.5}");
+        assert!(e <= 0.005, "{shape} {mode:?}: relL1 {e}");
     }
     gpu.check().expect("no validation error");
 }
@@ -190,6 +211,12 @@ fn hostile_rectangles_give_finite_non_negative_light_and_none_from_behind() {
         // Inside a sphere of the grid, and a large one right above the grid.
         Light::rect(Vec3::new(-3.0, 0.4, -1.5), Vec3::NEG_Y, Vec3::X, 0.1, 0.1, w, 50.0),
         Light::rect(Vec3::new(0.0, 0.9, 0.0), Vec3::NEG_Y, Vec3::X, 6.0, 4.0, w, 2.0),
+        // Disks: across the plane, on it facing up, of zero radius, large and near, grazing.
+        Light::disk(Vec3::new(-1.5, 0.0, 0.5), Vec3::X, 0.4, w, 20.0),
+        Light::disk(Vec3::new(1.5, 0.0, -0.5), Vec3::Y, 0.3, w, 20.0),
+        Light::disk(Vec3::new(0.5, 1.0, 0.5), Vec3::NEG_Y, 0.0, w, 20.0),
+        Light::disk(Vec3::new(0.0, 0.7, 1.0), Vec3::NEG_Y, 3.0, w, 2.0),
+        Light::disk(Vec3::new(2.0, 0.01, 2.0), Vec3::new(-1.0, -0.001, 0.0), 0.5, w, 20.0),
     ];
     for (name, eye) in [("default", scene.camera.position), ("grazing", Vec3::new(0.0, 0.05, 6.0))] {
         scene.camera.position = eye;
@@ -217,7 +244,8 @@ fn hostile_rectangles_give_finite_non_negative_light_and_none_from_behind() {
         }
         // Nothing from behind: a panel above the grid facing up lights no point below it.
         let up = Light::rect(Vec3::new(0.0, 2.5, 0.0), Vec3::Y, Vec3::X, 3.0, 3.0, w, 50.0);
-        r.set_lights(&gpu.device, &[up]).expect("lights");
+        let disk_up = Light::disk(Vec3::new(0.5, 2.5, 0.5), Vec3::Y, 1.5, w, 50.0);
+        r.set_lights(&gpu.device, &[up, disk_up]).expect("lights");
         for &mode in ShadingMode::ALL {
             r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::Clustered))
                 .expect("render");
@@ -246,8 +274,14 @@ fn a_panel_is_drawn_with_its_luminance_unless_hidden() {
     let colour = Vec3::new(1.0, 0.5, 0.25);
     let centre = cam.position + forward * 1.5;
     let centre_pixel = (size.0 / 2 + size.0 * (size.1 / 2)) as usize;
-    for (facing, want) in [(-forward, colour * 8.0), (forward, Vec3::ZERO)] {
-        let panel = Light::rect(centre, facing, forward.cross(Vec3::Y), 0.4, 0.3, colour, 8.0);
+    let shapes =
+        [(-forward, colour * 8.0, false), (forward, Vec3::ZERO, false), (-forward, colour * 8.0, true)];
+    for (facing, want, disk) in shapes {
+        let panel = if disk {
+            Light::disk(centre, facing, 0.2, colour, 8.0)
+        } else {
+            Light::rect(centre, facing, forward.cross(Vec3::Y), 0.4, 0.3, colour, 8.0)
+        };
         r.set_lights(&gpu.device, &[panel]).expect("lights");
         for hide in [false, true] {
             let s =

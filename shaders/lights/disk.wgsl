@@ -1,0 +1,24 @@
+// The disk light of glTF's draft EXT_lights_area: a one-sided disk of uniform luminance emitting
+// towards its local -Z (docs/method.md, §9); what the planar lights share is lights/area.wgsl.
+// Its reach along a normal and its term (the shading mode's integral over it: shading.wgsl's
+// shade_disk_area). CPU twin: crates/ltc-render/src/lights/disk.rs.
+//
+// Its shape entry: a.xyz and b.xyz two orthogonal radii (its local +X and +Y times its radius);
+// a x b points along its local +Z, away from the side it lights.
+#define_import_path ltc_render::lights::disk
+
+#import ltc_render::lights::{Light, LightShape, LightSample, Sums}
+#import ltc_render::shading::{ShadingPoint, shade_disk_area}
+#import ltc_render::lights::area::area_light_sample
+
+// The light at the shading point (area_light_sample): its rim reaches |(n.a, n.b)| from its
+// centre along n.
+fn disk_light_sample(px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
+    let reach = length(vec2<f32>(dot(px.n, shape.a.xyz), dot(px.n, shape.b.xyz)));
+    return area_light_sample(px, light, shape, reach);
+}
+
+// The term of a light that reaches the point, with its window.
+fn shade_disk_light(px: ShadingPoint, s: LightSample, light: Light, shape: LightShape, acc: ptr<function, Sums>) {
+    shade_disk_area(px, light.position_range.xyz, shape.a.xyz, shape.b.xyz, light.intensity.xyz * s.window, acc);
+}
