@@ -169,11 +169,16 @@ fn fs_gbuffer(in: VertexOut, @builtin(front_facing) front: bool) -> GBuffer {
     // Half floats hold at most HALF_MAX (scene::MAX_EMISSIVE); beyond it a texel would be inf.
     let emissive = min(material.emissive_roughness.xyz * emissive_texel, vec3<f32>(HALF_MAX));
     out.emissive_occlusion = vec4<f32>(emissive, occlusion);
-    // Along the pixel's ray: from the eye, or for an orthographic camera from the view plane.
-    let to_point = in.world - camera.position.xyz;
-    let distance = select(length(to_point), dot(to_point, camera.forward.xyz), camera.forward.w > 0.5);
-    out.distance = bitcast<u32>(max(distance, 1e-30));
+    out.distance = ray_distance(in.world);
     return out;
+}
+
+// The distance target's value at a world position: its distance along the pixel's ray, from the
+// eye, or for an orthographic camera from the view plane (the f32's bits).
+fn ray_distance(world: vec3<f32>) -> u32 {
+    let to_point = world - camera.position.xyz;
+    let distance = select(length(to_point), dot(to_point, camera.forward.xyz), camera.forward.w > 0.5);
+    return bitcast<u32>(max(distance, 1e-30));
 }
 
 // ---- The area lights' own surfaces (emitters) ----
@@ -233,8 +238,6 @@ fn fs_emitter(in: EmitterOut, @builtin(front_facing) front: bool) -> GBuffer {
     out.base_metallic = vec4<f32>(0.0, 0.0, 0.0, 0.0);
     let emissive = select(vec3<f32>(0.0), min(in.luminance, vec3<f32>(HALF_MAX)), front);
     out.emissive_occlusion = vec4<f32>(emissive, 1.0);
-    let to_point = in.world - camera.position.xyz;
-    let distance = select(length(to_point), dot(to_point, camera.forward.xyz), camera.forward.w > 0.5);
-    out.distance = bitcast<u32>(max(distance, 1e-30));
+    out.distance = ray_distance(in.world);
     return out;
 }

@@ -9,7 +9,7 @@
 mod common;
 
 use common::assert_clustered_equals_brute_force;
-use common::twin::check_twin_within;
+use common::twin::{check_twin_on, twin_renderer};
 use glam::Vec3;
 use ltc_render::{
     FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, LightType, Scene,
@@ -41,16 +41,21 @@ fn gpu_matches_the_cpu_twin_for_area_lights_in_every_mode_and_loop() {
         .into_iter()
         .map(|l| l.with_range(3.0))
         .collect();
+    // One renderer for every check: its pipelines are compiled once.
+    let mut r = twin_renderer(&gpu);
     // The rectangles alone, the disks alone, and both with punctual lights and ranges.
     for (name, lights) in [("rects", rects), ("disks", disks), ("mixed-ranges", mixed)] {
         for &mode in ShadingMode::ALL {
             for &light_loop in LightLoop::ALL {
                 let lights: Vec<Light> =
                     lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
-                // A disk's f32 eigen-decomposition carries 1e-3 more than a polygon's edge sum.
-                let tolerance = if name == "rects" { 1e-3 } else { 2e-3 };
-                check_twin_within(
+                // An area light's closed form sums terms that partly cancel (a light near the
+                // horizon's edge terms, a disk's eigenvalues): f32 rounds the sum to about 1e-3
+                // of itself, twice the punctual lights' 1e-3 allowance at worst.
+                let tolerance = 2e-3;
+                check_twin_on(
                     &gpu,
+                    &mut r,
                     &scene,
                     &lights,
                     mode,

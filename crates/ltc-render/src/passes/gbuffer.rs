@@ -59,6 +59,21 @@ impl GBufferPass {
         ];
         let target =
             |format| Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL });
+        // The G-buffer's four targets and depth test, shared by the scene's pipelines and the
+        // emitters'.
+        let targets = [
+            target(NORMAL_ROUGHNESS_FORMAT),
+            target(BASE_METALLIC_FORMAT),
+            target(EMISSIVE_FORMAT),
+            target(DISTANCE_FORMAT),
+        ];
+        let depth = wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias: Default::default(),
+        };
         let pipeline = |v: MaterialVariant| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some("gbuffer"),
@@ -85,13 +100,7 @@ impl GBufferPass {
                     cull_mode: if v.double_sided { None } else { Some(wgpu::Face::Back) },
                     ..Default::default()
                 },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
+                depth_stencil: Some(depth.clone()),
                 multisample: Default::default(),
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
@@ -100,12 +109,7 @@ impl GBufferPass {
                         constants: &[("MATERIAL_FULL", f64::from(u8::from(v.full)))],
                         ..Default::default()
                     },
-                    targets: &[
-                        target(NORMAL_ROUGHNESS_FORMAT),
-                        target(BASE_METALLIC_FORMAT),
-                        target(EMISSIVE_FORMAT),
-                        target(DISTANCE_FORMAT),
-                    ],
+                    targets: &targets,
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -133,24 +137,13 @@ impl GBufferPass {
                 })],
             },
             primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
+            depth_stencil: Some(depth.clone()),
             multisample: Default::default(),
             fragment: Some(wgpu::FragmentState {
                 module: &module,
                 entry_point: Some("fs_emitter"),
                 compilation_options: Default::default(),
-                targets: &[
-                    target(NORMAL_ROUGHNESS_FORMAT),
-                    target(BASE_METALLIC_FORMAT),
-                    target(EMISSIVE_FORMAT),
-                    target(DISTANCE_FORMAT),
-                ],
+                targets: &targets,
             }),
             multiview_mask: None,
             cache: None,

@@ -53,9 +53,29 @@ pub fn check_twin_within(
     name: &str,
     tolerance: f64,
 ) {
-    let size = (96, 64);
-    let mut r =
-        Renderer::new(&gpu.device, &gpu.queue, size, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
+    let mut r = twin_renderer(gpu);
+    check_twin_on(gpu, &mut r, scene, lights, mode, light_loop, name, tolerance);
+}
+
+/// The renderer [`check_twin_on`] takes: 96 × 64. One renderer serves many checks (its
+/// pipelines are compiled once).
+pub fn twin_renderer(gpu: &GpuContext) -> Renderer {
+    Renderer::new(&gpu.device, &gpu.queue, (96, 64), wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer")
+}
+
+/// [`check_twin_within`] on a renderer of [`twin_renderer`]'s size.
+#[allow(clippy::too_many_arguments)]
+pub fn check_twin_on(
+    gpu: &GpuContext,
+    r: &mut Renderer,
+    scene: &Scene,
+    lights: &[Light],
+    mode: ShadingMode,
+    light_loop: LightLoop,
+    name: &str,
+    tolerance: f64,
+) {
+    let size = r.size();
     r.set_lights(&gpu.device, lights).expect("lights");
     let gs = GpuScene::new(&gpu.device, &gpu.queue, scene);
     // The floor has no specular lobe: only its full view is compared.
