@@ -60,6 +60,7 @@ fn child_main() -> Result<(), String> {
     let tables = ltc_render::LtcGpuTables::embedded(&gpu.device);
     eprintln!("{BEGIN}");
     let pass = ltc_render::LightingPass::new(&gpu.device, &inputs, &tables).map_err(|e| e.to_string())?;
+    pass.prepare_all();
     eprintln!("{END}");
     gpu.check().map_err(|e| e.to_string())?;
     drop(pass);

@@ -68,8 +68,13 @@ impl LightFetch {
 /// light list ([`crate::LightSet`]), all on the layouts of [`FrameInputs`].
 pub struct LightingPass {
     /// One per [`LightingPass::KERNELS`] entry, in its order, for point lights only; then the
-    /// same for light sets with other types.
-    pipelines: Vec<wgpu::ComputePipeline>,
+    /// same for light sets with other types. Each is built the first time a frame needs it
+    /// ([`LightingPass::prepare_all`] builds them all): a CPU driver takes seconds to compile the
+    /// kernels with the area lights' loops, which a frame of point lights never runs.
+    pipelines: Vec<std::sync::OnceLock<wgpu::ComputePipeline>>,
+    device: wgpu::Device,
+    layout: wgpu::PipelineLayout,
+    module: wgpu::ShaderModule,
     fetch: LightFetch,
     area_samples: u32,
 }
@@ -136,20 +141,21 @@ impl LightingPass {
             ],
             immediate_size: 0,
         });
-        let pipelines = [false, true]
-            .iter()
-            .flat_map(|&others| Self::KERNELS.iter().map(move |k| (others, k)))
-            .map(|(others, (mode, light_loop))| {
-                let constants = [
-                    (SHADING_MODE_KEY, f64::from(mode.code())),
-                    ("LIGHT_LOOP", f64::from(light_loop.code())),
-                    ("OTHER_LIGHT_TYPES", f64::from(u8::from(others))),
-                    (AREA_LIGHT_SAMPLES_KEY, f64::from(area_samples)),
-                ];
-                compute_pipeline(device, &layout, &module, "lighting", &constants)
-            })
-            .collect();
-        Ok(Self { pipelines, fetch, area_samples })
+        let pipelines = (0..2 * Self::KERNELS.len()).map(|_| std::sync::OnceLock::new()).collect();
+        let pass = Self { pipelines, device: device.clone(), layout, module, fetch, area_samples };
+        // The default kernel now, so that what a device refuses shows where the pass is made.
+        pass.pipeline(ShadingMode::Ltc, LightLoop::BruteForce, false);
+        Ok(pass)
+    }
+
+    /// Builds every pipeline now, rather than when a frame first needs it (the ISA report reads
+    /// them all from the driver).
+    pub fn prepare_all(&self) {
+        for others in [false, true] {
+            for &(mode, light_loop) in &Self::KERNELS {
+                self.pipeline(mode, light_loop, others);
+            }
+        }
     }
 
     /// Returns the light fetch its pipelines were built with.
@@ -170,7 +176,15 @@ impl LightingPass {
         other_types: bool,
     ) -> &wgpu::ComputePipeline {
         let i = Self::KERNELS.iter().position(|k| *k == (mode, light_loop)).unwrap_or(0);
-        &self.pipelines[i + usize::from(other_types) * Self::KERNELS.len()]
+        self.pipelines[i + usize::from(other_types) * Self::KERNELS.len()].get_or_init(|| {
+            let constants = [
+                (SHADING_MODE_KEY, f64::from(mode.code())),
+                ("LIGHT_LOOP", f64::from(light_loop.code())),
+                ("OTHER_LIGHT_TYPES", f64::from(u8::from(other_types))),
+                (AREA_LIGHT_SAMPLES_KEY, f64::from(self.area_samples)),
+            ];
+            compute_pipeline(&self.device, &self.layout, &self.module, "lighting", &constants)
+        })
     }
 
     /// Clears the sums and adds the lights: one dispatch per batch for the brute-force loop, one
