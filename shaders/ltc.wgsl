@@ -214,15 +214,19 @@ fn ltc_horizon_clipped(f: vec3<f32>) -> f32 {
     let inv_len = inverseSqrt(max(len2, 1e-30));
     let len = min(len2 * inv_len, 1.0);
     let n = ltc_tables.form_factor.y;
-    let last = f32(n - 1u);
-    let u = clamp((f.z * inv_len * 0.5 + 0.5) * last, 0.0, last);
-    let v = clamp((1.0 - sqrt(1.0 - len)) * last, 0.0, last);
-    let i = min(u32(u), n - 2u);
-    let j = min(u32(v), n - 2u);
-    let c = ltc_tables.nodes[ltc_tables.form_factor.x + i + (n - 1u) * j];
-    let lo = mix(c.x, c.y, u - f32(i));
-    let hi = mix(c.z, c.w, u - f32(i));
-    return len * mix(lo, hi, v - f32(j));
+    let u = saturate(f.z * inv_len * 0.5 + 0.5) * ltc_last_cell_end(n);
+    let v = saturate(1.0 - sqrt(1.0 - len)) * ltc_last_cell_end(n);
+    let c = ltc_tables.nodes[ltc_tables.form_factor.x + u32(u) + (n - 1u) * u32(v)];
+    let fu = fract(u);
+    return len * mix(mix(c.x, c.y, fu), mix(c.z, c.w, fu), fract(v));
+}
+
+// Where a table of n nodes per axis ends in node units: just short of node n - 1 (by 2^-20 of
+// the table, below f32's rounding of what is interpolated), so that a coordinate clamped to it
+// lies in a cell, the last one at most, and the cell and its fraction are u32(u) and fract(u),
+// two instructions without a clamp.
+fn ltc_last_cell_end(n: u32) -> f32 {
+    return f32(n - 1u) * 0.99999905;
 }
 
 // v transformed by M^-1 (rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]).
@@ -230,20 +234,21 @@ fn ltc_transform(m: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(m.x * v.x + m.y * v.z, v.y, m.z * v.x + m.w * v.z);
 }
 
-// One edge a -> a + e of a polygon's vector form factor, for vertices that need not be unit
-// with |a|^2 = aa, |a + e|^2 = bb: (a x e) / (|a| |b|) theta / (2 pi sin theta) (a x b = a x e),
-// theta / sin theta a polynomial in a.b on a.b >= 0 and pi / sin theta minus it at -a.b below
-// (relative error < 2e-5; ltc_fit::form_factor::theta_over_two_pi_sin).
-// Formed from the edge vector, not from two nearly equal vertices, so that the term of a short
-// edge (a small or distant light) keeps f32's relative precision.
-fn ltc_edge_vector(a: vec3<f32>, e: vec3<f32>, aa: f32, bb: f32) -> vec3<f32> {
-        // Each factor on its own: aa bb overflows f32 for a light 1e10 m away.
-    let r = inverseSqrt(max(aa, 1e-30)) * inverseSqrt(max(bb, 1e-30));
-    let x = clamp(dot(a, a + e) * r, -1.0, 1.0);
+// theta / (2 pi sin theta) of an edge whose ends make the angle theta, from x = cos(theta): a
+// polynomial in x on x >= 0, and pi / sin(theta) minus it at -x below (relative error < 2e-5;
+// ltc_fit::form_factor::theta_over_two_pi_sin).
+fn ltc_theta_over_two_pi_sin(x: f32) -> f32 {
     let y = abs(x);
     let v = 0.249995466 + y * (-0.158819105 + y * (0.120801617 + y * (-0.085673100 + y * (0.043194518 - 0.010344451 * y))));
-    let theta_sin = select(0.5 * inverseSqrt(max(1.0 - x * x, 1e-7)) - v, v, x > 0.0);
-    return cross(a, e) * (theta_sin * r);
+    return select(0.5 * inverseSqrt(max(1.0 - x * x, 1e-7)) - v, v, x > 0.0);
+}
+
+// The weight of an edge between corners of squared lengths aa, bb and dot product ab in a
+// polygon's vector form factor, theta / (2 pi sin theta) / (|a| |b|): the edge adds (a x b) times
+// it. Each length on its own: aa bb overflows f32 for a light 1e10 m away.
+fn ltc_edge_weight(aa: f32, bb: f32, ab: f32) -> f32 {
+    let r = inverseSqrt(max(aa, 1e-30)) * inverseSqrt(max(bb, 1e-30));
+    return ltc_theta_over_two_pi_sin(clamp(ab * r, -1.0, 1.0)) * r;
 }
 
 // The integral of one LTC lobe (M^-1 as LtcPixel holds it, row 2 multiplied back by alpha:
@@ -253,25 +258,41 @@ fn ltc_edge_vector(a: vec3<f32>, e: vec3<f32>, aa: f32, bb: f32) -> vec3<f32> {
 // counter-clockwise about the light's own +Z, hx x hy; it emits along -Z), for a point in front
 // of it (the caller's test: from behind, F is reversed, not 0). CPU twin:
 // ltc_fit::Ltc::integrate_polygon_clipless.
+//
+// Lambert's edge sum, written for a parallelogram: M^-1 is linear, so the transformed corners
+// are c' +- x' +- y'; their squared lengths and the neighbours' dot products are sums of the six
+// dot products of c', x', y', and the four edges' cross products are sums of c' x x', c' x y' and
+// x' x y' (the edge (c + x + y) -> (c - x + y) has (c + x + y) x (-2 x) = 2 (x x y - c x x)), so
+// F = 2 [(w2 - w0) c' x x' + (w3 - w1) c' x y' + (w0 + w1 + w2 + w3) x' x y'] for the edge
+// weights w. No corner is formed and no cross product of two nearly parallel corners, so the
+// term of a small or distant light keeps f32's relative precision.
 fn ltc_quad_integral(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -> f32 {
-    // M^-1 is linear: the transformed corners from the transformed centre and axes.
     let tc = ltc_transform(m, c);
     let x = ltc_transform(m, hx);
     let y = ltc_transform(m, hy);
-    let up = tc + y;
-    let down = tc - y;
-    let v0 = up + x;
-    let v1 = up - x;
-    let v2 = down - x;
-    let v3 = down + x;
-    let n0 = dot(v0, v0);
-    let n1 = dot(v1, v1);
-    let n2 = dot(v2, v2);
-    let n3 = dot(v3, v3);
-    // The edges v0 -> v1 -> v2 -> v3 -> v0 are -2x, -2y, 2x, 2y.
-    let f = ltc_edge_vector(v0, -2.0 * x, n0, n1) + ltc_edge_vector(v1, -2.0 * y, n1, n2)
-        + ltc_edge_vector(v2, 2.0 * x, n2, n3) + ltc_edge_vector(v3, 2.0 * y, n3, n0);
-    return ltc_horizon_clipped(f);
+    let cc = dot(tc, tc);
+    let xx = dot(x, x);
+    let yy = dot(y, y);
+    let cx = dot(tc, x);
+    let cy = dot(tc, y);
+    let xy = dot(x, y);
+    // The corners' squared lengths, |c' + x' + y'|^2, |c' - x' + y'|^2, |c' - x' - y'|^2,
+    // |c' + x' - y'|^2, and their neighbours' dot products (corner 0 with 1, 1 with 2, ...).
+    let s = cc + xx + yy;
+    let a = cx + xy;
+    let b = cx - xy;
+    let n0 = s + 2.0 * (a + cy);
+    let n1 = s + 2.0 * (cy - a);
+    let n2 = s - 2.0 * (b + cy);
+    let n3 = s + 2.0 * (b - cy);
+    let p = cc + yy - xx;
+    let q = cc + xx - yy;
+    let w0 = ltc_edge_weight(n0, n1, p + 2.0 * cy);
+    let w1 = ltc_edge_weight(n1, n2, q - 2.0 * cx);
+    let w2 = ltc_edge_weight(n2, n3, p - 2.0 * cy);
+    let w3 = ltc_edge_weight(n3, n0, q + 2.0 * cx);
+    let f = cross(tc, x) * (w2 - w0) + cross(tc, y) * (w3 - w1) + cross(x, y) * (w0 + w1 + w2 + w3);
+    return ltc_horizon_clipped(2.0 * f);
 }
 
 // A rectangle light's (specular, diffuse) weights at the pixel, for its centre and half axes in
@@ -289,35 +310,47 @@ fn ltc_quad_weights(px: LtcPixel, centre: vec3<f32>, hx: vec3<f32>, hy: vec3<f32
 }
 
 // The smallest eigenvalue of the symmetric matrix of diagonal d and off-diagonal o = (xy, xz,
-// yz): the trigonometric solution of its characteristic cubic (Smith 1961), its cosine's argument
+// yz), and the scale of its spread, 1 / p (p^2 the variance of its eigenvalues times 3/2, never 0):
+// the trigonometric solution of its characteristic cubic (Smith 1961), its cosine's argument
 // clamped into [-1, 1], so that rounding never makes it NaN (the negative discriminant of a
 // general cubic solver). CPU twin: ltc_fit::form_factor (smallest_symmetric_eigenvalue).
-fn ltc_smallest_eigenvalue(d: vec3<f32>, o: vec3<f32>) -> f32 {
+fn ltc_smallest_eigenvalue(d: vec3<f32>, o: vec3<f32>) -> vec2<f32> {
     let q = (d.x + d.y + d.z) / 3.0;
     let s = d - vec3<f32>(q);
-    let p = sqrt(max((dot(s, s) + 2.0 * dot(o, o)) / 6.0, 1e-37));
-    let inv_p = 1.0 / p;
+    let p2 = max((dot(s, s) + 2.0 * dot(o, o)) / 6.0, 1e-37);
+    let inv_p = inverseSqrt(p2);
     let b = s * inv_p;
     let c = o * inv_p;
     let det = b.x * (b.y * b.z - c.z * c.z) - c.x * (c.x * b.z - c.z * c.y) + c.y * (c.x * c.z - b.y * c.y);
-    let phi = acos(clamp(0.5 * det, -1.0, 1.0)) / 3.0;
-    return q + 2.0 * p * cos(phi + 2.0943951);
+    return vec2<f32>(q + 2.0 * p2 * inv_p * ltc_cos_third_arccos(0.5 * det), inv_p);
 }
 
-// A unit vector in the null space of the singular symmetric matrix of diagonal d and
-// off-diagonal o: the largest of its rows' three cross products.
-fn ltc_null_vector(d: vec3<f32>, o: vec3<f32>) -> vec3<f32> {
-    let r0 = vec3<f32>(d.x, o.x, o.y);
-    let r1 = vec3<f32>(o.x, d.y, o.z);
-    let r2 = vec3<f32>(o.y, o.z, d.z);
-    let c01 = cross(r0, r1);
-    let c12 = cross(r1, r2);
-    let c20 = cross(r2, r0);
-    let n01 = dot(c01, c01);
-    let n12 = dot(c12, c12);
-    let n20 = dot(c20, c20);
-    let v = select(select(c20, c12, n12 >= n20), c01, n01 >= max(n12, n20));
-    return v * inverseSqrt(max(dot(v, v), 1e-37));
+// cos(arccos(x) / 3 + 2 pi / 3), the smallest root of 4 y^3 - 3 y = x, for x in [-1, 1] (clamped):
+// a polynomial of degree 6 in sqrt(1 - x) (the root's branch point is x = 1), exact at x = 1,
+// within 1.6e-7 (ltc_fit::form_factor::cos_third_arccos): no arccosine, no cosine.
+fn ltc_cos_third_arccos(x: f32) -> f32 {
+    let s = sqrt(clamp(1.0 - x, 0.0, 2.0));
+    return -0.5 + s * (-0.408240583 + s * (0.055438825 + s * (-0.018297802 + s * (0.006726583 + s * (-0.001932781 + s * 0.000280376)))));
+}
+
+// A vector along the null space of the singular symmetric matrix of diagonal d and
+// off-diagonal o, of rank 2 and with positive nonzero eigenvalues, on the side of t: the
+// adjugate times t, adj(A) t = (its nonzero eigenvalues' product) (v.t) v for its unit null vector v
+// (one product of a matrix and a vector; no choice among cross products). Not unit: of length
+// at most about 32 |t| for the entries of P - mu I divided by p (ltc_smallest_eigenvalue), so
+// that it neither overflows nor underflows.
+fn ltc_null_vector(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec3<f32> {
+    let a00 = d.y * d.z - o.z * o.z;
+    let a11 = d.x * d.z - o.y * o.y;
+    let a22 = d.x * d.y - o.x * o.x;
+    let a01 = o.y * o.z - o.x * d.z;
+    let a02 = o.x * o.z - o.y * d.y;
+    let a12 = o.x * o.y - d.x * o.z;
+    return vec3<f32>(
+        a00 * t.x + a01 * t.y + a02 * t.z,
+        a01 * t.x + a11 * t.y + a12 * t.z,
+        a02 * t.x + a12 * t.y + a22 * t.z,
+    );
 }
 
 // The integral of one LTC lobe (M^-1 as LtcPixel holds it) over an ellipse seen from the
@@ -333,21 +366,23 @@ fn ltc_null_vector(d: vec3<f32>, o: vec3<f32>) -> vec3<f32> {
 // sphere of the same F (ltc_horizon_clipped). CPU twin:
 // ltc_fit::form_factor::ellipse_vector_form_factor, ltc_fit::Ltc::integrate_ellipse_clipless.
 fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> f32 {
-            let tc = ltc_transform(m, c);
+    let tc = ltc_transform(m, c);
     let ta = ltc_transform(m, a);
     let tb = ltc_transform(m, b);
     let d = ta * ta + tb * tb - tc * tc;
     let o = vec3<f32>(ta.x * ta.y, ta.x * ta.z, ta.y * ta.z) + vec3<f32>(tb.x * tb.y, tb.x * tb.z, tb.y * tb.z)
         - vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
-            let mu = ltc_smallest_eigenvalue(d, o);
+    let eigen = ltc_smallest_eigenvalue(d, o);
+    let mu = eigen.x;
     let det_m = dot(ta, cross(tb, tc));
     let trace = d.x + d.y + d.z;
     let minors = d.x * d.y - o.x * o.x + d.x * d.z - o.y * o.y + d.y * d.z - o.z * o.z;
-    let slope = (3.0 * mu - 2.0 * trace) * mu + minors;
-    // mu < 0 < slope wherever the ellipse is not seen edge-on (det_m = 0: no light).
-    let f = select(0.0, sqrt(clamp(det_m * det_m / max(-mu * slope, 1e-37), 0.0, 1.0)), mu < 0.0);
-    let axis = ltc_null_vector(d - vec3<f32>(mu), o);
-    return ltc_horizon_clipped(axis * select(f, -f, dot(axis, tc) < 0.0));
+    // -mu p'(mu) > 0 wherever the ellipse is not seen edge-on (det_m = 0: no light).
+    let dd = max(-mu * ((3.0 * mu - 2.0 * trace) * mu + minors), 1e-37);
+    // |F|^2, at most 1, then F = v |F| / |v|, one reciprocal square root for both.
+    let f2 = select(0.0, min(det_m * det_m, dd) / dd, mu < 0.0);
+    let v = ltc_null_vector((d - vec3<f32>(mu)) * eigen.y, o * eigen.y, tc);
+    return ltc_horizon_clipped(v * (f2 * inverseSqrt(max(f2 * dot(v, v), 1e-37))));
 }
 
 // A disk light's (specular, diffuse) weights at the pixel, for its centre and two orthogonal

@@ -17,7 +17,7 @@ use std::f64::consts::PI;
 /// (θ = π − θ′), the split of Hill and Heitz 2016 (whose rational fit, of relative error 2 × 10⁻³,
 /// this replaces: no reciprocal, and two orders of magnitude more accurate, which a light near
 /// the horizon needs, where the edges' terms of F·ẑ cancel). Its relative error is below
-/// 2 × 10⁻⁵ over every angle (tested); the shaders' `ltc_edge_vector` computes it the same way.
+/// 2 × 10⁻⁵ over every angle (tested); the shaders' `ltc_theta_over_two_pi_sin` computes it the same way.
 ///
 /// ```
 /// let exact = |x: f64| x.acos() / (2.0 * std::f64::consts::PI * (1.0 - x * x).sqrt());
@@ -39,7 +39,7 @@ pub fn theta_over_two_pi_sin(x: f64) -> f64 {
 }
 
 /// Returns one edge's term of a polygon's vector form factor, for unit vertices a → b:
-/// (a × b) θ / (2π sin θ) ([`theta_over_two_pi_sin`]). The CPU twin of `ltc_edge_vector`.
+/// (a × b) θ / (2π sin θ) ([`theta_over_two_pi_sin`]).
 pub fn edge_vector(a: DVec3, b: DVec3) -> DVec3 {
     a.cross(b) * theta_over_two_pi_sin(a.dot(b))
 }
@@ -60,6 +60,37 @@ pub fn edge_vector(a: DVec3, b: DVec3) -> DVec3 {
 pub fn polygon_vector_form_factor(vertices: &[DVec3]) -> DVec3 {
     let unit: Vec<DVec3> = vertices.iter().map(|v| v.normalize_or_zero()).collect();
     (0..unit.len()).map(|i| edge_vector(unit[i], unit[(i + 1) % unit.len()])).sum()
+}
+
+/// Returns the vector form factor of a parallelogram seen from the origin, as the shaders form it
+/// (`ltc_quad_integral`): centre `c`, half axes `x` and `y`, corners c + x + y, c − x + y,
+/// c − x − y, c + x − y in that order. The corners' squared lengths and their neighbours' dot
+/// products are sums of the six dot products of c, x, y; the edges' cross products are sums of
+/// c × x, c × y and x × y, so F = 2 [(w₂ − w₀) c × x + (w₃ − w₁) c × y + (w₀ + w₁ + w₂ + w₃) x × y]
+/// for the edge weights wᵢ = θ / (2π sin θ) / (|vᵢ||vᵢ₊₁|). No corner is formed, so a small or
+/// distant light keeps the floating point's relative precision.
+///
+/// ```
+/// use glam::DVec3;
+/// use ltc_fit::form_factor::{parallelogram_vector_form_factor, polygon_vector_form_factor};
+/// let (c, x, y) = (DVec3::new(0.3, -0.2, 1.0), DVec3::new(0.4, 0.1, 0.0), DVec3::new(0.0, 0.3, 0.2));
+/// let corners = [c + x + y, c - x + y, c - x - y, c + x - y];
+/// let d = parallelogram_vector_form_factor(c, x, y) - polygon_vector_form_factor(&corners);
+/// assert!(d.length() < 1e-12);
+/// ```
+pub fn parallelogram_vector_form_factor(c: DVec3, x: DVec3, y: DVec3) -> DVec3 {
+    let (cc, xx, yy) = (c.dot(c), x.dot(x), y.dot(y));
+    let (cx, cy, xy) = (c.dot(x), c.dot(y), x.dot(y));
+    let s = cc + xx + yy;
+    let (a, b) = (cx + xy, cx - xy);
+    let n = [s + 2.0 * (a + cy), s + 2.0 * (cy - a), s - 2.0 * (b + cy), s + 2.0 * (b - cy)];
+    let (p, q) = (cc + yy - xx, cc + xx - yy);
+    let dots = [p + 2.0 * cy, q - 2.0 * cx, p - 2.0 * cy, q + 2.0 * cx];
+    let w: [f64; 4] = std::array::from_fn(|i| {
+        let r = 1.0 / (n[i].max(1e-300).sqrt() * n[(i + 1) % 4].max(1e-300).sqrt());
+        theta_over_two_pi_sin((dots[i] * r).clamp(-1.0, 1.0)) * r
+    });
+    2.0 * (c.cross(x) * (w[2] - w[0]) + c.cross(y) * (w[3] - w[1]) + x.cross(y) * (w[0] + w[1] + w[2] + w[3]))
 }
 
 /// Returns the vector form factor of an ellipse seen from the origin: centre `c`, and half axes
@@ -102,12 +133,13 @@ pub fn ellipse_vector_form_factor(c: DVec3, a: DVec3, b: DVec3) -> DVec3 {
     let minors = d.x * d.y - o.x * o.x + d.x * d.z - o.y * o.y + d.y * d.z - o.z * o.z;
     let slope = 3.0 * mu * mu - 2.0 * trace * mu + minors;
     let f = (-(det_m * det_m) / mu / slope).max(0.0).sqrt().min(1.0);
-    symmetric_null_vector(d - DVec3::splat(mu), o, c) * f
+    symmetric_null_vector(d - DVec3::splat(mu), o, c).normalize_or_zero() * f
 }
 
 /// The smallest eigenvalue of the symmetric matrix of diagonal `d` and off-diagonal
 /// `o` = (xy, xz, yz), by the trigonometric solution of its characteristic cubic (Smith 1961),
-/// the cosine's argument clamped into [−1, 1] so that rounding never makes it NaN.
+/// its argument clamped into [−1, 1] so that rounding never makes it NaN; with the exact
+/// arccosine and cosine, where the shaders take [`cos_third_arccos`]'s polynomial.
 pub(crate) fn smallest_symmetric_eigenvalue(d: DVec3, o: DVec3) -> f64 {
     let q = (d.x + d.y + d.z) / 3.0;
     let s = d - DVec3::splat(q);
@@ -119,32 +151,45 @@ pub(crate) fn smallest_symmetric_eigenvalue(d: DVec3, o: DVec3) -> f64 {
     // det((P − qI) / p) / 2.
     let (bx, by, bz, bxy, bxz, byz) = (s.x / p, s.y / p, s.z / p, o.x / p, o.y / p, o.z / p);
     let det = bx * (by * bz - byz * byz) - bxy * (bxy * bz - byz * bxz) + bxz * (bxy * byz - by * bxz);
-    let phi = (0.5 * det).clamp(-1.0, 1.0).acos() / 3.0;
-    q + 2.0 * p * (phi + 2.0 * PI / 3.0).cos()
+    q + 2.0 * p * ((0.5 * det).clamp(-1.0, 1.0).acos() / 3.0 + 2.0 * PI / 3.0).cos()
 }
 
-/// A unit vector in the null space of the singular symmetric matrix of diagonal `d` and
-/// off-diagonal `o` (its rank-2 part's rows crossed: the largest of the three cross products),
-/// oriented along `towards`.
-pub(crate) fn symmetric_null_vector(d: DVec3, o: DVec3, towards: DVec3) -> DVec3 {
-    let r0 = DVec3::new(d.x, o.x, o.y);
-    let r1 = DVec3::new(o.x, d.y, o.z);
-    let r2 = DVec3::new(o.y, o.z, d.z);
-    let (c01, c12, c20) = (r0.cross(r1), r1.cross(r2), r2.cross(r0));
-    let (n01, n12, n20) = (c01.length_squared(), c12.length_squared(), c20.length_squared());
-    let v = if n01 >= n12 && n01 >= n20 {
-        c01
-    } else if n12 >= n20 {
-        c12
-    } else {
-        c20
-    };
-    let v = v.normalize_or_zero();
-    if v.dot(towards) < 0.0 {
-        -v
-    } else {
-        v
-    }
+/// Returns cos(arccos(x) / 3 + 2π / 3), the smallest root of 4y³ − 3y = x, for x in [−1, 1]
+/// (clamped): a polynomial of degree 6 in √(1 − x) (the root's branch point is x = 1, where two
+/// roots meet), fitted here for the least absolute error, exact at x = 1 and within 1.6 × 10⁻⁷
+/// over [−1, 1] (tested); the shaders' `ltc_cos_third_arccos` is the same polynomial, with no
+/// arccosine or cosine.
+///
+/// ```
+/// use std::f64::consts::PI;
+/// for x in [-1.0f64, -0.5, 0.0, 0.3, 0.9, 1.0] {
+///     let exact = (x.acos() / 3.0 + 2.0 * PI / 3.0).cos();
+///     assert!((ltc_fit::form_factor::cos_third_arccos(x) - exact).abs() < 2e-7);
+/// }
+/// ```
+pub fn cos_third_arccos(x: f64) -> f64 {
+    let s = (1.0 - x).clamp(0.0, 2.0).sqrt();
+    -0.5 + s
+        * (-0.408240583
+            + s * (0.055438825
+                + s * (-0.018297802 + s * (0.006726583 + s * (-0.001932781 + s * 0.000280376)))))
+}
+
+/// A vector along the null space of the singular symmetric matrix of diagonal `d` and
+/// off-diagonal `o`, of rank 2 with positive nonzero eigenvalues, on the side of `t`: the
+/// adjugate times `t`, adj(A) t = λ₁λ₂ (v·t) v for its unit null vector v. Not unit.
+pub(crate) fn symmetric_null_vector(d: DVec3, o: DVec3, t: DVec3) -> DVec3 {
+    let a00 = d.y * d.z - o.z * o.z;
+    let a11 = d.x * d.z - o.y * o.y;
+    let a22 = d.x * d.y - o.x * o.x;
+    let a01 = o.y * o.z - o.x * d.z;
+    let a02 = o.x * o.z - o.y * d.y;
+    let a12 = o.x * o.y - d.x * o.z;
+    DVec3::new(
+        a00 * t.x + a01 * t.y + a02 * t.z,
+        a01 * t.x + a11 * t.y + a12 * t.z,
+        a02 * t.x + a12 * t.y + a22 * t.z,
+    )
 }
 
 /// Returns the clamped cosine's integral over the part above the plane z = 0 of a spherical cap
@@ -271,6 +316,42 @@ impl FormFactorTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_fit_of_the_cubic_root_is_within_its_stated_error() {
+        let worst = (0..=100_000)
+            .map(|i| -1.0 + 2.0 * i as f64 / 100_000.0)
+            .map(|x| (cos_third_arccos(x) - (x.acos() / 3.0 + 2.0 * PI / 3.0).cos()).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1.62e-7, "{worst}");
+        assert_eq!(cos_third_arccos(1.0), -0.5);
+        assert_eq!(cos_third_arccos(1.5), -0.5);
+    }
+
+    #[test]
+    fn the_parallelogram_form_is_the_polygon_form() {
+        let cases = [
+            (DVec3::new(0.3, -0.2, 1.0), DVec3::new(0.4, 0.1, 0.0), DVec3::new(0.0, 0.3, 0.2)),
+            // Crossing the horizon, the point under one corner, edges wider than 90 degrees.
+            (DVec3::new(0.1, 0.0, 0.05), DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, 1.0, -0.3)),
+            (DVec3::new(-0.9, -0.9, 0.2), DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, 1.0, 0.0)),
+        ];
+        for (c, x, y) in cases {
+            let corners = [c + x + y, c - x + y, c - x - y, c + x - y];
+            let a = parallelogram_vector_form_factor(c, x, y);
+            let b = polygon_vector_form_factor(&corners);
+            assert!((a - b).length() <= 1e-9 * b.length(), "{c} {x} {y}: {a} against {b}");
+        }
+        // Tiny and far, 1 mm at 1 km, where the polygon's form loses digits to the cross products
+        // of nearly equal corners: a patch's solid angle / pi along the direction to it.
+        let (c, x, y) =
+            (DVec3::new(300.0, 200.0, 900.0), DVec3::new(5e-4, 0.0, 0.0), DVec3::new(0.0, 4e-4, 1e-4));
+        let u = c.normalize();
+        let patch = u * (4.0 * x.cross(y)).dot(u).abs() / (PI * c.length_squared());
+        let a = parallelogram_vector_form_factor(c, x, y);
+        // Within the fit's value at x = 1, 1/(2 pi) to 1.2e-8 (its nine-digit coefficients).
+        assert!((a - patch).length() <= 3e-8 * patch.length(), "{a} against {patch}");
+    }
 
     #[test]
     fn the_clipped_cap_is_the_numerical_integral_of_the_clamped_cosine() {
