@@ -234,13 +234,17 @@ fn ltc_transform(m: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(m.x * v.x + m.y * v.z, v.y, m.z * v.x + m.w * v.z);
 }
 
-// theta / (2 pi sin theta) of an edge whose ends make the angle theta, from x = cos(theta): a
-// polynomial in x on x >= 0, and pi / sin(theta) minus it at -x below (relative error < 2e-5;
-// ltc_fit::form_factor::theta_over_two_pi_sin).
+// theta / (2 pi sin theta) of an edge whose ends make the angle theta, from x = cos(theta), by
+// the half angle phi = theta / 2: theta / sin(theta) = (phi / sin(phi)) / cos(phi), and
+// phi / sin(phi) is smooth in t = cos(phi) = sqrt((1 + x) / 2) on [0, 1], a polynomial of degree 5
+// (relative error < 2e-5; ltc_fit::form_factor::theta_over_two_pi_sin): no branch between the
+// edges narrower and wider than a right angle, one reciprocal square root for both t and 1 / t.
 fn ltc_theta_over_two_pi_sin(x: f32) -> f32 {
-    let y = abs(x);
-    let v = 0.249995466 + y * (-0.158819105 + y * (0.120801617 + y * (-0.085673100 + y * (0.043194518 - 0.010344451 * y))));
-    return select(0.5 * inverseSqrt(max(1.0 - x * x, 1e-7)) - v, v, x > 0.0);
+    let u = max(saturate(0.5 * x + 0.5), 2.5e-8);
+    let inv_t = inverseSqrt(u);
+    let t = u * inv_t;
+    let v = 0.249995466 + t * (-0.158819105 + t * (0.120801617 + t * (-0.085673100 + t * (0.043194518 - 0.010344451 * t))));
+    return v * inv_t;
 }
 
 // The weight of an edge between corners of squared lengths aa, bb and dot product ab in a
@@ -248,7 +252,7 @@ fn ltc_theta_over_two_pi_sin(x: f32) -> f32 {
 // it. Each length on its own: aa bb overflows f32 for a light 1e10 m away.
 fn ltc_edge_weight(aa: f32, bb: f32, ab: f32) -> f32 {
     let r = inverseSqrt(max(aa, 1e-30)) * inverseSqrt(max(bb, 1e-30));
-    return ltc_theta_over_two_pi_sin(clamp(ab * r, -1.0, 1.0)) * r;
+    return ltc_theta_over_two_pi_sin(ab * r) * r;
 }
 
 // The integral of one LTC lobe (M^-1 as LtcPixel holds it, row 2 multiplied back by alpha:
@@ -309,12 +313,23 @@ fn ltc_quad_weights(px: LtcPixel, centre: vec3<f32>, hx: vec3<f32>, hy: vec3<f32
     return integrals * px.area_scale;
 }
 
+// The smallest eigenvalue mu of a symmetric matrix A, the spread p of its eigenvalues (p^2,
+// their variance times 3/2), and A - mu I divided by p, diagonal and off-diagonal (xy, xz, yz) as A's:
+// the matrix whose null vector is mu's eigenvector, with entries of order 1.
+struct LtcEigen {
+    mu: f32,
+    p2: f32,
+    d: vec3<f32>,
+    o: vec3<f32>,
+}
+
 // The smallest eigenvalue of the symmetric matrix of diagonal d and off-diagonal o = (xy, xz,
-// yz), and the scale of its spread, 1 / p (p^2 the variance of its eigenvalues times 3/2, never 0):
-// the trigonometric solution of its characteristic cubic (Smith 1961), its cosine's argument
-// clamped into [-1, 1], so that rounding never makes it NaN (the negative discriminant of a
-// general cubic solver). CPU twin: ltc_fit::form_factor (smallest_symmetric_eigenvalue).
-fn ltc_smallest_eigenvalue(d: vec3<f32>, o: vec3<f32>) -> vec2<f32> {
+// yz), by the trigonometric solution of its characteristic cubic (Smith 1961): for
+// B = (A - q I) / p, q the mean eigenvalue, mu = q + 2 p y for the smallest root y of
+// 4 y^3 - 3 y = det(B) / 2, its argument clamped into [-1, 1], so that rounding never makes it NaN
+// (the negative discriminant of a general cubic solver); and (A - mu I) / p = B - 2 y I. CPU twin:
+// ltc_fit::form_factor (smallest_symmetric_eigenvalue).
+fn ltc_smallest_eigen(d: vec3<f32>, o: vec3<f32>) -> LtcEigen {
     let q = (d.x + d.y + d.z) / 3.0;
     let s = d - vec3<f32>(q);
     let p2 = max((dot(s, s) + 2.0 * dot(o, o)) / 6.0, 1e-37);
@@ -322,7 +337,8 @@ fn ltc_smallest_eigenvalue(d: vec3<f32>, o: vec3<f32>) -> vec2<f32> {
     let b = s * inv_p;
     let c = o * inv_p;
     let det = b.x * (b.y * b.z - c.z * c.z) - c.x * (c.x * b.z - c.z * c.y) + c.y * (c.x * c.z - b.y * c.y);
-    return vec2<f32>(q + 2.0 * p2 * inv_p * ltc_cos_third_arccos(0.5 * det), inv_p);
+    let y = ltc_cos_third_arccos(0.5 * det);
+    return LtcEigen(q + 2.0 * p2 * inv_p * y, p2, b - vec3<f32>(2.0 * y), c);
 }
 
 // cos(arccos(x) / 3 + 2 pi / 3), the smallest root of 4 y^3 - 3 y = x, for x in [-1, 1] (clamped):
@@ -333,23 +349,24 @@ fn ltc_cos_third_arccos(x: f32) -> f32 {
     return -0.5 + s * (-0.408240583 + s * (0.055438825 + s * (-0.018297802 + s * (0.006726583 + s * (-0.001932781 + s * 0.000280376)))));
 }
 
-// A vector along the null space of the singular symmetric matrix of diagonal d and
-// off-diagonal o, of rank 2 and with positive nonzero eigenvalues, on the side of t: the
-// adjugate times t, adj(A) t = (its nonzero eigenvalues' product) (v.t) v for its unit null vector v
-// (one product of a matrix and a vector; no choice among cross products). Not unit: of length
-// at most about 32 |t| for the entries of P - mu I divided by p (ltc_smallest_eigenvalue), so
-// that it neither overflows nor underflows.
-fn ltc_null_vector(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec3<f32> {
+// For a symmetric matrix A of diagonal d and off-diagonal o: adj(A) t in xyz and the trace of
+// adj(A) in w. Where A is singular, of rank 2 with positive nonzero eigenvalues, adj(A) is
+// (their product) v v^T for its unit null vector v: adj(A) t points along v on the side of t (one
+// product of a matrix and a vector; no choice among cross products); and for A = P - mu I the trace
+// is p'(mu), the slope of P's characteristic polynomial (d/dl det(l I - P) = tr adj(l I - P)), at
+// any mu. Of order |t| for the entries of (P - mu I) / p (LtcEigen): no overflow, no underflow.
+fn ltc_adjugate(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec4<f32> {
     let a00 = d.y * d.z - o.z * o.z;
     let a11 = d.x * d.z - o.y * o.y;
     let a22 = d.x * d.y - o.x * o.x;
     let a01 = o.y * o.z - o.x * d.z;
     let a02 = o.x * o.z - o.y * d.y;
     let a12 = o.x * o.y - d.x * o.z;
-    return vec3<f32>(
+    return vec4<f32>(
         a00 * t.x + a01 * t.y + a02 * t.z,
         a01 * t.x + a11 * t.y + a12 * t.z,
         a02 * t.x + a12 * t.y + a22 * t.z,
+        a00 + a11 + a22,
     );
 }
 
@@ -372,16 +389,16 @@ fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> 
     let d = ta * ta + tb * tb - tc * tc;
     let o = vec3<f32>(ta.x * ta.y, ta.x * ta.z, ta.y * ta.z) + vec3<f32>(tb.x * tb.y, tb.x * tb.z, tb.y * tb.z)
         - vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
-    let eigen = ltc_smallest_eigenvalue(d, o);
-    let mu = eigen.x;
+    let eigen = ltc_smallest_eigen(d, o);
+    let mu = eigen.mu;
     let det_m = dot(ta, cross(tb, tc));
-    let trace = d.x + d.y + d.z;
-    let minors = d.x * d.y - o.x * o.x + d.x * d.z - o.y * o.y + d.y * d.z - o.z * o.z;
+    // The axis v (unnormalised) and p'(mu) / p^2 for P - mu I over p.
+    let adj = ltc_adjugate(eigen.d, eigen.o, tc);
+    let v = adj.xyz;
     // -mu p'(mu) > 0 wherever the ellipse is not seen edge-on (det_m = 0: no light).
-    let dd = max(-mu * ((3.0 * mu - 2.0 * trace) * mu + minors), 1e-37);
+    let dd = max(-mu * eigen.p2 * adj.w, 1e-37);
     // |F|^2, at most 1, then F = v |F| / |v|, one reciprocal square root for both.
     let f2 = select(0.0, min(det_m * det_m, dd) / dd, mu < 0.0);
-    let v = ltc_null_vector((d - vec3<f32>(mu)) * eigen.y, o * eigen.y, tc);
     return ltc_horizon_clipped(v * (f2 * inverseSqrt(max(f2 * dot(v, v), 1e-37))));
 }
 

@@ -11,13 +11,15 @@
 use glam::DVec3;
 use std::f64::consts::PI;
 
-/// Returns θ / (2π sin θ) for the angle θ between two unit vectors of dot product `x`: on x ≥ 0 a
-/// polynomial of degree 5 in x, fitted here for the least relative error and exact at x = 1 (so a
-/// small light's form factor has none), and π / (2π sin θ) minus it at −x where x < 0
-/// (θ = π − θ′), the split of Hill and Heitz 2016 (whose rational fit, of relative error 2 × 10⁻³,
-/// this replaces: no reciprocal, and two orders of magnitude more accurate, which a light near
-/// the horizon needs, where the edges' terms of F·ẑ cancel). Its relative error is below
-/// 2 × 10⁻⁵ over every angle (tested); the shaders' `ltc_theta_over_two_pi_sin` computes it the same way.
+/// Returns θ / (2π sin θ) for the angle θ between two unit vectors of dot product `x`, by the half
+/// angle φ = θ/2: θ / sin θ = (φ / sin φ) / cos φ, and φ / sin φ is smooth in t = cos φ =
+/// √((1 + x)/2) over [0, 1] (every θ in [0, π]), a polynomial of degree 5 in t fitted here for the
+/// least relative error and exact at t = 1 (so a small light's form factor has none). One
+/// reciprocal square root gives t and 1/t, and no branch separates the edges narrower and wider
+/// than a right angle (Hill and Heitz 2016 split them, with a rational fit of relative error
+/// 2 × 10⁻³; this is two orders of magnitude more accurate, which a light near the horizon needs,
+/// where the edges' terms of F·ẑ cancel). Its relative error is below 2 × 10⁻⁵ over every angle
+/// (tested); the shaders' `ltc_theta_over_two_pi_sin` computes it the same way.
 ///
 /// ```
 /// let exact = |x: f64| x.acos() / (2.0 * std::f64::consts::PI * (1.0 - x * x).sqrt());
@@ -28,14 +30,12 @@ use std::f64::consts::PI;
 /// assert!((ltc_fit::form_factor::theta_over_two_pi_sin(1.0) - 0.5 / std::f64::consts::PI).abs() < 1e-8);
 /// ```
 pub fn theta_over_two_pi_sin(x: f64) -> f64 {
-    let y = x.abs();
+    // θ / sin θ = (φ / sin φ) / cos φ for φ = θ / 2, and φ / sin φ as a polynomial in t = cos φ.
+    let u = (0.5 * x + 0.5).clamp(0.0, 1.0).max(2.5e-8);
+    let t = u.sqrt();
     let v = 0.249995466
-        + y * (-0.158819105 + y * (0.120801617 + y * (-0.085673100 + y * (0.043194518 - 0.010344451 * y))));
-    if x > 0.0 {
-        v
-    } else {
-        0.5 / (1.0 - x * x).max(1e-7).sqrt() - v
-    }
+        + t * (-0.158819105 + t * (0.120801617 + t * (-0.085673100 + t * (0.043194518 - 0.010344451 * t))));
+    v / t
 }
 
 /// Returns one edge's term of a polygon's vector form factor, for unit vertices a → b:
@@ -128,12 +128,10 @@ pub fn ellipse_vector_form_factor(c: DVec3, a: DVec3, b: DVec3) -> DVec3 {
     if det_m == 0.0 || mu >= 0.0 {
         return DVec3::ZERO;
     }
-    // p'(μ) = 3μ² − 2 tr μ + (sum of the principal 2 × 2 minors).
-    let trace = d.x + d.y + d.z;
-    let minors = d.x * d.y - o.x * o.x + d.x * d.z - o.y * o.y + d.y * d.z - o.z * o.z;
-    let slope = 3.0 * mu * mu - 2.0 * trace * mu + minors;
+    // The axis, adj(P − μI) c, and p′(μ) = tr adj(P − μI).
+    let (axis, slope) = symmetric_adjugate(d - DVec3::splat(mu), o, c);
     let f = (-(det_m * det_m) / mu / slope).max(0.0).sqrt().min(1.0);
-    symmetric_null_vector(d - DVec3::splat(mu), o, c).normalize_or_zero() * f
+    axis.normalize_or_zero() * f
 }
 
 /// The smallest eigenvalue of the symmetric matrix of diagonal `d` and off-diagonal
@@ -175,21 +173,23 @@ pub fn cos_third_arccos(x: f64) -> f64 {
                 + s * (-0.018297802 + s * (0.006726583 + s * (-0.001932781 + s * 0.000280376)))))
 }
 
-/// A vector along the null space of the singular symmetric matrix of diagonal `d` and
-/// off-diagonal `o`, of rank 2 with positive nonzero eigenvalues, on the side of `t`: the
-/// adjugate times `t`, adj(A) t = λ₁λ₂ (v·t) v for its unit null vector v. Not unit.
-pub(crate) fn symmetric_null_vector(d: DVec3, o: DVec3, t: DVec3) -> DVec3 {
+/// For the symmetric matrix A of diagonal `d` and off-diagonal `o`: adj(A) t, and the trace of
+/// adj(A). Where A is singular, of rank 2 with positive nonzero eigenvalues, adj(A) = λ₁λ₂ v vᵀ
+/// for its unit null vector v, so adj(A) t points along v on the side of `t`; for A = P − μI the
+/// trace is p′(μ), the slope of P's characteristic polynomial (d/dλ det(λI − P) = tr adj(λI − P)).
+pub(crate) fn symmetric_adjugate(d: DVec3, o: DVec3, t: DVec3) -> (DVec3, f64) {
     let a00 = d.y * d.z - o.z * o.z;
     let a11 = d.x * d.z - o.y * o.y;
     let a22 = d.x * d.y - o.x * o.x;
     let a01 = o.y * o.z - o.x * d.z;
     let a02 = o.x * o.z - o.y * d.y;
     let a12 = o.x * o.y - d.x * o.z;
-    DVec3::new(
+    let v = DVec3::new(
         a00 * t.x + a01 * t.y + a02 * t.z,
         a01 * t.x + a11 * t.y + a12 * t.z,
         a02 * t.x + a12 * t.y + a22 * t.z,
-    )
+    );
+    (v, a00 + a11 + a22)
 }
 
 /// Returns the clamped cosine's integral over the part above the plane z = 0 of a spherical cap
