@@ -7,7 +7,7 @@
 mod common;
 
 use common::assert_clustered_equals_brute_force;
-use common::twin::check_twin;
+use common::twin::{check_twin, check_twin_on, twin_renderer, TOLERANCE};
 use glam::Vec3;
 use ltc_render::{
     FrameSettings, GpuContext, GpuScene, Light, LightLoop, LightMix, LightRange, LightType, Scene,
@@ -42,18 +42,22 @@ fn light_sets(scene: &Scene) -> Vec<(&'static str, Vec<Light>)> {
 fn gpu_matches_the_cpu_twin_for_every_light_type_in_every_mode_and_loop() {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
+    // One renderer for every check: its pipelines are compiled once.
+    let mut r = twin_renderer(&gpu);
     for (name, lights) in light_sets(&scene) {
         for &mode in ShadingMode::ALL {
             for &light_loop in LightLoop::ALL {
                 let lights: Vec<Light> =
                     lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
-                check_twin(
+                check_twin_on(
                     &gpu,
+                    &mut r,
                     &scene,
                     &lights,
                     mode,
                     light_loop,
                     &format!("{name}-{}-{}", mode.name(), light_loop.name()),
+                    TOLERANCE,
                 );
             }
         }

@@ -56,6 +56,14 @@ fn random_points(seed: u64, count: usize, (min, max): (Vec3, Vec3), intensity: f
         .collect()
 }
 
+/// The unit direction from `from` to a point drawn uniformly in `target` (straight down where
+/// they coincide): where a spot or an area light of a random set faces.
+fn random_aim(rng: &mut SplitMix64, target: &Bounds, from: Vec3) -> Vec3 {
+    let t = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
+    let aim = target.min + (target.max - target.min) * t;
+    (aim - from).try_normalize().unwrap_or(Vec3::NEG_Y)
+}
+
 /// Each type's lights of a random set, from the generator `rng` shared by the types that aim.
 fn random_of_type(
     scene: &Scene,
@@ -74,11 +82,9 @@ fn random_of_type(
             random_points(seed ^ 0x0005_b075, mix[t], scene.light_bounds, per)
                 .into_iter()
                 .map(|l| {
-                    let t = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
-                    let aim = target.min + (target.max - target.min) * t;
+                    let dir = random_aim(rng, &target, l.position);
                     let outer = (20.0 + 30.0 * rng.next_f32()).to_radians();
                     let inner = outer * 0.8 * rng.next_f32();
-                    let dir = (aim - l.position).try_normalize().unwrap_or(Vec3::NEG_Y);
                     Light::spot(l.position, dir, l.color, l.intensity, inner, outer)
                 })
                 .collect()
@@ -91,9 +97,7 @@ fn random_of_type(
                 .into_iter()
                 .map(|l| {
                     let (width, height) = (0.1 + 0.4 * r.next_f32(), 0.1 + 0.4 * r.next_f32());
-                    let aim = target.min
-                        + (target.max - target.min) * Vec3::new(r.next_f32(), r.next_f32(), r.next_f32());
-                    let dir = (aim - l.position).try_normalize().unwrap_or(Vec3::NEG_Y);
+                    let dir = random_aim(&mut r, &target, l.position);
                     let (u, v) = dir.any_orthonormal_pair();
                     let turn = std::f32::consts::TAU * r.next_f32();
                     let x_axis = u * turn.cos() + v * turn.sin();
@@ -118,9 +122,7 @@ fn random_of_type(
                 .into_iter()
                 .map(|l| {
                     let radius = 0.05 + 0.2 * r.next_f32();
-                    let aim = target.min
-                        + (target.max - target.min) * Vec3::new(r.next_f32(), r.next_f32(), r.next_f32());
-                    let dir = (aim - l.position).try_normalize().unwrap_or(Vec3::NEG_Y);
+                    let dir = random_aim(&mut r, &target, l.position);
                     let area = std::f32::consts::PI * radius * radius;
                     Light::disk(l.position, dir, radius, l.color, l.intensity / area)
                 })

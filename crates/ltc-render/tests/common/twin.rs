@@ -30,6 +30,9 @@ pub fn save_failure(name: &str, size: (u32, u32), actual: &[[f32; 4]], expected:
     format!("wrote {} and {}", pa.display(), pd.display())
 }
 
+/// The relative tolerance of [`check_twin`] per pixel and channel.
+pub const TOLERANCE: f64 = 1e-3;
+
 /// GPU radiance against the CPU twin on the same G-buffer: relative error per pixel and channel
 /// ≤ 1e-3, pixels below 1e-4 of the image maximum excepted.
 pub fn check_twin(
@@ -40,7 +43,7 @@ pub fn check_twin(
     light_loop: LightLoop,
     name: &str,
 ) {
-    check_twin_within(gpu, scene, lights, mode, light_loop, name, 1e-3);
+    check_twin_within(gpu, scene, lights, mode, light_loop, name, TOLERANCE);
 }
 
 /// [`check_twin`] with another relative tolerance per pixel and channel.
