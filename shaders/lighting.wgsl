@@ -20,6 +20,9 @@ override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
 // lights only has none of their loops (nor their registers), so point lights cost what they
 // cost before the other types.
 override OTHER_LIGHT_TYPES: bool = true;
+// Whether the light set has area lights: a pipeline for punctual lights only has none of the
+// area lights' loops, whose registers a set of spot and directional lights would otherwise pay.
+override AREA_LIGHT_TYPES: bool = true;
 
 // Group 2, the frame's sums, two vec4 per pixel:
 // [specular sum (rgb, 0), diffuse sum (rgb, the lights the clustered loop went through: its
@@ -318,8 +321,10 @@ fn light_pixel(p: vec2<u32>) {
     shade_lights(px, lights.ranges[LIGHT_POINT], LIGHT_POINT, &acc);
     if OTHER_LIGHT_TYPES {
         shade_lights(px, lights.ranges[LIGHT_SPOT], LIGHT_SPOT, &acc);
-        shade_lights(px, lights.ranges[LIGHT_RECT], LIGHT_RECT, &acc);
-        shade_lights(px, lights.ranges[LIGHT_DISK], LIGHT_DISK, &acc);
+        if AREA_LIGHT_TYPES {
+            shade_lights(px, lights.ranges[LIGHT_RECT], LIGHT_RECT, &acc);
+            shade_lights(px, lights.ranges[LIGHT_DISK], LIGHT_DISK, &acc);
+        }
         shade_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
     }
 #ifdef LIGHT_LANES

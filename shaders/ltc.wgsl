@@ -318,7 +318,7 @@ fn ltc_quad_weights(px: LtcPixel, centre: vec3<f32>, hx: vec3<f32>, hy: vec3<f32
 // the matrix whose null vector is mu's eigenvector, with entries of order 1.
 struct LtcEigen {
     mu: f32,
-    p2: f32,
+    spread_squared: f32,
     d: vec3<f32>,
     o: vec3<f32>,
 }
@@ -396,7 +396,7 @@ fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> 
     let adj = ltc_adjugate(eigen.d, eigen.o, tc);
     let v = adj.xyz;
     // -mu p'(mu) > 0 wherever the ellipse is not seen edge-on (det_m = 0: no light).
-    let dd = max(-mu * eigen.p2 * adj.w, 1e-37);
+    let dd = max(-mu * eigen.spread_squared * adj.w, 1e-37);
     // |F|^2, at most 1, then F = v |F| / |v|, one reciprocal square root for both.
     let f2 = select(0.0, min(det_m * det_m, dd) / dd, mu < 0.0);
     return ltc_horizon_clipped(v * (f2 * inverseSqrt(max(f2 * dot(v, v), 1e-37))));

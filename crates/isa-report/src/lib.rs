@@ -161,29 +161,42 @@ pub fn run_child_if_asked() -> Option<std::process::ExitCode> {
     })
 }
 
-/// Reads the twelve kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`] (for point
-/// lights only, then for sets with every type): one row per light type, the point lights' from
-/// the point-only kernel, the other types' from the kernel with every type.
+/// Reads the eighteen kernels of a dump, matched with [`ltc_render::LightingPass::KERNELS`] for
+/// each [`ltc_render::KernelTypes`] in turn (point lights only, the punctual types, every type):
+/// one row per light type, from the smallest kernel that holds its loop — the point lights' from
+/// the point-only kernel, spot and directional lights' from the punctual one, the area lights'
+/// from the kernel with every type.
 pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
     let shaders: Vec<aco::Shader> =
         aco::parse_dump(dump).into_iter().filter(|s| s.stage.contains("(CS)")).collect();
     let kernels = ltc_render::LightingPass::KERNELS;
-    if shaders.len() != 2 * kernels.len() {
-        return Err(format!("{gpu}: {} compute shaders, expected {}", shaders.len(), 2 * kernels.len()));
+    let variants = ltc_render::KernelTypes::ALL;
+    if shaders.len() != variants.len() * kernels.len() {
+        return Err(format!(
+            "{gpu}: {} compute shaders, expected {}",
+            shaders.len(),
+            variants.len() * kernels.len()
+        ));
     }
     let mut rows = vec![];
     for (k, (mode, light_loop)) in kernels.into_iter().enumerate() {
-        let costs = |s: &aco::Shader, types: usize| {
-            aco::typed_kernel_costs(s)
-                .filter(|c| c.len() == types)
-                .ok_or_else(|| format!("{gpu}: {mode}/{light_loop} has not one loop per light type"))
-        };
-        let points = costs(&shaders[k], 1)?;
-        let every = costs(&shaders[k + kernels.len()], LightType::COUNT)?;
-        // Every kernel loops over the types in type order; the first type (point lights) also
-        // has a kernel of its own, the one a set of point lights only uses.
+        // Each kernel's loops, one per type it holds, in type order.
+        let mut loops = vec![];
+        for (v, types) in variants.into_iter().enumerate() {
+            let held: Vec<LightType> = LightType::ALL.into_iter().filter(|&t| types.holds(t)).collect();
+            let costs = aco::typed_kernel_costs(&shaders[k + v * kernels.len()])
+                .filter(|c| c.len() == held.len())
+                .ok_or_else(|| {
+                    format!("{gpu}: {mode}/{light_loop} ({types:?}) has not one loop per light type")
+                })?;
+            loops.push((types, held, costs));
+        }
         for t in LightType::ALL {
-            let cost = if t == LightType::ALL[0] { points[0] } else { every[t as usize] };
+            let (_, held, costs) = loops
+                .iter()
+                .find(|(types, _, _)| types.holds(t))
+                .ok_or_else(|| format!("{gpu}: no kernel holds {} lights", t.name()))?;
+            let cost = costs[held.iter().position(|&h| h == t).unwrap_or(0)];
             // An area light's loop takes its lights one at a time (lighting.wgsl).
             let cost = if t.is_area() { cost.with_lights_per_iteration(1) } else { cost };
             rows.push(KernelRow { gpu: gpu.to_string(), mode, light_loop, light: t.name(), cost });
@@ -220,9 +233,10 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          The kernels are those a GPU runs (the wave-uniform light fetch). Waves / \
          SIMD: the driver's occupancy figure for the kernel's registers. Each light type has its \
          own loop: a kernel's plain row is the point lights' loop of its pipeline for point lights \
-         only, the other types' rows (`/spot`, `/rect`, `/disk`, `/directional`) the loops of its \
-         pipeline for sets with every \
-         type (which also loops over the point lights, and is used only for such sets). A \
+         only, the `/spot` and `/directional` rows the loops of its pipeline for the punctual \
+         types (used for sets without area lights), the `/rect` and `/disk` rows those of its \
+         pipeline for every type (used for sets with area lights); each of these also loops over \
+         the types before it. A \
          light with a range takes the same path as one without (the range window has no branch), \
          so it has no row of its own.\n\n\
          What it predicts: where the lighting pass is bound by its arithmetic (many lights, so that \

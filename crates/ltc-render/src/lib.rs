@@ -71,7 +71,7 @@ pub use lights::{
 };
 #[doc(hidden)]
 pub use passes::LightFetch;
-pub use passes::{GBufferPass, LightAssignPass, LightingPass, ResolvePass};
+pub use passes::{GBufferPass, KernelTypes, LightAssignPass, LightingPass, ResolvePass};
 pub use renderer::Renderer;
 pub use scene::{
     AlphaMode, Bounds, Camera, GpuScene, Instance, Material, Mesh, Projection, Scene, TextureUvs,

@@ -135,7 +135,8 @@ fn many_lights_render_with_culling_and_the_light_count_view_shows_them() {
 
 /// The light-count view's figure per pixel (`PixelSums::lights_tested`) lies between the lights
 /// whose range reaches the pixel's surface and every light of the set, for a set of point
-/// lights only (one list slot per cluster) and for a set of every type.
+/// lights only (one list slot per cluster), of the punctual types and of every type (each shaded
+/// by its own kernel, `KernelTypes`).
 #[test]
 fn the_lights_tested_per_pixel_are_bounded_by_the_lights_in_reach_and_the_whole_set() {
     use ltc_render::{LightMix, LightType};
@@ -146,8 +147,11 @@ fn the_lights_tested_per_pixel_are_bounded_by_the_lights_in_reach_and_the_whole_
     let local = |l: Light| l.with_range(0.8);
     let points: Vec<Light> = scene.random_lights(5, 200).into_iter().map(local).collect();
     let mix = LightMix::of(LightType::Point, 120).with(LightType::Spot, 60).with(LightType::Directional, 2);
-    let mixed: Vec<Light> = scene.random_lights(6, mix).into_iter().map(local).collect();
-    for (name, lights) in [("point lights only", points), ("every type", mixed)] {
+    let punctual: Vec<Light> = scene.random_lights(6, mix).into_iter().map(local).collect();
+    let mix = mix.with(LightType::Rect, 20).with(LightType::Disk, 20);
+    let every: Vec<Light> = scene.random_lights(7, mix).into_iter().map(local).collect();
+    for (name, lights) in [("point lights only", points), ("punctual types", punctual), ("every type", every)]
+    {
         r.set_lights(&gpu.device, &lights).expect("lights");
         let s = settings(ShadingMode::Floor, LightLoop::Clustered);
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");

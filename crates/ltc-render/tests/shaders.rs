@@ -56,11 +56,12 @@ fn every_lighting_specialisation_validates() {
         let (module, info) = validate(Entry::Lighting, defs, capabilities);
         for &light_loop in LightLoop::ALL {
             for &mode in ShadingMode::ALL {
-                for others in [false, true] {
+                for (others, areas) in [(false, false), (true, false), (true, true)] {
                     let constants: naga::back::PipelineConstants = [
                         (SHADING_MODE_KEY.to_string(), f64::from(mode.code())),
                         ("LIGHT_LOOP".to_string(), f64::from(light_loop.code())),
                         ("OTHER_LIGHT_TYPES".to_string(), f64::from(u8::from(others))),
+                        ("AREA_LIGHT_TYPES".to_string(), f64::from(u8::from(areas))),
                     ]
                     .into_iter()
                     .collect();

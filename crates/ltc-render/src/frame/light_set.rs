@@ -286,6 +286,12 @@ impl LightSet {
         self.type_counts.total() > self.type_counts[LightType::Point]
     }
 
+    /// Tells whether the set holds area lights (the lighting pass then uses its pipelines with
+    /// the area lights' loops; a set of punctual lights, those without them).
+    pub fn has_area_types(&self) -> bool {
+        self.type_counts.iter().any(|(t, n)| t.is_area() && n > 0)
+    }
+
     /// Where each type's lights begin in the light buffer, and where the last type's end.
     pub(crate) fn type_begin(&self) -> [u32; TYPE_BEGIN_LEN] {
         type_begin(&self.type_counts)

@@ -2,7 +2,7 @@ use super::compute_pipeline;
 use crate::frame::{Frame, FrameInputs, BATCH_BYTES};
 use crate::settings::{LightLoop, ShadingMode};
 use crate::shaders::{Entry, AREA_LIGHT_SAMPLES_KEY, LIGHT_LANES, SHADING_MODE_KEY};
-use crate::{LtcGpuTables, RenderError};
+use crate::{LightSet, LightType, LtcGpuTables, RenderError};
 
 /// How the brute-force loop fetches its lights: the renderer picks the one that suits the
 /// adapter ([`LightFetch::for_device`]). Not part of the API: the hook of the tests and the
@@ -57,18 +57,57 @@ impl LightFetch {
     }
 }
 
+/// The light types whose loops a lighting kernel holds: a light set is shaded by the smallest
+/// kernel that holds its types, so that lights of one kind never pay in registers for the loops
+/// of another.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum KernelTypes {
+    /// Point lights only.
+    Points,
+    /// The punctual types: point, spot and directional lights.
+    Punctual,
+    /// Every type, area lights included.
+    All,
+}
+
+impl KernelTypes {
+    /// The three kernels' type sets, in the order [`LightingPass::prepare_all`] builds them.
+    pub const ALL: [KernelTypes; 3] = [KernelTypes::Points, KernelTypes::Punctual, KernelTypes::All];
+
+    /// Returns the kernel a light set needs.
+    pub fn of(lights: &LightSet) -> Self {
+        if lights.has_area_types() {
+            KernelTypes::All
+        } else if lights.has_other_types() {
+            KernelTypes::Punctual
+        } else {
+            KernelTypes::Points
+        }
+    }
+
+    /// Tells whether the kernel holds the loop of a light type.
+    pub fn holds(self, light_type: LightType) -> bool {
+        match self {
+            KernelTypes::Points => light_type == LightType::Point,
+            KernelTypes::Punctual => !light_type.is_area(),
+            KernelTypes::All => true,
+        }
+    }
+}
+
 /// The lighting pass: one compute entry point (`lighting` in `lighting.wgsl`) with the light
 /// loop written once, built as one pipeline per [`ShadingMode`] × [`LightLoop`] through the
-/// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`, each twice: for light sets
-/// of point lights only, and with the other types' loops (`OTHER_LIGHT_TYPES`). BRDF mode
+/// pipeline-overridable constants `SHADING_MODE` and `LIGHT_LOOP`, each three times, one per
+/// [`KernelTypes`]: for light sets of point lights only, with the other punctual types' loops
+/// (`OTHER_LIGHT_TYPES`), and with the area lights' loops too (`AREA_LIGHT_TYPES`). BRDF mode
 /// samples an area light on n × n cells, n the pass's [`LightingPass::area_light_samples`]
 /// (`AREA_LIGHT_SAMPLES`).
 ///
 /// Bind groups: 0 frame + G-buffer, 1 LTC tables, 2 the sums ([`crate::FrameTargets`]), 3 the
 /// light list ([`crate::LightSet`]), all on the layouts of [`FrameInputs`].
 pub struct LightingPass {
-    /// One per [`LightingPass::KERNELS`] entry, in its order, for point lights only; then the
-    /// same for light sets with other types. Each is built the first time a frame needs it
+    /// One per [`LightingPass::KERNELS`] entry, in its order, for each [`KernelTypes`] in the
+    /// order of [`KernelTypes::ALL`]. Each is built the first time a frame needs it
     /// ([`LightingPass::prepare_all`] builds them all): a CPU driver takes seconds to compile the
     /// kernels with the area lights' loops, which a frame of point lights never runs.
     pipelines: Vec<std::sync::OnceLock<wgpu::ComputePipeline>>,
@@ -141,19 +180,20 @@ impl LightingPass {
             ],
             immediate_size: 0,
         });
-        let pipelines = (0..2 * Self::KERNELS.len()).map(|_| std::sync::OnceLock::new()).collect();
+        let pipelines =
+            (0..KernelTypes::ALL.len() * Self::KERNELS.len()).map(|_| std::sync::OnceLock::new()).collect();
         let pass = Self { pipelines, device: device.clone(), layout, module, fetch, area_samples };
         // The default kernel now, so that what a device refuses shows where the pass is made.
-        pass.pipeline(ShadingMode::Ltc, LightLoop::BruteForce, false);
+        pass.pipeline(ShadingMode::Ltc, LightLoop::BruteForce, KernelTypes::Points);
         Ok(pass)
     }
 
     /// Builds every pipeline now, rather than when a frame first needs it (the ISA report reads
     /// them all from the driver).
     pub fn prepare_all(&self) {
-        for others in [false, true] {
+        for types in KernelTypes::ALL {
             for &(mode, light_loop) in &Self::KERNELS {
-                self.pipeline(mode, light_loop, others);
+                self.pipeline(mode, light_loop, types);
             }
         }
     }
@@ -173,14 +213,16 @@ impl LightingPass {
         &self,
         mode: ShadingMode,
         light_loop: LightLoop,
-        other_types: bool,
+        types: KernelTypes,
     ) -> &wgpu::ComputePipeline {
         let i = Self::KERNELS.iter().position(|k| *k == (mode, light_loop)).unwrap_or(0);
-        self.pipelines[i + usize::from(other_types) * Self::KERNELS.len()].get_or_init(|| {
+        let t = KernelTypes::ALL.iter().position(|k| *k == types).unwrap_or(0);
+        self.pipelines[i + t * Self::KERNELS.len()].get_or_init(|| {
             let constants = [
                 (SHADING_MODE_KEY, f64::from(mode.code())),
                 ("LIGHT_LOOP", f64::from(light_loop.code())),
-                ("OTHER_LIGHT_TYPES", f64::from(u8::from(other_types))),
+                ("OTHER_LIGHT_TYPES", f64::from(u8::from(types != KernelTypes::Points))),
+                ("AREA_LIGHT_TYPES", f64::from(u8::from(types == KernelTypes::All))),
                 (AREA_LIGHT_SAMPLES_KEY, f64::from(self.area_samples)),
             ];
             compute_pipeline(&self.device, &self.layout, &self.module, "lighting", &constants)
@@ -205,7 +247,7 @@ impl LightingPass {
             label: Some("lighting"),
             timestamp_writes: timestamps,
         });
-        pass.set_pipeline(self.pipeline(mode, light_loop, lights.has_other_types()));
+        pass.set_pipeline(self.pipeline(mode, light_loop, KernelTypes::of(lights)));
         pass.set_bind_group(0, &targets.frame_group, &[]);
         pass.set_bind_group(crate::TableSlot::RENDERER.group, &frame.tables.bind_group, &[]);
         pass.set_bind_group(2, &targets.sums_group, &[]);

@@ -24,7 +24,7 @@ pub use gbuffer::GBufferPass;
 pub use light_assign::LightAssignPass;
 #[doc(hidden)]
 pub use lighting::LightFetch;
-pub use lighting::LightingPass;
+pub use lighting::{KernelTypes, LightingPass};
 pub use resolve::ResolvePass;
 
 /// A compute pipeline of an entry point, with pipeline-overridable constants.
