@@ -313,9 +313,9 @@ fn ltc_quad_weights(px: LtcPixel, centre: vec3<f32>, hx: vec3<f32>, hy: vec3<f32
     return integrals * px.area_scale;
 }
 
-// The smallest eigenvalue mu of a symmetric matrix A, the spread p of its eigenvalues (p^2,
-// their variance times 3/2), and A - mu I divided by p, diagonal and off-diagonal (xy, xz, yz) as A's:
-// the matrix whose null vector is mu's eigenvector, with entries of order 1.
+// The smallest eigenvalue mu of a symmetric matrix A, the spread p of its eigenvalues (p^2 half
+// their variance), and A - mu I divided by p, diagonal and off-diagonal (xy, xz, yz) as A's: the
+// matrix whose null vector is mu's eigenvector, with entries of order 1.
 struct LtcEigen {
     mu: f32,
     spread_squared: f32,
