@@ -88,7 +88,7 @@ pub fn parallelogram_vector_form_factor(c: DVec3, x: DVec3, y: DVec3) -> DVec3 {
     let dots = [p + 2.0 * cy, q - 2.0 * cx, p - 2.0 * cy, q + 2.0 * cx];
     let w: [f64; 4] = std::array::from_fn(|i| {
         let r = 1.0 / (n[i].max(1e-300).sqrt() * n[(i + 1) % 4].max(1e-300).sqrt());
-        theta_over_two_pi_sin((dots[i] * r).clamp(-1.0, 1.0)) * r
+        theta_over_two_pi_sin(dots[i] * r) * r
     });
     2.0 * (c.cross(x) * (w[2] - w[0]) + c.cross(y) * (w[3] - w[1]) + x.cross(y) * (w[0] + w[1] + w[2] + w[3]))
 }

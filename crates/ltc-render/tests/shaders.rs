@@ -3,7 +3,7 @@
 //! overridable constants, both light fetches.
 
 use ltc_render::shaders::{compose, constants, modules, Entry, LIGHT_LANES, SHADING_MODE_KEY};
-use ltc_render::{LightLoop, ShadingMode};
+use ltc_render::{KernelTypes, LightLoop, ShadingMode};
 
 /// The entry points each pass's pipelines use.
 fn entry_points(entry: Entry) -> &'static [&'static str] {
@@ -56,14 +56,13 @@ fn every_lighting_specialisation_validates() {
         let (module, info) = validate(Entry::Lighting, defs, capabilities);
         for &light_loop in LightLoop::ALL {
             for &mode in ShadingMode::ALL {
-                for (others, areas) in [(false, false), (true, false), (true, true)] {
+                for types in KernelTypes::ALL {
                     let constants: naga::back::PipelineConstants = [
                         (SHADING_MODE_KEY.to_string(), f64::from(mode.code())),
                         ("LIGHT_LOOP".to_string(), f64::from(light_loop.code())),
-                        ("OTHER_LIGHT_TYPES".to_string(), f64::from(u8::from(others))),
-                        ("AREA_LIGHT_TYPES".to_string(), f64::from(u8::from(areas))),
                     ]
                     .into_iter()
+                    .chain(types.overrides().map(|(k, v)| (k.to_string(), v)))
                     .collect();
                     naga::back::pipeline_constants::process_overrides(&module, &info, None, &constants)
                         .unwrap_or_else(|e| panic!("{defs:?} {mode} / {light_loop}: {e:?}"));

@@ -85,6 +85,15 @@ impl KernelTypes {
         }
     }
 
+    /// Returns the values of `lighting.wgsl`'s pipeline-overridable constants that give the
+    /// kernel its loops: `OTHER_LIGHT_TYPES` and `AREA_LIGHT_TYPES` (1 or 0).
+    pub fn overrides(self) -> [(&'static str, f64); 2] {
+        [
+            ("OTHER_LIGHT_TYPES", f64::from(u8::from(self != KernelTypes::Points))),
+            ("AREA_LIGHT_TYPES", f64::from(u8::from(self == KernelTypes::All))),
+        ]
+    }
+
     /// Tells whether the kernel holds the loop of a light type.
     pub fn holds(self, light_type: LightType) -> bool {
         match self {
@@ -218,11 +227,12 @@ impl LightingPass {
         let i = Self::KERNELS.iter().position(|k| *k == (mode, light_loop)).unwrap_or(0);
         let t = KernelTypes::ALL.iter().position(|k| *k == types).unwrap_or(0);
         self.pipelines[i + t * Self::KERNELS.len()].get_or_init(|| {
+            let [others, areas] = types.overrides();
             let constants = [
                 (SHADING_MODE_KEY, f64::from(mode.code())),
                 ("LIGHT_LOOP", f64::from(light_loop.code())),
-                ("OTHER_LIGHT_TYPES", f64::from(u8::from(types != KernelTypes::Points))),
-                ("AREA_LIGHT_TYPES", f64::from(u8::from(types == KernelTypes::All))),
+                others,
+                areas,
                 (AREA_LIGHT_SAMPLES_KEY, f64::from(self.area_samples)),
             ];
             compute_pipeline(&self.device, &self.layout, &self.module, "lighting", &constants)
