@@ -11,7 +11,9 @@
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
 //! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken), `LTC_SWEEP_SCENE=file.glb`
 //! (a glTF scene instead of the built-in sphere grid; the culling lights' range and intensity
-//! scale with its bounds).
+//! scale with its bounds), `LTC_SWEEP_SECTIONS=types,area` (the report's sections after Table 1
+//! and the culling sweep: `types`, the light-type table; `area`, area lights in the clustered
+//! loop; both unless set, `none` for neither).
 //! Under `cargo test` (criterion's test mode) each case renders once and no report is written.
 
 use criterion::{criterion_group, Criterion};
@@ -327,8 +329,14 @@ fn report() {
             refs[i].max_per_cluster
         ));
     }
-    md.push_str(&light_types(&mut s, &counts, frames, &mut timestamps, &mut csv));
-    md.push_str(&area_clustered(&mut s, frames, &mut timestamps, &mut csv));
+    let sections = std::env::var("LTC_SWEEP_SECTIONS").unwrap_or_else(|_| "types,area".into());
+    let section = |name: &str| sections.split(',').any(|s| s.trim() == name);
+    if section("types") {
+        md.push_str(&light_types(&mut s, &counts, frames, &mut timestamps, &mut csv));
+    }
+    if section("area") {
+        md.push_str(&area_clustered(&mut s, frames, &mut timestamps, &mut csv));
+    }
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/light_sweep");
     std::fs::create_dir_all(&dir).expect("target/light_sweep");
     std::fs::write(dir.join("report.md"), &md).expect("report.md");

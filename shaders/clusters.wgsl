@@ -13,6 +13,9 @@ struct ClusterGrid {
     proj: vec4<f32>,
     // capacity of the index list, width, height, orthographic (1) or perspective (0)
     limits: vec4<u32>,
+    // The pixel-to-cluster map as factors: tiles per pixel in x and y (nx / width, ny / height),
+    // and the depth slice as log2(depth) z - w: z = nz / log2(far / near), w = z log2(near).
+    slicing: vec4<f32>,
     // Where each light type's lights begin in the light list, by LIGHT_* code, and where the
         // last type's end: [point, spot, rect, disk, directional, end]. dims.w lights, those of the clustered
     // types (which come first), are in the cluster lists.
@@ -34,18 +37,19 @@ fn cluster_slot(cluster: u32, kind: u32, slots: u32) -> u32 {
     return slots * cluster + kind;
 }
 
-// Depth slice of a view depth (distance along the view axis), clamped to the grid.
+// Depth slice of a view depth (distance along the view axis), clamped to the grid: slices are
+// spaced exponentially, slice s starting at near (far / near)^(s / nz).
 fn depth_slice(g: ClusterGrid, depth: f32) -> u32 {
-    let near = g.proj.z;
-    let far = g.proj.w;
-    let s = log(max(depth, near) / near) / log(far / near) * f32(g.dims.z);
+    let s = log2(max(depth, g.proj.z)) * g.slicing.z - g.slicing.w;
     return min(u32(max(s, 0.0)), g.dims.z - 1u);
 }
 
-// The cluster of pixel p at view depth `depth`.
+// The cluster of pixel p at view depth `depth`: the tile of the pixel's centre, as
+// light_cluster_box maps NDC to tiles.
 fn pixel_cluster(g: ClusterGrid, p: vec2<u32>, depth: f32) -> u32 {
-    let x = min(p.x * g.dims.x / g.limits.y, g.dims.x - 1u);
-    let y = min(p.y * g.dims.y / g.limits.z, g.dims.y - 1u);
+    let tile = (vec2<f32>(p) + 0.5) * g.slicing.xy;
+    let x = min(u32(tile.x), g.dims.x - 1u);
+    let y = min(u32(tile.y), g.dims.y - 1u);
     return cluster_index(g, x, y, depth_slice(g, depth));
 }
 

@@ -162,11 +162,21 @@ fn test_light(px: ShadingPoint, light: Light, shape: LightShape, kind: u32) -> L
     return LightAtPoint(light, shape, sample, light_reaches(kind, sample, light));
 }
 
+// The record and shape of entry `i` of a range of lights of type `kind`.
+struct LightRecords {
+    light: Light,
+    shape: LightShape,
+}
+
+fn light_records(i: u32, kind: u32) -> LightRecords {
+    let index = light_index(i, kind);
+    return LightRecords(light_record(index), light_shape(index, kind));
+}
+
 // Gets entry `i` of a range of lights of type `kind` and tests it.
 fn get_light(px: ShadingPoint, i: u32, kind: u32) -> LightAtPoint {
-    let index = light_index(i, kind);
-    let shape = light_shape(index, kind);
-    return test_light(px, light_record(index), shape, kind);
+    let r = light_records(i, kind);
+    return test_light(px, r.light, r.shape, kind);
 }
 
 // Adds the term of a light that reaches the point, with its window: a punctual light's
@@ -187,11 +197,9 @@ fn add_light(px: ShadingPoint, l: LightAtPoint, kind: u32, acc: ptr<function, Su
 // Lights are fetched in groups of four: a group's loads issue at once, its lights' geometry and
 // tests are computed before any branch, and the loop's own scalar work is shared by the group.
 // (Written out rather than as arrays over a counter, which a compiler may keep in memory where it
-// does not unroll the loop.) The lights that do not fill a group come first, as a group of
-// three without a loop: their records are loaded and tested whether or not the range holds them
-// (an index past the range reads another light, or a clamped one, which is not added), so those
-// loads come before the loop and the loop reuses their buffer's descriptor instead of reloading
-// it every iteration.
+// does not unroll the loop.) The up to three lights that do not fill a group come first, one at a
+// time in a loop of their own: a pixel computes its lights and no others, so one whose cluster
+// holds one light pays for one.
 const LIGHT_GROUP: u32 = 4u;
 
 // Every light of a range of type `kind` (a constant at each call, so each type's loop compiles
@@ -214,17 +222,18 @@ fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<functi
     }
 #endif
     let first = lights.first;
-    let rest = (lights.end - min(first, lights.end)) % LIGHT_GROUP;
-    var l0 = get_light(px, first, kind);
-    var l1 = get_light(px, first + 1u, kind);
-    var l2 = get_light(px, first + 2u, kind);
-    l0.reaches = l0.reaches && rest > 0u;
-    l1.reaches = l1.reaches && rest > 1u;
-    l2.reaches = l2.reaches && rest > 2u;
-    add_light(px, l0, kind, acc);
-    add_light(px, l1, kind, acc);
-    add_light(px, l2, kind, acc);
-    for (var i = first + rest; i < lights.end; i += LIGHT_GROUP) {
+    let grouped = first + (lights.end - min(first, lights.end)) % LIGHT_GROUP;
+    // The first light's records are loaded on every path, before both loops, which then reuse
+    // the buffers' descriptors of these loads instead of fetching them every iteration; each
+    // iteration of the first lights' loop loads the next light's (an index past the range reads
+    // another light, or a clamped one, which is not shaded).
+    var next = light_records(first, kind);
+    for (var i = first; i < grouped; i++) {
+        let l = test_light(px, next.light, next.shape, kind);
+        next = light_records(i + 1u, kind);
+        add_light(px, l, kind, acc);
+    }
+    for (var i = grouped; i < lights.end; i += LIGHT_GROUP) {
         let l0 = get_light(px, i, kind);
         let l1 = get_light(px, i + 1u, kind);
         let l2 = get_light(px, i + 2u, kind);

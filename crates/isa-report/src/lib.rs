@@ -98,10 +98,13 @@ pub struct KernelRow {
     pub light: &'static str,
     /// The counts.
     pub cost: aco::KernelCost,
+    /// Per light of the loop of the lights that do not fill a group (one per iteration); an area
+    /// type's loop is that loop.
+    pub first_light: aco::Counts,
 }
 
 /// The figures of a [`KernelRow`], as [`KernelRow::values`] lists them.
-pub const COLUMNS: [&str; 12] = [
+pub const COLUMNS: [&str; 13] = [
     "lights_per_iteration",
     "valu",
     "transcendental",
@@ -113,6 +116,7 @@ pub const COLUMNS: [&str; 12] = [
     "smem_waits",
     "vgprs",
     "waves_per_simd",
+    "first_light_valu_cycles",
     "setup_valu_cycles",
 ];
 
@@ -125,8 +129,9 @@ impl KernelRow {
         }
     }
 
-    /// Returns the figures, in [`COLUMNS`] order (per light, except the last three).
-    pub fn values(&self) -> [f64; 12] {
+    /// Returns the figures, in [`COLUMNS`] order (per light of the grouped loop, then the
+    /// registers, the occupancy, per light of the first lights' loop, and per pixel).
+    pub fn values(&self) -> [f64; 13] {
         let (c, k) = (&self.cost.per_light, &self.cost);
         [
             f64::from(k.lights_per_iteration),
@@ -140,6 +145,7 @@ impl KernelRow {
             c.smem_waits,
             k.vgprs as f64,
             k.waves_per_simd as f64,
+            self.first_light.valu_cycles(),
             k.setup.valu_cycles(),
         ]
     }
@@ -180,14 +186,15 @@ pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
     }
     let mut rows = vec![];
     for (k, (mode, light_loop)) in kernels.into_iter().enumerate() {
-        // Each kernel's loops, one per type it holds, in type order.
+        // Each kernel's loops, those of each type it holds, in type order.
         let mut loops = vec![];
         for (v, types) in variants.into_iter().enumerate() {
             let held: Vec<LightType> = LightType::ALL.into_iter().filter(|&t| types.holds(t)).collect();
+            let expected: usize = held.iter().map(|&t| loops_of(t)).sum();
             let costs = aco::typed_kernel_costs(&shaders[k + v * kernels.len()])
-                .filter(|c| c.len() == held.len())
+                .filter(|c| c.len() == expected)
                 .ok_or_else(|| {
-                    format!("{gpu}: {mode}/{light_loop} ({types:?}) has not one loop per light type")
+                    format!("{gpu}: {mode}/{light_loop} ({types:?}) has not the loops of its light types")
                 })?;
             loops.push((types, held, costs));
         }
@@ -196,13 +203,34 @@ pub fn kernels(gpu: &str, dump: &str) -> Result<Vec<KernelRow>, String> {
                 .iter()
                 .find(|(types, _, _)| types.holds(t))
                 .ok_or_else(|| format!("{gpu}: no kernel holds {} lights", t.name()))?;
-            let cost = costs[held.iter().position(|&h| h == t).unwrap_or(0)];
-            // An area light's loop takes its lights one at a time (lighting.wgsl).
+            let start: usize = held.iter().take_while(|&&h| h != t).map(|&h| loops_of(h)).sum();
+            let (first, cost) = (costs[start], costs[start + loops_of(t) - 1]);
+            // An area light's loop takes its lights one at a time (lighting.wgsl), and so does
+            // the loop of a punctual type's first lights.
+            let first = first.with_lights_per_iteration(1);
             let cost = if t.is_area() { cost.with_lights_per_iteration(1) } else { cost };
-            rows.push(KernelRow { gpu: gpu.to_string(), mode, light_loop, light: t.name(), cost });
+            rows.push(KernelRow {
+                gpu: gpu.to_string(),
+                mode,
+                light_loop,
+                light: t.name(),
+                cost,
+                first_light: first.per_light,
+            });
         }
     }
     Ok(rows)
+}
+
+/// The loops a light type's lights take in a kernel (lighting.wgsl): a punctual type's up to
+/// three lights that do not fill a group, one per iteration, then its groups of four; an area
+/// type's lights, one per iteration.
+fn loops_of(t: LightType) -> usize {
+    if t.is_area() {
+        1
+    } else {
+        2
+    }
 }
 
 fn find<'a>(
@@ -227,9 +255,10 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          of a light that reaches the shading point, divided by the lights one iteration fetches. \
          VALU-cycles: one per full-rate VALU instruction, four per transcendental (rcp, rsq, \
          sqrt, exp, log, sin, cos: quarter rate), per wave; dual issue, transcendental co-issue and \
-         memory latency are not modelled. Set-up: the per-pixel code outside the loops, with the \
-         up to three lights of each punctual type that do not fill a group (shaded before its loop; \
-         an area light's loop takes one light per iteration, counted as such). \
+         memory latency are not modelled. Set-up: the per-pixel code outside the loops. First \
+         lights: per light of the loop that shades, one per iteration, the up to three lights of a \
+         punctual type that do not fill a group of four, before its grouped loop (an area light's \
+         loop takes one light per iteration: both columns are that loop). \
          The kernels are those a GPU runs (the wave-uniform light fetch). Waves / \
          SIMD: the driver's occupancy figure for the kernel's registers. Each light type has its \
          own loop: a kernel's plain row is the point lights' loop of its pipeline for point lights \
@@ -251,8 +280,8 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
         }
         let _ = writeln!(md, "## {gpu} ({family})\n");
         md.push_str(
-            "| kernel | lights / iteration | VALU | transcendental | VALU-cycles | SALU | SMEM | VMEM | waits | scalar-memory waits | VGPRs | waves / SIMD | set-up VALU-cycles |\n\
-             |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+            "| kernel | lights / iteration | VALU | transcendental | VALU-cycles | SALU | SMEM | VMEM | waits | scalar-memory waits | VGPRs | waves / SIMD | first lights' VALU-cycles | set-up VALU-cycles |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         );
         for r in &g {
             let cells: Vec<String> = r
@@ -262,7 +291,7 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
                 .map(|(v, name)| match name {
                     "valu_cycles" => format!("**{v:.1}**"),
                     "lights_per_iteration" | "vgprs" | "waves_per_simd" => format!("{v}"),
-                    "setup_valu_cycles" => format!("{v:.0}"),
+                    "setup_valu_cycles" | "first_light_valu_cycles" => format!("{v:.0}"),
                     _ => format!("{v:.2}"),
                 })
                 .collect();

@@ -324,8 +324,8 @@ mod tests {
         mirrors!(FrameUniform, Lighting, "Frame", [camera_pos, forward, right, up, size]);
         mirrors!(crate::lights::GpuLight, Lighting, "Light", [position_range, intensity]);
         mirrors!(BatchUniform, Lighting, "Batch", [first, count, type_begin]);
-        mirrors!(GridUniform, Lighting, "ClusterGrid", [dims, view, proj, limits, type_begin]);
-        mirrors!(GridUniform, LightAssign, "ClusterGrid", [dims, view, proj, limits, type_begin]);
+        mirrors!(GridUniform, Lighting, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
+        mirrors!(GridUniform, LightAssign, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
         mirrors!(ClusterStatsRaw, LightAssign, "ClusterStats", [total, max_count, overflow, capacity]);
         // The tables' header, then the nodes (a runtime-sized array) right after it.
         let (_, members) = wgsl_struct(Lighting, "LtcTables");

@@ -60,6 +60,7 @@ pub(crate) struct GridUniform {
     pub(crate) view: [[f32; 4]; 4],
     pub(crate) proj: [f32; 4],
     pub(crate) limits: [u32; 4],
+    pub(crate) slicing: [f32; 4],
     pub(crate) type_begin: [u32; TYPE_BEGIN_LEN],
 }
 

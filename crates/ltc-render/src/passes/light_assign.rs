@@ -52,11 +52,20 @@ impl LightAssignPass {
             crate::Projection::Orthographic { ymag, .. } => (ymag, 1, camera.near.max(camera.far * 1e-4)),
         };
         let capacity = lights.cluster_capacity();
+        // The pixel-to-cluster map's factors (clusters.wgsl, pixel_cluster and depth_slice).
+        let slices_per_log2 = CLUSTERS_Z as f32 / (camera.far / near).log2();
+        let slicing = [
+            CLUSTERS_X as f32 / size.0 as f32,
+            CLUSTERS_Y as f32 / size.1 as f32,
+            slices_per_log2,
+            near.log2() * slices_per_log2,
+        ];
         let grid = GridUniform {
             dims: [CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z, lights.clustered_len()],
             view: glam::Mat4::look_at_rh(camera.position, camera.target, glam::Vec3::Y).to_cols_array_2d(),
             proj: [1.0 / (t * aspect), 1.0 / t, near, camera.far],
             limits: [capacity, size.0, size.1, ortho],
+            slicing,
             type_begin: lights.type_begin(),
         };
         uploads.write(&lights.clusters.grid, bytemuck::bytes_of(&grid));
