@@ -298,6 +298,7 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
             let _ = writeln!(md, "| {} | {} |", r.kernel(), cells.join(" | "));
         }
         md.push('\n');
+        md.push_str(&setup_parts(rows, gpu));
         for light_loop in LightLoop::ALL {
             let cyc = |m| find(rows, gpu, m, *light_loop).map(|r| r.cost.per_light.valu_cycles());
             if let (Some(b), Some(l), Some(f)) =
@@ -314,6 +315,46 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
         }
         md.push('\n');
     }
+    md
+}
+
+/// Formats the split of the point lights' kernels' set-up by part, from the differences between
+/// kernels: the floor's brute-force set-up is the G-buffer, the pixel and the final store; a mode's
+/// over the floor's, that mode's own per-pixel set-up; the clustered loop's over brute force's, the
+/// cluster index and the list ranges. The first lights are shaded in a loop (their column).
+fn setup_parts(rows: &[KernelRow], gpu: &str) -> String {
+    let setup = |mode, light_loop| find(rows, gpu, mode, light_loop).map(|r| r.cost.setup.valu_cycles());
+    let (b, c) = (LightLoop::BruteForce, LightLoop::Clustered);
+    let (Some(floor_b), Some(floor_c)) = (setup(ShadingMode::Floor, b), setup(ShadingMode::Floor, c)) else {
+        return String::new();
+    };
+    let mut md = String::from(
+        "Set-up of the point lights' kernels by part (VALU-cycles per pixel, from the differences \
+         between kernels):\n\n\
+         | part | LTC brute force | LTC clustered | BRDF brute force | BRDF clustered |\n\
+         |---|---|---|---|---|\n",
+    );
+    let mut cells = |name: &str, f: &dyn Fn(ShadingMode, LightLoop) -> Option<f64>| {
+        let v: Vec<String> =
+            [(ShadingMode::Ltc, b), (ShadingMode::Ltc, c), (ShadingMode::Brdf, b), (ShadingMode::Brdf, c)]
+                .iter()
+                .map(|&(m, l)| f(m, l).map_or_else(|| "–".to_string(), |x| format!("{x:.0}")))
+                .collect();
+        let _ = writeln!(md, "| {name} | {} |", v.join(" | "));
+    };
+    cells("G-buffer, pixel and final store (the floor's brute-force set-up)", &|_, _| Some(floor_b));
+    cells(
+        "the mode's own: LTC table lookups and local frame, or the BRDF's set-up (over the floor's)",
+        &|m, l| {
+            let floor = if l == b { floor_b } else { floor_c };
+            setup(m, l).map(|x| x - floor)
+        },
+    );
+    cells("cluster index and list ranges (the floor's clustered over brute-force set-up)", &|_, l| {
+        Some(if l == b { 0.0 } else { floor_c - floor_b })
+    });
+    cells("**total**", &|m, l| setup(m, l));
+    md.push('\n');
     md
 }
 
