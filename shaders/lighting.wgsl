@@ -207,20 +207,35 @@ const LIGHT_GROUP: u32 = 4u;
 // its lights are taken one at a time, each term in one place of the code, and none is computed
 // for an index past the range.
 fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
+#ifdef LIGHT_LANES
+    if lanes_fetch() {
+        // Brute force: every lane's range is the batch's. The clustered loop: where the covered
+        // lanes' ranges are one range (their pixels share a cluster), the subgroup walks it
+        // once, as brute force does; otherwise each covered lane walks its own below.
+        var range = lights;
+        var together = !light_is_area(kind);
+        if LIGHT_LOOP == LOOP_CLUSTERED && !light_is_area(kind) {
+            let r = covered_lanes_range(lights);
+            range = r.range;
+            together = r.together;
+        }
+        if together {
+            for (var i = range.first; i < range.end; i += LANE_COUNT) {
+                shade_lane_group(px, i, range.end, kind, acc);
+            }
+            return;
+        }
+        if !lane_shades {
+            return;
+        }
+    }
+#endif
     if light_is_area(kind) {
         for (var i = lights.first; i < lights.end; i++) {
             add_light(px, get_light(px, i, kind), kind, acc);
         }
         return;
     }
-#ifdef LIGHT_LANES
-    if lanes_fetch() {
-        for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
-            shade_lane_group(px, i, lights.end, kind, acc);
-        }
-        return;
-    }
-#endif
     let first = lights.first;
     let grouped = first + (lights.end - min(first, lights.end)) % LIGHT_GROUP;
     // The first light's records are loaded on every path, before both loops, which then reuse
@@ -247,13 +262,16 @@ fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<functi
 
 // The lane fetch (LIGHT_LANES). Where the SIMD lanes of a subgroup are the vector lanes of a
 // CPU (lavapipe), a light that every invocation reads at the same index is loaded once per lane
-// all the same. There the brute-force loop loads LANE_COUNT lights at once, light i + k in lane
-// k, and hands each to every lane with subgroupBroadcast: one load per light for the subgroup.
-// Every lane takes part, also one whose pixel is not covered (it fetches, it adds nothing), so
-// the broadcasts run in uniform control flow.
+// all the same, and one that each reads at its own index costs a gather per lane. There the
+// brute-force loop loads LANE_COUNT lights at once, light i + k in lane k, and hands each to
+// every lane with subgroupBroadcast: one load per light for the subgroup; so does the clustered
+// loop over a range that every covered lane of the subgroup has (their pixels share a cluster,
+// as most neighbours do; Drobot 2017's wave-uniform walk of a shared cluster). Every lane takes
+// part, also one whose pixel is not covered (it fetches, it adds nothing), so the broadcasts
+// run in uniform control flow.
 #ifdef LIGHT_LANES
-// This invocation's lane, whether its pixel is shaded, and whether the lane fetch is on (brute
-// force, and a subgroup of LANE_COUNT lanes).
+// This invocation's lane, whether its pixel is shaded, and whether the lane fetch is on (a
+// subgroup of LANE_COUNT lanes).
 var<private> lane_index: u32;
 var<private> lane_shades: bool;
 var<private> lanes_on: bool;
@@ -262,29 +280,69 @@ fn lanes_fetch() -> bool {
     return lanes_on;
 }
 
-// A light handed to every lane by lane `k`: added where it is in the range and reaches the
-// point (subgroupBroadcast takes a constant lane, so the eight calls are written out). The lane
-// fetch serves the punctual types, whose shape is its first vec4 (area lights take their own
-// loop).
-fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, in_range: bool, kind: u32, acc: ptr<function, Sums>) {
+// A range of light-list entries and whether it is the range of every covered lane.
+struct LanesRange {
+    range: IndexRange,
+    together: bool,
+}
+
+// The range of the covered lanes, where they all have the same one (none covered: not shared).
+fn covered_lanes_range(lights: IndexRange) -> LanesRange {
+    let none = 0xffffffffu;
+    let first = subgroupMin(select(none, lights.first, lane_shades));
+    let end = subgroupMin(select(none, lights.end, lane_shades));
+    let first_max = subgroupMax(select(0u, lights.first, lane_shades));
+    let end_max = subgroupMax(select(0u, lights.end, lane_shades));
+    return LanesRange(IndexRange(first, end), first == first_max && end == end_max);
+}
+
+// The light-list index lane `lane_index` loads for lights i .. i + LANE_COUNT of a range ending
+// at `end` (i < end): the batch's (clamped to it), or the cluster list's (clamped to the range).
+fn lane_light_index(i: u32, end: u32, kind: u32) -> u32 {
+    if LIGHT_LOOP == LOOP_CLUSTERED {
+        return light_index(min(i + lane_index, end - 1u), kind);
+    }
+    return min(i + lane_index, BATCH_SIZE - 1u);
+}
+
+// A light handed to every lane by lane `k`: added where it reaches the point (subgroupBroadcast
+// takes a constant lane, so the eight calls are written out). The lane fetch serves the
+// punctual types, whose shape is its first vec4 (area lights take their own loop).
+fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32, acc: ptr<function, Sums>) {
     var l = test_light(px, light, LightShape(cone, vec4<f32>(0.0)), kind);
-    l.reaches = l.reaches && in_range && lane_shades;
+    l.reaches = l.reaches && lane_shades;
     add_light(px, l, kind, acc);
 }
 
-// Lights i .. i + LANE_COUNT of a range ending at `end`, one loaded per lane, each broadcast.
+// Lights i .. min(i + LANE_COUNT, end) of a range ending at `end` (i < end), one loaded per
+// lane, each broadcast. The range is the subgroup's, so the tests of the lights past its end
+// are uniform branches: a group that holds one light computes one.
 fn shade_lane_group(px: ShadingPoint, i: u32, end: u32, kind: u32, acc: ptr<function, Sums>) {
-    let index = min(i + lane_index, BATCH_SIZE - 1u);
+    let index = lane_light_index(i, end, kind);
     let m = light_record(index);
     let c = light_shape(index, kind).a;
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), i < end, kind, acc);
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), i + 1u < end, kind, acc);
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), i + 2u < end, kind, acc);
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 3u), subgroupBroadcast(m.intensity, 3u)), subgroupBroadcast(c, 3u), i + 3u < end, kind, acc);
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 4u), subgroupBroadcast(m.intensity, 4u)), subgroupBroadcast(c, 4u), i + 4u < end, kind, acc);
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 5u), subgroupBroadcast(m.intensity, 5u)), subgroupBroadcast(c, 5u), i + 5u < end, kind, acc);
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 6u), subgroupBroadcast(m.intensity, 6u)), subgroupBroadcast(c, 6u), i + 6u < end, kind, acc);
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 7u), subgroupBroadcast(m.intensity, 7u)), subgroupBroadcast(c, 7u), i + 7u < end, kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), kind, acc);
+    if i + 1u < end {
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), kind, acc);
+    }
+    if i + 2u < end {
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), kind, acc);
+    }
+    if i + 3u < end {
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 3u), subgroupBroadcast(m.intensity, 3u)), subgroupBroadcast(c, 3u), kind, acc);
+    }
+    if i + 4u < end {
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 4u), subgroupBroadcast(m.intensity, 4u)), subgroupBroadcast(c, 4u), kind, acc);
+    }
+    if i + 5u < end {
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 5u), subgroupBroadcast(m.intensity, 5u)), subgroupBroadcast(c, 5u), kind, acc);
+    }
+    if i + 6u < end {
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 6u), subgroupBroadcast(m.intensity, 6u)), subgroupBroadcast(c, 6u), kind, acc);
+    }
+    if i + 7u < end {
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 7u), subgroupBroadcast(m.intensity, 7u)), subgroupBroadcast(c, 7u), kind, acc);
+    }
 }
 
 // An 8 x 8 tile of pixels per workgroup, as without the lane fetch, in one dimension (the
@@ -297,7 +355,7 @@ fn lighting(
     @builtin(subgroup_size) lanes: u32,
 ) {
     lane_index = lane;
-    lanes_on = LIGHT_LOOP == LOOP_BRUTE_FORCE && lanes == LANE_COUNT;
+    lanes_on = lanes == LANE_COUNT;
     light_pixel(group.xy * 8u + vec2<u32>(local % 8u, local / 8u));
 }
 #else

@@ -1,8 +1,9 @@
-//! The brute-force loop's two light fetches — every invocation loading the same light
+//! The light loops' two fetches — every invocation loading its light itself
 //! (`LightFetch::Uniform`) and one light per SIMD lane handed to every lane by subgroup
-//! broadcast (`LightFetch::Lanes`, what a CPU adapter such as lavapipe uses) — give the same
-//! image in every mode, for every light type, across batches and for ranges whose length is no
-//! multiple of the lane count.
+//! broadcast (`LightFetch::Lanes`, what a CPU adapter such as lavapipe uses; in the clustered
+//! loop where the subgroup's pixels share a range) — give the same image in every mode and both
+//! loops, for every light type, across batches and for ranges whose length is no multiple of the
+//! lane count.
 
 #[allow(dead_code)]
 mod common;
@@ -50,16 +51,26 @@ fn the_lane_fetch_gives_the_image_of_the_uniform_fetch() {
     let mixed: Vec<Light> = scene
         .random_lights(
             9,
-            LightMix::of(LightType::Point, 29).with(LightType::Spot, 21).with(LightType::Directional, 3),
+            LightMix::of(LightType::Point, 29)
+                .with(LightType::Spot, 21)
+                .with(LightType::Rect, 3)
+                .with(LightType::Disk, 2)
+                .with(LightType::Directional, 3),
         )
         .into_iter()
         .map(|l| LightRange::Fixed(2.5).apply(l, LightLoop::BruteForce))
         .collect();
-    for (name, lights) in [("two batches of points", points), ("every type with ranges", mixed)] {
+    // In the clustered loop, ranges that neighbouring pixels share and ranges that they do not.
+    let cases = [
+        ("two batches of points", points, LightLoop::BruteForce),
+        ("every type with ranges", mixed.clone(), LightLoop::BruteForce),
+        ("every type with ranges, clustered", mixed, LightLoop::Clustered),
+    ];
+    for (name, lights, light_loop) in cases {
         uniform.set_lights(&gpu.device, &lights).expect("lights");
         lanes.set_lights(&gpu.device, &lights).expect("lights");
         for &mode in ShadingMode::ALL {
-            let settings = FrameSettings { mode, light_loop: LightLoop::BruteForce, ..Default::default() };
+            let settings = FrameSettings { mode, light_loop, ..Default::default() };
             let image = |r: &mut Renderer| {
                 r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
                 r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
