@@ -85,7 +85,7 @@ fn pixel_lights(p: vec2<u32>, s: Surface) -> PixelLights {
     var lights: PixelLights;
     if LIGHT_LOOP == LOOP_CLUSTERED {
         let depth = dot(s.position - frame.camera_pos.xyz, frame.forward.xyz);
-        let c = pixel_cluster(grid, p, depth);
+        let c = lanes_cluster(pixel_cluster(grid, p, depth));
         let slots = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
         let cap = grid.limits.x;
         var first = cluster_offsets[cluster_slot(c, 0u, slots)];
@@ -209,19 +209,16 @@ const LIGHT_GROUP: u32 = 4u;
 fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
 #ifdef LIGHT_LANES
     if lanes_fetch() {
-        // Brute force: every lane's range is the batch's. The clustered loop: where the covered
-        // lanes' ranges are one range (their pixels share a cluster), the subgroup walks it
-        // once, as brute force does; otherwise each covered lane walks its own below.
-        var range = lights;
-        var together = !light_is_area(kind);
-        if LIGHT_LOOP == LOOP_CLUSTERED && !light_is_area(kind) {
-            let r = covered_lanes_range(lights);
-            range = r.range;
-            together = r.together;
+        // Every lane has the same range: brute force's batch, and in the clustered loop an
+        // unclustered type's lights or, where the covered pixels share a cluster, its list.
+        // The subgroup walks it once; otherwise each covered lane walks its own below.
+        var together = LIGHT_LOOP == LOOP_BRUTE_FORCE || lanes_together;
+        if LIGHT_LOOP == LOOP_CLUSTERED && kind >= LIGHT_CLUSTERED_TYPES {
+            together = lanes_any_covered;
         }
-        if together {
-            for (var i = range.first; i < range.end; i += LANE_COUNT) {
-                shade_lane_group(px, i, range.end, kind, acc);
+        if together && !light_is_area(kind) {
+            for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
+                shade_lane_group(px, i, lights.end, kind, acc);
             }
             return;
         }
@@ -280,20 +277,30 @@ fn lanes_fetch() -> bool {
     return lanes_on;
 }
 
-// A range of light-list entries and whether it is the range of every covered lane.
-struct LanesRange {
-    range: IndexRange,
-    together: bool,
+// Whether a lane takes part in the lane fetch: the fetch is on and some lane of the subgroup
+// shades its pixel (`covered`: whether this lane's does). Called by every lane.
+fn lanes_wanted(covered: bool) -> bool {
+    return subgroupAny(covered) && lanes_on;
 }
 
-// The range of the covered lanes, where they all have the same one (none covered: not shared).
-fn covered_lanes_range(lights: IndexRange) -> LanesRange {
+// Whether the covered lanes' pixels share one cluster, and whether any lane is covered (the
+// clustered loop).
+var<private> lanes_together: bool;
+var<private> lanes_any_covered: bool;
+
+// The cluster lane `lane_index` takes its lights from, cluster `c` its pixel's: where every
+// covered lane's pixel is in one cluster, that cluster for every lane (an uncovered one included,
+// so that all have its ranges); otherwise its own.
+fn lanes_cluster(c: u32) -> u32 {
+    if !lanes_fetch() {
+        return c;
+    }
     let none = 0xffffffffu;
-    let first = subgroupMin(select(none, lights.first, lane_shades));
-    let end = subgroupMin(select(none, lights.end, lane_shades));
-    let first_max = subgroupMax(select(0u, lights.first, lane_shades));
-    let end_max = subgroupMax(select(0u, lights.end, lane_shades));
-    return LanesRange(IndexRange(first, end), first == first_max && end == end_max);
+    let lo = subgroupMin(select(none, c, lane_shades));
+    let hi = subgroupMax(select(0u, c, lane_shades));
+    lanes_any_covered = lo != none;
+    lanes_together = lo == hi;
+    return select(c, lo, lanes_together);
 }
 
 // The light-list index lane `lane_index` loads for lights i .. i + LANE_COUNT of a range ending
@@ -356,10 +363,20 @@ fn lighting(
 ) {
     lane_index = lane;
     lanes_on = lanes == LANE_COUNT;
+    lanes_together = false;
+    lanes_any_covered = false;
     light_pixel(group.xy * 8u + vec2<u32>(local % 8u, local / 8u));
 }
 #else
 fn lanes_fetch() -> bool {
+    return false;
+}
+
+fn lanes_cluster(c: u32) -> u32 {
+    return c;
+}
+
+fn lanes_wanted(covered: bool) -> bool {
     return false;
 }
 
@@ -374,8 +391,10 @@ fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
 // One pixel: its lights of every type, added into the frame's sums.
 fn light_pixel(p: vec2<u32>) {
     let s = pixel_surface(p);
-    // Under the lane fetch a lane whose pixel is not covered still fetches for the others.
-    if !s.covered && !lanes_fetch() {
+    // Under the lane fetch a lane whose pixel is not covered still fetches for the others, where
+    // the subgroup has any.
+    let fetches = lanes_wanted(s.covered);
+    if !s.covered && !fetches {
         return;
     }
 #ifdef LIGHT_LANES

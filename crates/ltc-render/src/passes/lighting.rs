@@ -4,14 +4,15 @@ use crate::settings::{LightLoop, ShadingMode};
 use crate::shaders::{Entry, AREA_LIGHT_SAMPLES_KEY, LIGHT_LANES, SHADING_MODE_KEY};
 use crate::{LightSet, LightType, LtcGpuTables, RenderError};
 
-/// How the brute-force loop fetches its lights: the renderer picks the one that suits the
+/// How the light loops fetch their lights: the renderer picks the one that suits the
 /// adapter ([`LightFetch::for_device`]). Not part of the API: the hook of the tests and the
 /// benchmark that compare both.
 ///
 /// The lane fetch is a workaround for one driver's behaviour: Mesa's lavapipe (llvmpipe, seen
 /// on Mesa 22.3 and later) runs a subgroup as the SIMD lanes of one CPU core, and loads a value
 /// that every invocation reads at the same address once per lane, where a GPU loads it once per
-/// wave.
+/// wave; a value that each invocation reads at its own address (the clustered loop's lights) is
+/// a gather across the lanes.
 ///
 /// ```
 /// use ltc_render::LightFetch;
@@ -24,12 +25,14 @@ use crate::{LightSet, LightType, LtcGpuTables, RenderError};
 #[doc(hidden)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LightFetch {
-    /// Every invocation loads the same light at the same index: on a GPU one scalar load per
-    /// wave, four lights per group.
+    /// Every invocation loads its lights itself: in brute force the same light at the same
+    /// index, on a GPU one scalar load per wave, four lights per group.
     Uniform,
     /// Eight lights per group, one loaded per SIMD lane and handed to every lane with
-    /// `subgroupBroadcast`: for CPU adapters (lavapipe), whose uniform loads are one load per
-    /// vector lane. Needs `wgpu::Features::SUBGROUP` and subgroups of exactly eight lanes.
+    /// `subgroupBroadcast`: in brute force, and in the clustered loop where every covered lane
+    /// of a subgroup has the same range of lights. For CPU adapters (lavapipe), whose uniform
+    /// loads are one load per vector lane. Needs `wgpu::Features::SUBGROUP` and subgroups of
+    /// exactly eight lanes.
     Lanes,
 }
 
