@@ -212,10 +212,7 @@ fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<functi
         // Every lane has the same range: brute force's batch, and in the clustered loop an
         // unclustered type's lights or, where the covered pixels share a cluster, its list.
         // The subgroup walks it once; otherwise each covered lane walks its own below.
-        var together = LIGHT_LOOP == LOOP_BRUTE_FORCE || lanes_together;
-        if LIGHT_LOOP == LOOP_CLUSTERED && kind >= LIGHT_CLUSTERED_TYPES {
-            together = lanes_any_covered;
-        }
+        let together = LIGHT_LOOP == LOOP_BRUTE_FORCE || kind >= LIGHT_CLUSTERED_TYPES || lanes_together;
         if together && !light_is_area(kind) {
             for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
                 shade_lane_group(px, i, lights.end, kind, acc);
@@ -283,10 +280,9 @@ fn lanes_wanted(covered: bool) -> bool {
     return subgroupAny(covered) && lanes_on;
 }
 
-// Whether the covered lanes' pixels share one cluster, and whether any lane is covered (the
-// clustered loop).
+// Whether the covered lanes' pixels share one cluster (the clustered loop). Some lane is
+// covered: a subgroup with none has returned (lanes_wanted).
 var<private> lanes_together: bool;
-var<private> lanes_any_covered: bool;
 
 // The cluster lane `lane_index` takes its lights from, cluster `c` its pixel's: where every
 // covered lane's pixel is in one cluster, that cluster for every lane (an uncovered one included,
@@ -298,7 +294,6 @@ fn lanes_cluster(c: u32) -> u32 {
     let none = 0xffffffffu;
     let lo = subgroupMin(select(none, c, lane_shades));
     let hi = subgroupMax(select(0u, c, lane_shades));
-    lanes_any_covered = lo != none;
     lanes_together = lo == hi;
     return select(c, lo, lanes_together);
 }
@@ -364,7 +359,6 @@ fn lighting(
     lane_index = lane;
     lanes_on = lanes == LANE_COUNT;
     lanes_together = false;
-    lanes_any_covered = false;
     light_pixel(group.xy * 8u + vec2<u32>(local % 8u, local / 8u));
 }
 #else
