@@ -17,7 +17,7 @@ struct ClusterGrid {
     // and the depth slice as log2(depth) z - w: z = nz / log2(far / near), w = z log2(near).
     slicing: vec4<f32>,
     // Where each light type's lights begin in the light list, by LIGHT_* code, and where the
-        // last type's end: [point, spot, rect, disk, directional, end]. dims.w lights, those of the clustered
+    // last type's end: [point, spot, rect, disk, sphere, tube, directional, end]. dims.w lights, those of the clustered
     // types (which come first), are in the cluster lists.
     type_begin: array<vec4<u32>, 2>,
 }

@@ -2,6 +2,7 @@
 // roughness, base colour + metallic, emissive + occlusion and the distance along the camera ray.
 // ALPHA_* and TEXTURE_* come from the generated constants (ltc_render::shaders::constants).
 
+#import ltc_render::capsule::{capsule_normal, ray_enters_capsule}
 #import ltc_render::constants::{ALPHA_MASK, ALPHA_BLEND, TEXTURE_BASE_COLOR, TEXTURE_METALLIC_ROUGHNESS, TEXTURE_NORMAL, TEXTURE_OCCLUSION, TEXTURE_EMISSIVE, HALF_MAX}
 
 struct Camera {
@@ -193,8 +194,10 @@ struct EmitterIn {
     @location(12) centre: vec4<f32>,
     @location(13) half_x: vec4<f32>,
     @location(14) half_y: vec4<f32>,
-        // rgb colour x luminance (cd/m^2), w the shape: 0 a rectangle, 1 a disk (its half axes its
-    // radii: the quad around it, cut to the circle)
+    // rgb colour x luminance (cd/m^2), w the shape: 0 a rectangle, 1 a disk (its half axes its
+    // radii: the quad around it, cut to the circle), 2 a capsule (a sphere or tube light: half_x
+    // its half axis, half_x.w its radius; a quad facing the camera around it, cut to where the
+    // pixel's ray meets it)
     @location(15) luminance: vec4<f32>,
 }
 
@@ -202,10 +205,41 @@ struct EmitterOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
     @location(1) @interpolate(flat) normal: vec3<f32>,
-        @location(2) @interpolate(flat) luminance: vec3<f32>,
-    // The point's (s, t) on the light, and whether it is a disk.
+    @location(2) @interpolate(flat) luminance: vec3<f32>,
+    // The point's (s, t) on the light, and its shape's code.
     @location(3) st: vec2<f32>,
-    @location(4) @interpolate(flat) disk: u32,
+    @location(4) @interpolate(flat) shape: u32,
+    // A capsule's centre, and its half axis and radius.
+    @location(5) @interpolate(flat) centre: vec3<f32>,
+    @location(6) @interpolate(flat) axis_radius: vec4<f32>,
+}
+
+// A drawn light's G-buffer texels and its depth (a capsule's, where the pixel's ray meets it).
+struct EmitterTexels {
+    @location(0) normal_roughness: vec4<f32>,
+    @location(1) base_metallic: vec4<f32>,
+    @location(2) emissive_occlusion: vec4<f32>,
+    @location(3) distance: u32,
+    @builtin(frag_depth) depth: f32,
+}
+
+// The half axes of the square facing the camera, through a capsule's centre, that covers its
+// bounding sphere of radius `bound` as the camera sees it: the sphere's cone cut at the centre's
+// distance d, bound d / sqrt(d^2 - bound^2) wide (bound for an orthographic camera); zero where
+// the camera is inside that sphere (the light is not drawn).
+fn capsule_billboard(centre: vec3<f32>, bound: f32) -> mat2x3<f32> {
+    let ortho = camera.forward.w > 0.5;
+    let to = centre - camera.position.xyz;
+    let d2 = dot(to, to);
+    let w = select(to * inverseSqrt(max(d2, 1e-30)), camera.forward.xyz, ortho);
+    let inside = !ortho && d2 <= bound * bound * 1.0001;
+    let size = select(select(bound * sqrt(d2 / max(d2 - bound * bound, 1e-30)), bound, ortho), 0.0, inside);
+    let sign = select(-1.0, 1.0, w.z >= 0.0);
+    let a = -1.0 / (sign + w.z);
+    let b = w.x * w.y * a;
+    let t = vec3<f32>(1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x);
+    // t x (w x t) = w: the square's emitting side, -w as the panels' wind it, faces the camera.
+    return mat2x3<f32>(t * size, cross(w, t) * size);
 }
 
 @vertex
@@ -218,26 +252,56 @@ fn vs_emitter(@builtin(vertex_index) vertex: u32, e: EmitterIn) -> EmitterOut {
     );
     let st = corners[vertex % 6u];
     var out: EmitterOut;
-    out.world = e.centre.xyz + e.half_x.xyz * st.x + e.half_y.xyz * st.y;
+    out.shape = u32(e.luminance.w + 0.5);
+    var hx = e.half_x.xyz;
+    var hy = e.half_y.xyz;
+    if out.shape == 2u {
+        let square = capsule_billboard(e.centre.xyz, length(e.half_x.xyz) + e.half_x.w);
+        hx = square[0];
+        hy = square[1];
+    }
+    out.world = e.centre.xyz + hx * st.x + hy * st.y;
     out.clip = camera.view_proj * vec4<f32>(out.world, 1.0);
-    let n = cross(e.half_x.xyz, e.half_y.xyz);
+    let n = cross(hx, hy);
     out.normal = -n * inverseSqrt(max(dot(n, n), 1e-30));
-        out.luminance = e.luminance.rgb;
+    out.luminance = e.luminance.rgb;
     out.st = st;
-    out.disk = select(0u, 1u, e.luminance.w > 0.5);
+    out.centre = e.centre.xyz;
+    out.axis_radius = e.half_x;
     return out;
 }
 
 @fragment
-fn fs_emitter(in: EmitterOut, @builtin(front_facing) front: bool) -> GBuffer {
-    if in.disk == 1u && dot(in.st, in.st) > 1.0 {
+fn fs_emitter(in: EmitterOut, @builtin(front_facing) front: bool) -> EmitterTexels {
+    var out: EmitterTexels;
+    out.depth = in.clip.z;
+    var world = in.world;
+    var normal = select(-in.normal, in.normal, front);
+    var lit = front;
+    if in.shape == 1u && dot(in.st, in.st) > 1.0 {
         discard;
     }
-    var out: GBuffer;
-    out.normal_roughness = vec4<f32>(select(-in.normal, in.normal, front), 1.0);
+    if in.shape == 2u {
+        // The pixel's ray (from the eye, or along the view for an orthographic camera) and where
+        // it meets the capsule, whose whole surface emits.
+        let ortho = camera.forward.w > 0.5;
+        let eye = camera.position.xyz;
+        let dir = select(normalize(in.world - eye), camera.forward.xyz, ortho);
+        let origin = select(eye, in.world - dir * dot(in.world - eye, dir), ortho);
+        let t = ray_enters_capsule(origin, dir, in.centre, in.axis_radius.xyz, in.axis_radius.w);
+        if t <= 0.0 {
+            discard;
+        }
+        world = origin + dir * t;
+        normal = capsule_normal(world - in.centre, in.axis_radius.xyz);
+        lit = true;
+        let clip = camera.view_proj * vec4<f32>(world, 1.0);
+        out.depth = clip.z / clip.w;
+    }
+    out.normal_roughness = vec4<f32>(normal, 1.0);
     out.base_metallic = vec4<f32>(0.0, 0.0, 0.0, 0.0);
-    let emissive = select(vec3<f32>(0.0), min(in.luminance, vec3<f32>(HALF_MAX)), front);
+    let emissive = select(vec3<f32>(0.0), min(in.luminance, vec3<f32>(HALF_MAX)), lit);
     out.emissive_occlusion = vec4<f32>(emissive, 1.0);
-    out.distance = ray_distance(in.world);
+    out.distance = ray_distance(world);
     return out;
 }

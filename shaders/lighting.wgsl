@@ -8,7 +8,7 @@
 // Composed with the shader def LIGHT_LANES (the renderer's choice for CPU adapters), the
 // brute-force loop fetches its lights one per SIMD lane and broadcasts them (the lane fetch).
 
-#import ltc_render::constants::{BATCH_SIZE, LANE_COUNT, LOOP_BRUTE_FORCE, LOOP_CLUSTERED, LIGHT_TYPE_COUNT, LIGHT_CLUSTERED_TYPES, LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DISK, LIGHT_DIRECTIONAL}
+#import ltc_render::constants::{BATCH_SIZE, LANE_COUNT, LOOP_BRUTE_FORCE, LOOP_CLUSTERED, LIGHT_TYPE_COUNT, LIGHT_CLUSTERED_TYPES, LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DISK, LIGHT_SPHERE, LIGHT_TUBE, LIGHT_DIRECTIONAL}
 #import ltc_render::frame::{frame, Surface, pixel_surface}
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}
 #import ltc_render::clusters::{ClusterGrid, cluster_slot, pixel_cluster}
@@ -404,6 +404,8 @@ fn light_pixel(p: vec2<u32>) {
         if AREA_LIGHT_TYPES {
             shade_lights(px, lights.ranges[LIGHT_RECT], LIGHT_RECT, &acc);
             shade_lights(px, lights.ranges[LIGHT_DISK], LIGHT_DISK, &acc);
+            shade_lights(px, lights.ranges[LIGHT_SPHERE], LIGHT_SPHERE, &acc);
+            shade_lights(px, lights.ranges[LIGHT_TUBE], LIGHT_TUBE, &acc);
         }
         shade_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
     }

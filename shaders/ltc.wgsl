@@ -434,3 +434,62 @@ fn ltc_resolve(n: vec3<f32>, v: vec3<f32>, roughness: f32, f0: vec3<f32>) -> Ltc
     let scale = f0 * ls.magnitude + (vec3<f32>(1.0) - f0) * ls.fresnel;
     return LtcResolve(scale * (ltc_det(ls) / LTC_PI), ld.magnitude * ltc_det(ld) / LTC_PI);
 }
+
+// ---- Sphere and tube lights: the silhouette seen from the shading point ----
+
+// A unit vector orthogonal to the unit w, with (t, w x t) a right-handed basis about it (Duff et
+// al. 2017, as ltc_tangent's fallback).
+fn ltc_orthonormal(w: vec3<f32>) -> vec3<f32> {
+    let sign = select(-1.0, 1.0, w.z >= 0.0);
+    let a = -1.0 / (sign + w.z);
+    let b = w.x * w.y * a;
+    return vec3<f32>(1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x);
+}
+
+// A sphere light's integrals (one per lobe, before area_scale) for its centre `local` in the
+// pixel's local frame and its radius r, for a point outside it (the caller's test): the sphere
+// covers the cone of half angle s, sin(s) = r / d, which is the cone over a disk facing the point
+// at its centre, of radius r d / sqrt(d^2 - r^2) (the silhouette disk, moved along the cone to the
+// centre: the same directions, so the same integral). Scaled to a unit distance, as
+// ltc_disk_weights does, its radii are tan(s) times a basis orthogonal to the unit direction, a x b
+// along it (the disk's emitting side faces the point). CPU twin: ltc_render::cpu::sphere_ltc_sums.
+fn ltc_sphere_integrals(px: LtcPixel, local: vec3<f32>, r: f32) -> vec2<f32> {
+    let d2 = dot(local, local);
+    let inv_d = inverseSqrt(max(d2, 1e-30));
+    let c = local * inv_d;
+    let tan_s = r * inverseSqrt(max(d2 - r * r, 1e-30 * d2));
+    let a = ltc_orthonormal(c) * tan_s;
+    let b = cross(c, a);
+    return vec2<f32>(ltc_disk_integral(px.spec, c, a, b), ltc_disk_integral(px.diff, c, a, b));
+}
+
+// A sphere light's (specular, diffuse) weights at the pixel, for its centre in world space and
+// its radius, in the units of ltc_quad_weights (times its luminance, cd/m^2).
+fn ltc_sphere_weights(px: LtcPixel, centre: vec3<f32>, radius: f32) -> vec2<f32> {
+    return ltc_sphere_integrals(px, ltc_light_local(px, centre), radius) * px.area_scale;
+}
+
+// A tube light's (specular, diffuse) weights at the pixel: the capsule of centre `centre`, half
+// axis h (the cylinder's half length along its axis) and radius r, in the units of
+// ltc_quad_weights, for a point outside it (the caller's test). What the point sees is the
+// cylinder's silhouette and the two caps' outer halves. The silhouette is the cone over the
+// rectangle in the plane of the axis facing the point, of half axes h and r d / sqrt(d^2 - r^2)
+// across it (d the point's distance to the axis: the planes tangent to the cylinder through the
+// point cut that plane at that distance from the axis), exact between the caps; each cap is half
+// of its sphere's cone (the plane through the point and the rectangle's end cuts the cone along
+// its axis), taken as half of the sphere's integral. A tube of length 0 is its sphere; a thin one
+// tends to a line light of width 2r facing the point (Heitz and Hill 2017). Where the point is
+// near the axis' line beyond an end, d is taken as at least r sqrt(2), so that the rectangle,
+// seen edge-on there, stays no wider than its sphere's silhouette. CPU twin:
+// ltc_render::cpu::tube_ltc_sums.
+fn ltc_tube_weights(px: LtcPixel, centre: vec3<f32>, half_axis: vec3<f32>, radius: f32) -> vec2<f32> {
+    let c = ltc_light_local(px, centre);
+    let h = ltc_direction_local(px, half_axis);
+    // c x h is |h| d long, across the axis in the plane facing the point.
+    let across = cross(c, h);
+    let q = dot(across, across);
+    let y = across * (radius * inverseSqrt(max(q - radius * radius * dot(h, h), max(0.5 * q, 1e-30))));
+    let body = vec2<f32>(ltc_quad_integral(px.spec, c, h, y), ltc_quad_integral(px.diff, c, h, y));
+    let caps = 0.5 * (ltc_sphere_integrals(px, c - h, radius) + ltc_sphere_integrals(px, c + h, radius));
+    return (body + caps) * px.area_scale;
+}

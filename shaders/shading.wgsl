@@ -19,8 +19,9 @@
 #import ltc_render::constants::{MODE_LTC, MODE_BRDF, MODE_FLOOR}
 #import ltc_render::frame::{Surface, shading_n_dot_v}
 #import ltc_render::brdf::{PI, alpha_from_roughness, d_ggx, v_smith_ggx_correlated, fresnel_schlick, diffuse_burley}
-#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights, ltc_quad_weights, ltc_disk_weights}
+#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights, ltc_quad_weights, ltc_disk_weights, ltc_sphere_weights, ltc_tube_weights}
 #import ltc_render::lights::{LightSample, Sums}
+#import ltc_render::capsule::{capsule_point, capsule_normal, ray_enters_capsule}
 
 @id(0) override SHADING_MODE: u32 = MODE_LTC;
 // The cells per side of BRDF mode's midpoint rule over an area light (n x n directions per
@@ -220,6 +221,119 @@ fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, lu
     brdf_area_light(px, c, hx, hy, false, luminance, n, acc);
 }
 
+// A sphere light (centre c, radius r) of luminance `luminance` (cd/m^2) by the exact BRDF (Eq. 28)
+// integrated over the cone it subtends, for a point outside it (the caller's test), by n x n
+// cells twice over as brdf_area_light: directions uniform in the cone's solid angle (cos(theta)
+// uniform between cos(s) and 1, sin(s) = r / d), and GGX's half vectors whose reflected rays fall
+// in the cone (a ray from the point meets the sphere exactly then), combined by the balance
+// heuristic; diffuse from the cone's cells. Above the surface's horizon only. CPU twin:
+// ltc_render::cpu::shade_sphere_brdf.
+fn brdf_sphere_light(px: BrdfPixel, c: vec3<f32>, r: f32, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
+    let to_centre = c - px.position;
+    let d2 = dot(to_centre, to_centre);
+    if r <= 0.0 || d2 <= r * r {
+        return;
+    }
+    let w = to_centre * inverseSqrt(d2);
+    // 1 - cos(s), without cancellation for a small sphere.
+    let x = r * r / d2;
+    let one_minus_cos = x / (1.0 + sqrt(1.0 - x));
+    let cos_s = 1.0 - one_minus_cos;
+    let pdf_cone = 1.0 / (2.0 * PI * one_minus_cos);
+    let t = orthonormal_tangent(w);
+    let b = cross(w, t);
+    let cells = f32(n * n);
+    var spec = vec3<f32>(0.0);
+    var diff = 0.0;
+    for (var i = 0u; i < n; i++) {
+        for (var j = 0u; j < n; j++) {
+            let u = (f32(i) + 0.5) / f32(n);
+            let v = (f32(j) + 0.5) / f32(n);
+            // The cone's direction at the cell.
+            let cos_t = 1.0 - u * one_minus_cos;
+            let sin_t = sqrt(max(u * one_minus_cos * (1.0 + cos_t), 0.0));
+            let phi = 2.0 * PI * v;
+            let l = t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + w * cos_t;
+            let nl = dot(px.n, l);
+            if nl > 0.0 {
+                let h = normalize(px.v + l);
+                let f = brdf_specular_at(px, l, h, nl);
+                spec += f.f_cos / (pdf_cone + f.pdf);
+                diff += diffuse_burley(px.nv, nl, clamp(dot(l, h), 0.0, 1.0), px.roughness) * nl / pdf_cone;
+            }
+            // GGX's half vector at the cell, and whether its reflected ray meets the sphere.
+            let hg = ggx_half_vector(px.n, px.alpha, u, v);
+            let vh = dot(px.v, hg);
+            let rr = 2.0 * vh * hg - px.v;
+            let nr = dot(px.n, rr);
+            if vh > 0.0 && nr > 0.0 && dot(rr, w) >= cos_s {
+                let f = brdf_specular_at(px, rr, hg, nr);
+                spec += f.f_cos / (pdf_cone + f.pdf);
+            }
+        }
+    }
+    (*acc).spec += luminance * (spec / cells);
+    (*acc).diff += luminance * (diff / cells);
+}
+
+// A tube light (a capsule: centre c, half axis h, radius r) of luminance `luminance` (cd/m^2) by
+// the exact BRDF (Eq. 28) integrated over its visible surface, for a point outside it (the
+// caller's test), by n x n cells twice over as brdf_area_light: the capsule's equal-area cells
+// (capsule_point) whose outward normal faces the point (on a convex surface those are the
+// visible ones; solid-angle density d^2 / (A cos(theta'))), and GGX's half vectors whose
+// reflected rays meet the capsule (ray_enters_capsule), combined by the balance heuristic;
+// diffuse from the surface cells. Above the surface's horizon only. CPU twin:
+// ltc_render::cpu::shade_tube_brdf.
+fn brdf_tube_light(px: BrdfPixel, c: vec3<f32>, h: vec3<f32>, r: f32, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
+    if r <= 0.0 {
+        return;
+    }
+    let hl = length(h);
+    let a = select(vec3<f32>(0.0, 0.0, 1.0), h / hl, hl > 0.0);
+    let t = orthonormal_tangent(a);
+    let b = cross(a, t);
+    let area = 4.0 * PI * r * (hl + r);
+    let cells = f32(n * n);
+    var spec = vec3<f32>(0.0);
+    var diff = 0.0;
+    for (var i = 0u; i < n; i++) {
+        for (var j = 0u; j < n; j++) {
+            let u = (f32(i) + 0.5) / f32(n);
+            let v = (f32(j) + 0.5) / f32(n);
+            // The capsule's surface at the cell, where it faces the point.
+            let q = capsule_point(c, a, hl, r, t, b, u, v);
+            let to = q.p - px.position;
+            let d2 = max(dot(to, to), BRDF_MIN_D2);
+            let l = to * inverseSqrt(d2);
+            let nl = dot(px.n, l);
+            let facing = -dot(l, q.normal);
+            if nl > 0.0 && facing > 0.0 {
+                let pdf_area = d2 / (area * facing);
+                let hv = normalize(px.v + l);
+                let f = brdf_specular_at(px, l, hv, nl);
+                spec += f.f_cos / (pdf_area + f.pdf);
+                diff += diffuse_burley(px.nv, nl, clamp(dot(l, hv), 0.0, 1.0), px.roughness) * nl / pdf_area;
+            }
+            // GGX's half vector at the cell, and where its reflected ray meets the capsule.
+            let hg = ggx_half_vector(px.n, px.alpha, u, v);
+            let vh = dot(px.v, hg);
+            let rr = 2.0 * vh * hg - px.v;
+            let nr = dot(px.n, rr);
+            if vh > 0.0 && nr > 0.0 {
+                let th = ray_enters_capsule(px.position, rr, c, h, r);
+                if th > 0.0 {
+                    let normal = capsule_normal(px.position + rr * th - c, h);
+                    let toward = max(-dot(rr, normal), 1e-6);
+                    let f = brdf_specular_at(px, rr, hg, nr);
+                    spec += f.f_cos / (th * th / (area * toward) + f.pdf);
+                }
+            }
+        }
+    }
+    (*acc).spec += luminance * (spec / cells);
+    (*acc).diff += luminance * (diff / cells);
+}
+
 // A light as the floor sees it: L and n.L, unnormalized.
 fn floor_light_sample(position: vec3<f32>, n: vec3<f32>, light_position: vec3<f32>) -> LightSample {
     let l = light_position - position;
@@ -324,4 +438,49 @@ fn shade_rect_area(px: ShadingPoint, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>,
 // A disk light's term (shade_area), for two orthogonal radii.
 fn shade_disk_area(px: ShadingPoint, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>, luminance: vec3<f32>, acc: ptr<function, Sums>) {
     shade_area(px, c, a, b, true, luminance, acc);
+}
+
+// A sphere light's term (centre c, radius r; luminance with its window) in the mode: LTC, both
+// lobes' integrals over its silhouette (ltc_sphere_weights); BRDF, the exact BRDF over its cone
+// (brdf_sphere_light); the floor, its point-light equivalent at its centre, of L pi r^2 candela in
+// every direction. CPU twins: ltc_render::cpu::{shade_sphere_ltc, shade_sphere_brdf} and
+// Light::incidence.
+fn shade_sphere_area(px: ShadingPoint, c: vec3<f32>, r: f32, luminance: vec3<f32>, acc: ptr<function, Sums>) {
+    switch SHADING_MODE {
+        case MODE_LTC: {
+            let w = ltc_sphere_weights(px.ltc, c, r);
+            (*acc).spec += luminance * w.x;
+            (*acc).diff += luminance * w.y;
+        }
+        case MODE_BRDF: { brdf_sphere_light(px.brdf, c, r, luminance, AREA_LIGHT_SAMPLES, acc); }
+        case MODE_FLOOR, default: {
+            let l = c - px.position;
+            let d2 = max(dot(l, l), BRDF_MIN_D2);
+            (*acc).diff += luminance * (PI * r * r * max(dot(px.n, l), 0.0) * inverseSqrt(d2) / d2);
+        }
+    }
+}
+
+// A tube light's term (centre c, half axis h, radius r; luminance with its window) in the mode:
+// LTC, both lobes' integrals over its silhouette (ltc_tube_weights); BRDF, the exact BRDF over
+// its visible surface (brdf_tube_light); the floor, its point-light equivalent at its centre,
+// of L times its area projected along L: 4 r |h| sin(theta) + pi r^2 candela, theta the angle
+// between L and the axis. CPU twins: ltc_render::cpu::{shade_tube_ltc, shade_tube_brdf} and
+// Light::incidence.
+fn shade_tube_area(px: ShadingPoint, c: vec3<f32>, h: vec3<f32>, r: f32, luminance: vec3<f32>, acc: ptr<function, Sums>) {
+    switch SHADING_MODE {
+        case MODE_LTC: {
+            let w = ltc_tube_weights(px.ltc, c, h, r);
+            (*acc).spec += luminance * w.x;
+            (*acc).diff += luminance * w.y;
+        }
+        case MODE_BRDF: { brdf_tube_light(px.brdf, c, h, r, luminance, AREA_LIGHT_SAMPLES, acc); }
+        case MODE_FLOOR, default: {
+            let l = c - px.position;
+            let d2 = max(dot(l, l), BRDF_MIN_D2);
+            let inv_d = inverseSqrt(d2);
+            let projected = 4.0 * r * length(cross(l, h)) * inv_d + PI * r * r;
+            (*acc).diff += luminance * (projected * max(dot(px.n, l), 0.0) * inv_d / d2);
+        }
+    }
 }

@@ -3,7 +3,7 @@
 // them with a constant code, so each type's loop compiles to its own module's code only.
 #define_import_path ltc_render::lights::types
 
-#import ltc_render::constants::{LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DISK, LIGHT_DIRECTIONAL}
+#import ltc_render::constants::{LIGHT_POINT, LIGHT_SPOT, LIGHT_RECT, LIGHT_DISK, LIGHT_SPHERE, LIGHT_TUBE, LIGHT_DIRECTIONAL}
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}
 #import ltc_render::shading::ShadingPoint
 #import ltc_render::clusters::{ClusterGrid, FroxelBox, LightVolume}
@@ -12,6 +12,8 @@
 #import ltc_render::lights::area::{area_light_reaches, area_light_window, area_light_volume, area_light_touches_froxel}
 #import ltc_render::lights::rect::{rect_light_sample, shade_rect_light}
 #import ltc_render::lights::disk::{disk_light_sample, shade_disk_light}
+#import ltc_render::lights::sphere::{sphere_light_sample, shade_sphere_light}
+#import ltc_render::lights::tube::{tube_light_sample, shade_tube_light}
 #import ltc_render::lights::directional::{directional_light_sample, directional_light_reaches}
 
 // Whether lights of the type read their shape entry (the array beside the lights).
@@ -22,7 +24,7 @@ fn light_reads_shape(kind: u32) -> bool {
 // Whether lights of the type have an area: their term is an integral over it (shade_area_light),
 // not the point lights' shade_light.
 fn light_is_area(kind: u32) -> bool {
-    return kind == LIGHT_RECT || kind == LIGHT_DISK;
+    return kind == LIGHT_RECT || kind == LIGHT_DISK || kind == LIGHT_SPHERE || kind == LIGHT_TUBE;
 }
 
 // A light at the shading point, as the shading mode needs it: for the types with a cone, its
@@ -36,6 +38,12 @@ fn light_at_point(kind: u32, px: ShadingPoint, light: Light, shape: LightShape) 
     }
     if kind == LIGHT_DISK {
         return disk_light_sample(px, light, shape);
+    }
+    if kind == LIGHT_SPHERE {
+        return sphere_light_sample(px, light, shape);
+    }
+    if kind == LIGHT_TUBE {
+        return tube_light_sample(px, light, shape);
     }
     if kind == LIGHT_DIRECTIONAL {
         return directional_light_sample(px, shape);
@@ -76,6 +84,10 @@ fn shade_area_light(kind: u32, px: ShadingPoint, s: LightSample, light: Light, s
         shade_rect_light(px, s, light, shape, acc);
     } else if kind == LIGHT_DISK {
         shade_disk_light(px, s, light, shape, acc);
+    } else if kind == LIGHT_SPHERE {
+        shade_sphere_light(px, s, light, shape, acc);
+    } else if kind == LIGHT_TUBE {
+        shade_tube_light(px, s, light, shape, acc);
     }
 }
 
@@ -84,7 +96,7 @@ fn light_volume(kind: u32, g: ClusterGrid, light: Light, shape: LightShape) -> L
     switch kind {
         case LIGHT_SPOT: { return spot_light_volume(g, light, shape); }
         case LIGHT_RECT, LIGHT_DISK: { return area_light_volume(g, light, shape); }
-        case LIGHT_POINT, default: { return point_light_volume(light); }
+        case LIGHT_POINT, LIGHT_SPHERE, LIGHT_TUBE, default: { return point_light_volume(light); }
     }
 }
 
@@ -93,6 +105,6 @@ fn light_touches_froxel(kind: u32, f: FroxelBox, v: LightVolume) -> bool {
     switch kind {
         case LIGHT_SPOT: { return spot_light_touches_froxel(f, v); }
         case LIGHT_RECT, LIGHT_DISK: { return area_light_touches_froxel(f, v); }
-        case LIGHT_POINT, default: { return true; }
+        case LIGHT_POINT, LIGHT_SPHERE, LIGHT_TUBE, default: { return true; }
     }
 }

@@ -7,6 +7,7 @@
 
 use crate::lights::area::Planar;
 pub use crate::lights::area::{DiskLight, QuadLight};
+pub use crate::lights::capsule::CapsuleLight;
 use crate::lights::rect::DEFAULT_AREA_SAMPLES;
 use crate::{Camera, Light, ShadingMode};
 use glam::DVec3;
@@ -160,6 +161,13 @@ pub fn shade_with_area_samples(
                     diff += di * window;
                     continue;
                 }
+                if let Some(k) = l.capsule() {
+                    let (sp, di) = capsule_ltc_sums(s, &k, specular, diffuse);
+                    let window = area_window(l, s.position);
+                    spec += sp * window;
+                    diff += di * window;
+                    continue;
+                }
                 let (w, irradiance) = l.incidence(s.position);
                 if n.dot(w) <= 0.0 {
                     continue;
@@ -187,6 +195,13 @@ pub fn shade_with_area_samples(
                 if let Some(d) = l.disk_light() {
                     let lum = d.luminance * area_window(l, s.position);
                     let (sp, di) = area_brdf_sums(s, &d.planar(), lum, area_samples);
+                    spec += sp;
+                    diff += di;
+                    continue;
+                }
+                if let Some(mut k) = l.capsule() {
+                    k.luminance *= area_window(l, s.position);
+                    let (sp, di) = capsule_brdf_sums(s, &k, area_samples);
                     spec += sp;
                     diff += di;
                     continue;
@@ -241,11 +256,12 @@ pub fn shade_image(
 }
 
 /// Whether a light may light the surface point: every punctual light (their own terms test
-/// the horizon), an area light where [`QuadLight::can_light`] or [`DiskLight::can_light`] says
-/// so (the shaders' test, in every mode).
+/// the horizon), an area light where [`QuadLight::can_light`], [`DiskLight::can_light`] or
+/// [`CapsuleLight::can_light`] says so (the shaders' test, in every mode).
 fn area_lights(l: &Light, s: &SurfacePoint) -> bool {
     let rect = l.quad().is_none_or(|q| q.can_light(s.position, s.normal));
     rect && l.disk_light().is_none_or(|d| d.can_light(s.position, s.normal))
+        && l.capsule().is_none_or(|k| k.can_light(s.position, s.normal))
 }
 
 /// The range window of an area light at `p`: of the distance to its centre, as the shaders'
@@ -424,4 +440,166 @@ fn area_brdf_sums(s: &SurfacePoint, light: &Planar, luminance: DVec3, n: u32) ->
     }
     let cells = f64::from(n * n);
     (luminance * spec / cells, luminance * diff / cells)
+}
+
+/// Computes the specular and diffuse radiance of a sphere or tube light at a surface point by LTC
+/// (`docs/method.md` §10): each lobe's integral over its silhouette (a sphere's: the disk facing
+/// the point that subtends its cone; a tube's: the rectangle its cylinder subtends and half of
+/// each cap's sphere), with the magnitudes and Fresnel factors of the point lights; nothing where
+/// the light cannot light the point ([`CapsuleLight::can_light`]).
+///
+/// ```
+/// use glam::DVec3;
+/// use ltc_fit::{brdf::Material, embedded_table, Lobe};
+/// use ltc_render::cpu::{shade_capsule_brdf, shade_capsule_ltc, CapsuleLight, SurfacePoint};
+/// let (spec, diff) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
+/// let s = SurfacePoint {
+///     position: DVec3::ZERO,
+///     normal: DVec3::Z,
+///     view: DVec3::new(0.6, 0.0, 0.8),
+///     material: Material { base_color: DVec3::splat(0.8), metallic: 0.0, roughness: 0.5 },
+///     emissive: DVec3::ZERO,
+/// };
+/// let bulb = CapsuleLight { centre: DVec3::new(-0.5, 0.0, 1.0), half_axis: DVec3::ZERO, radius: 0.2, luminance: DVec3::ONE };
+/// let total = |(a, b): (DVec3, DVec3)| (a + b).x;
+/// let (ltc, exact) = (total(shade_capsule_ltc(&s, &bulb, &spec, &diff)), total(shade_capsule_brdf(&s, &bulb, 64)));
+/// assert!((ltc - exact).abs() < 0.05 * exact, "{ltc} vs {exact}");
+/// ```
+pub fn shade_capsule_ltc(
+    s: &SurfacePoint,
+    k: &CapsuleLight,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> (DVec3, DVec3) {
+    let (sums_spec, sums_diff) = capsule_ltc_sums(s, k, specular, diffuse);
+    let (nv, m) = (shading_n_dot_v(s), s.material);
+    let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
+    let f0 = m.f0();
+    let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
+    (scale * sums_spec, m.diffuse_color() * ld.magnitude * sums_diff)
+}
+
+/// Integrates an LTC lobe over the sphere of centre `c` (relative to the point, in its local
+/// frame) and radius `r`, seen from outside it: over the disk facing the point that subtends the
+/// same cone, scaled to a unit distance (the twin of `ltc_sphere_integrals`).
+fn sphere_integral(ltc: &ltc_fit::Ltc, c: DVec3, r: f64, table: &FormFactorTable) -> f64 {
+    let d2 = c.length_squared();
+    let w = c / d2.sqrt();
+    let tan_s = r / (d2 - r * r).max(1e-30 * d2).sqrt();
+    let a = crate::lights::capsule::orthonormal(w) * tan_s;
+    ltc.integrate_ellipse_clipless(w, a, w.cross(a), table)
+}
+
+/// The two sums of a sphere or tube light by LTC, before the resolve's factors (the twin of
+/// `ltc_sphere_weights` and `ltc_tube_weights`).
+fn capsule_ltc_sums(
+    s: &SurfacePoint,
+    k: &CapsuleLight,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> (DVec3, DVec3) {
+    let (n, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
+    if !k.can_light(s.position, n) {
+        return (DVec3::ZERO, DVec3::ZERO);
+    }
+    let t1 = tangent_t1(n, s.view);
+    let t2 = n.cross(t1);
+    let local = |v: DVec3| DVec3::new(t1.dot(v), t2.dot(v), n.dot(v));
+    let (c, h, r) = (local(k.centre - s.position), local(k.half_axis), k.radius);
+    let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
+    let table = FormFactorTable::renderer();
+    let lobe = |ltc: &ltc_fit::Ltc| {
+        if h == DVec3::ZERO {
+            return sphere_integral(ltc, c, r, table);
+        }
+        // The cylinder's rectangle facing the point, its half width r d / sqrt(d² - r²) for the
+        // point's distance d to the axis (at least r √2), and half of each cap's sphere.
+        let across = c.cross(h);
+        let q = across.length_squared();
+        let y = across * (r / (q - r * r * h.length_squared()).max(0.5 * q).max(1e-300).sqrt());
+        let body = ltc.integrate_polygon_clipless(&[c + h + y, c - h + y, c - h - y, c + h - y], table);
+        body + 0.5 * (sphere_integral(ltc, c - h, r, table) + sphere_integral(ltc, c + h, r, table))
+    };
+    (k.luminance * lobe(&ls.ltc), k.luminance * lobe(&ld.ltc))
+}
+
+/// Computes the specular and diffuse radiance of a sphere or tube light at a surface point by the
+/// exact BRDF of Eq. 28, the reference the LTC is measured against: for a sphere over the cone it
+/// subtends (directions uniform in its solid angle), for a tube over its visible surface (its
+/// equal-area cells facing the point), each with GGX's half vectors whose reflected rays meet
+/// the light, on `n` × `n` cells combined by the balance heuristic as [`shade_quad_brdf`]. The
+/// CPU twin of `brdf_sphere_light` and `brdf_tube_light` (`shading.wgsl`).
+pub fn shade_capsule_brdf(s: &SurfacePoint, k: &CapsuleLight, n: u32) -> (DVec3, DVec3) {
+    let (spec, diff) = capsule_brdf_sums(s, k, n);
+    (spec, s.material.diffuse_color() * diff)
+}
+
+/// [`shade_capsule_brdf`]'s specular radiance and its diffuse sum before the diffuse colour.
+fn capsule_brdf_sums(s: &SurfacePoint, k: &CapsuleLight, n: u32) -> (DVec3, DVec3) {
+    if k.radius <= 0.0 {
+        return (DVec3::ZERO, DVec3::ZERO);
+    }
+    let (nrm, nv, m) = (s.normal, shading_n_dot_v(s), s.material);
+    let alpha = alpha_from_roughness(m.roughness);
+    let sphere = k.half_axis == DVec3::ZERO;
+    let to_centre = k.centre - s.position;
+    let d2c = to_centre.length_squared();
+    if sphere && d2c <= k.radius * k.radius {
+        return (DVec3::ZERO, DVec3::ZERO);
+    }
+    // The sphere's cone: its axis, 1 - cos(s) without cancellation, and its density.
+    let w = to_centre / d2c.sqrt();
+    let x = k.radius * k.radius / d2c;
+    let one_minus_cos = x / (1.0 + (1.0 - x).sqrt());
+    let pdf_cone = 1.0 / (2.0 * std::f64::consts::PI * one_minus_cos);
+    let (t, b) = (orthonormal_tangent(w), w.cross(orthonormal_tangent(w)));
+    let area = k.area();
+    let (mut spec, mut diff) = (DVec3::ZERO, 0.0);
+    for i in 0..n {
+        for j in 0..n {
+            let (u, v) = ((f64::from(i) + 0.5) / f64::from(n), (f64::from(j) + 0.5) / f64::from(n));
+            // The light's direction at the cell, and its density in solid angle.
+            let sample = if sphere {
+                let cos_t = 1.0 - u * one_minus_cos;
+                let sin_t = (u * one_minus_cos * (1.0 + cos_t)).max(0.0).sqrt();
+                let phi = 2.0 * std::f64::consts::PI * v;
+                Some((t * (sin_t * phi.cos()) + b * (sin_t * phi.sin()) + w * cos_t, pdf_cone))
+            } else {
+                let (q, normal) = k.point(u, v);
+                let to = q - s.position;
+                let d2 = to.length_squared().max(1e-12);
+                let l = to / d2.sqrt();
+                let facing = -l.dot(normal);
+                (facing > 0.0).then(|| (l, d2 / (area * facing)))
+            };
+            if let Some((l, pdf_light)) = sample {
+                let nl = nrm.dot(l);
+                if nl > 0.0 {
+                    let h = (s.view + l).normalize();
+                    let (f, pdf) = specular_at(s, alpha, nv, l, h, nl);
+                    spec += f / (pdf_light + pdf);
+                    diff += diffuse_burley(nv, nl, l.dot(h).clamp(0.0, 1.0), m.roughness) * nl / pdf_light;
+                }
+            }
+            // GGX's half vector at the cell, and where its reflected ray meets the light.
+            let h = ggx_half_vector(nrm, alpha, u, v);
+            let vh = s.view.dot(h);
+            let r = 2.0 * vh * h - s.view;
+            let nr = nrm.dot(r);
+            if vh > 0.0 && nr > 0.0 {
+                let pdf_light = if sphere {
+                    (r.dot(w) >= 1.0 - one_minus_cos).then_some(pdf_cone)
+                } else {
+                    k.ray_enters(s.position, r)
+                        .map(|(th, normal)| th * th / (area * (-r.dot(normal)).max(1e-6)))
+                };
+                if let Some(pdf_light) = pdf_light {
+                    let (f, pdf) = specular_at(s, alpha, nv, r, h, nr);
+                    spec += f / (pdf_light + pdf);
+                }
+            }
+        }
+    }
+    let cells = f64::from(n * n);
+    (k.luminance * spec / cells, k.luminance * diff / cells)
 }

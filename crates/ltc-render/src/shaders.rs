@@ -42,14 +42,16 @@ macro_rules! module {
 /// The importable modules of `shaders/`, each after those it imports, apart from the generated
 /// [`CONSTANTS`] (first) and the light types' own modules, which the type table holds
 /// ([`modules`] puts them in their place).
-pub const MODULES: [ModuleSource; 9] = [
+pub const MODULES: [ModuleSource; 11] = [
     module!("ltc_render::brdf", "brdf.wgsl"),
     module!("ltc_render::ltc", "ltc.wgsl"),
     module!("ltc_render::frame", "frame.wgsl"),
     module!("ltc_render::lights", "lights.wgsl"),
     module!("ltc_render::clusters", "clusters.wgsl"),
+    module!("ltc_render::capsule", "capsule.wgsl"),
     module!("ltc_render::shading", "shading.wgsl"),
     module!("ltc_render::lights::area", "lights/area.wgsl"),
+    module!("ltc_render::lights::capsule", "lights/capsule.wgsl"),
     module!("ltc_render::lights::types", "lights/types.wgsl"),
     module!("ltc_render::tonemap", "tonemap.wgsl"),
 ];

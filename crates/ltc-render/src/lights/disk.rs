@@ -6,7 +6,7 @@
 //! same quadrature as a rectangle's, its cells on the disk by the concentric map.
 
 use super::area::DiskLight;
-use super::{rect, InvalidLight, Light, LightKind, LightTypeInfo};
+use super::{rect, Light, LightKind, LightTypeInfo};
 use glam::Vec3;
 
 /// The disk light's entry of the type table.
@@ -46,14 +46,6 @@ impl Light {
             range: 0.0,
         }
     }
-}
-
-/// Checks a disk light's radius ([`Light::validate`]): finite and ≥ 0.
-pub(super) fn validate(radius: f32) -> Result<(), InvalidLight> {
-    if radius.is_finite() && radius >= 0.0 {
-        return Ok(());
-    }
-    Err(InvalidLight { quantity: "radius", value: radius.to_string(), expected: "a finite number ≥ 0 m" })
 }
 
 /// Two orthogonal radii of the disk in world space, x × y along its +Z (−direction).

@@ -2,25 +2,29 @@
 //! ([`LightType`]: one module per type, each beside its WGSL module in `shaders/lights/`), their
 //! GPU layout and their JSON names.
 //!
-//! A light type is [`point`], [`spot`], [`rect`], [`disk`] or [`directional`]: its constructor, its GPU
+//! A light type is [`point`], [`spot`], [`rect`], [`disk`], [`sphere`], [`tube`] or [`directional`]:
+//! its constructor, its GPU
 //! shape entry, its CPU twin of the shaders' geometry ([`Light::incidence`]) and its entry of the
 //! type table (name, WGSL code, whether it is clustered, its WGSL module). Everything else — the
 //! light set, the light assignment, the lighting loop, the ISA report, the CLI, the viewer and
 //! the sweep — iterates over [`LightType::ALL`].
 
 pub mod area;
+pub mod capsule;
 pub mod directional;
 pub mod disk;
 pub mod point;
 pub mod rect;
+pub mod sphere;
 pub mod spot;
+pub mod tube;
 
 use glam::{DVec3, Vec3};
 
 pub(crate) use spot::cone_in_domain;
 
 /// The type of a light, with its type's own parameters (KHR_lights_punctual's `type` and `spot`,
-/// `EXT_lights_area`'s `rect` and `disk`).
+/// `EXT_lights_area`'s `rect` and `disk`, and the volume lights `sphere` and `tube`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum LightKind {
     /// A point light ([`point`]): intensity in candela, E = I/d².
@@ -51,6 +55,20 @@ pub enum LightKind {
         /// Radius in metres.
         radius: f32,
     },
+    /// A sphere light ([`sphere`]) of uniform luminance (cd/m²) on its whole surface, centred at
+    /// the light's position.
+    Sphere {
+        /// Radius in metres.
+        radius: f32,
+    },
+    /// A tube light ([`tube`]): a capsule of uniform luminance (cd/m²) on its whole surface,
+    /// centred at the light's position, its axis along the light's direction.
+    Tube {
+        /// The cylinder's length in metres, without its caps.
+        length: f32,
+        /// Radius in metres, of the cylinder and its hemispherical caps.
+        radius: f32,
+    },
     /// A directional light ([`directional`]): illuminance in lux along its direction, no
     /// distance falloff, no range, no position.
     Directional,
@@ -64,6 +82,8 @@ impl LightKind {
             LightKind::Spot { .. } => LightType::Spot,
             LightKind::Rect { .. } => LightType::Rect,
             LightKind::Disk { .. } => LightType::Disk,
+            LightKind::Sphere { .. } => LightType::Sphere,
+            LightKind::Tube { .. } => LightType::Tube,
             LightKind::Directional => LightType::Directional,
         }
     }
@@ -74,7 +94,7 @@ impl LightKind {
 /// ```
 /// use ltc_render::LightType;
 /// let names: Vec<&str> = LightType::ALL.iter().map(|t| t.name()).collect();
-/// assert_eq!(names, ["point", "spot", "rect", "disk", "directional"]);
+/// assert_eq!(names, ["point", "spot", "rect", "disk", "sphere", "tube", "directional"]);
 /// assert!(LightType::Spot.is_clustered() && !LightType::Directional.is_clustered());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -87,8 +107,12 @@ pub enum LightType {
     Rect = 2,
     /// [`disk`].
     Disk = 3,
+    /// [`sphere`].
+    Sphere = 4,
+    /// [`tube`].
+    Tube = 5,
     /// [`directional`].
-    Directional = 4,
+    Directional = 6,
 }
 
 /// What the renderer knows of a light type: the one table that every layer iterates over.
@@ -110,7 +134,7 @@ pub(crate) struct LightTypeInfo {
 
 /// The type table, in [`LightType`] order.
 const TYPES: [LightTypeInfo; LightType::COUNT] =
-    [point::TYPE, spot::TYPE, rect::TYPE, disk::TYPE, directional::TYPE];
+    [point::TYPE, spot::TYPE, rect::TYPE, disk::TYPE, sphere::TYPE, tube::TYPE, directional::TYPE];
 
 // The clustered types come first in the type order: the cluster lists hold the lights at the
 // start of the light list, and the shaders tell a clustered type by its code
@@ -128,8 +152,15 @@ const _: () = {
 
 impl LightType {
     /// Every light type, in the order a light set keeps them.
-    pub const ALL: [LightType; 5] =
-        [LightType::Point, LightType::Spot, LightType::Rect, LightType::Disk, LightType::Directional];
+    pub const ALL: [LightType; 7] = [
+        LightType::Point,
+        LightType::Spot,
+        LightType::Rect,
+        LightType::Disk,
+        LightType::Sphere,
+        LightType::Tube,
+        LightType::Directional,
+    ];
 
     /// The number of light types.
     pub const COUNT: usize = Self::ALL.len();
@@ -139,7 +170,8 @@ impl LightType {
         self as u32
     }
 
-    /// Returns the glTF name of the type: `point`, `spot`, `rect`, `disk` or `directional`.
+    /// Returns the name of the type: `point`, `spot`, `rect`, `disk`, `sphere`, `tube` or
+    /// `directional` (glTF's, where it has one).
     pub fn name(self) -> &'static str {
         self.info().name
     }
@@ -155,10 +187,16 @@ impl LightType {
         self.info().clustered
     }
 
+    /// Tells whether the type's lights have a direction of their own: a spot's or a
+    /// directional light's, a flat light's emitting normal (a tube's axis is its `axis`).
+    pub fn has_direction(self) -> bool {
+        !matches!(self, LightType::Point | LightType::Sphere | LightType::Tube)
+    }
+
     /// Tells whether the type's lights have an area (luminance in cd/m² as their intensity;
     /// LTC mode integrates over them, BRDF mode samples them).
     pub fn is_area(self) -> bool {
-        matches!(self, LightType::Rect | LightType::Disk)
+        matches!(self, LightType::Rect | LightType::Disk | LightType::Sphere | LightType::Tube)
     }
 
     /// Counts the clustered types (they come first in the type order): the cluster lists'
@@ -365,7 +403,8 @@ impl Light {
             LightKind::Rect { x_axis, width, height } => {
                 rect::validate(x_axis, width, height, self.direction)?
             }
-            LightKind::Disk { radius } => disk::validate(radius)?,
+            LightKind::Disk { radius } | LightKind::Sphere { radius } => sphere::validate_radius(radius)?,
+            LightKind::Tube { length, radius } => tube::validate(length, radius)?,
             LightKind::Point | LightKind::Directional => {}
         }
         Ok(())
@@ -413,10 +452,11 @@ impl Light {
             return self.range;
         }
         // Finite for every valid light (colour × intensity finite, a cut-off near 0 aside).
-        let r = (self.color.max_element() * self.intensity * self.area() / cutoff.max(f32::MIN_POSITIVE))
-            .max(0.0)
-            .sqrt()
-            .min(f32::MAX);
+        let r = (self.color.max_element() * self.intensity * self.largest_projected_area()
+            / cutoff.max(f32::MIN_POSITIVE))
+        .max(0.0)
+        .sqrt()
+        .min(f32::MAX);
         (r + self.half_extent()).min(f32::MAX)
     }
 
@@ -432,7 +472,27 @@ impl Light {
         match self.kind {
             LightKind::Rect { width, height, .. } => width * height,
             LightKind::Disk { radius } => disk::area(radius) as f32,
+            LightKind::Sphere { radius } => 4.0 * std::f32::consts::PI * radius * radius,
+            LightKind::Tube { length, radius } => {
+                2.0 * std::f32::consts::PI * radius * (length + 2.0 * radius)
+            }
             _ => 1.0,
+        }
+    }
+
+    /// Returns the largest area the light shows from any direction, in m² (1 for the types
+    /// without one): its luminance times it is its greatest intensity in candela (a flat light's
+    /// area, a sphere's π r², a tube's 2 r ℓ + π r²).
+    ///
+    /// ```
+    /// let bulb = ltc_render::Light::sphere(glam::Vec3::ZERO, 0.5, glam::Vec3::ONE, 1.0);
+    /// assert_eq!(bulb.largest_projected_area(), std::f32::consts::PI * 0.25);
+    /// ```
+    pub fn largest_projected_area(&self) -> f32 {
+        match self.kind {
+            LightKind::Sphere { radius } => std::f32::consts::PI * radius * radius,
+            LightKind::Tube { length, radius } => radius * (2.0 * length + std::f32::consts::PI * radius),
+            _ => self.area(),
         }
     }
 
@@ -451,6 +511,8 @@ impl Light {
                 LightKind::Rect { x_axis, width: width * k, height: height * k }
             }
             LightKind::Disk { radius } => LightKind::Disk { radius: radius * k },
+            LightKind::Sphere { radius } => LightKind::Sphere { radius: radius * k },
+            LightKind::Tube { length, radius } => LightKind::Tube { length: length * k, radius: radius * k },
             other => other,
         };
         Self { kind, ..self }
@@ -461,7 +523,8 @@ impl Light {
     pub fn half_extent(&self) -> f32 {
         match self.kind {
             LightKind::Rect { width, height, .. } => 0.5 * width.hypot(height),
-            LightKind::Disk { radius } => radius,
+            LightKind::Disk { radius } | LightKind::Sphere { radius } => radius,
+            LightKind::Tube { length, radius } => 0.5 * length + radius,
             _ => 0.0,
         }
     }
@@ -486,6 +549,17 @@ impl Light {
         }
     }
 
+    /// Returns a sphere or tube light as the capsule the CPU's area-light functions take
+    /// ([`crate::cpu::shade_capsule_ltc`], [`crate::cpu::shade_capsule_brdf`]); `None` for the
+    /// other types.
+    pub fn capsule(&self) -> Option<capsule::CapsuleLight> {
+        match self.kind {
+            LightKind::Sphere { radius } => Some(sphere::capsule(self, radius)),
+            LightKind::Tube { length, radius } => Some(tube::capsule(self, length, radius)),
+            _ => None,
+        }
+    }
+
     /// Returns the same light with [`Light::effective_range`] as its range.
     pub fn with_derived_range(self, cutoff: f32) -> Self {
         Self { range: self.effective_range(cutoff), ..self }
@@ -495,8 +569,9 @@ impl Light {
     /// light and the irradiance on a surface facing it, for a white light (scale by `color` per
     /// channel): I/d² times the range window and, for a spot light, the cone's attenuation; the
     /// illuminance for a directional light; for an area light, that of its point-light
-    /// equivalent at its centre, L A cos θ′ / d² (the floor's term; LTC and BRDF mode integrate
-    /// over its area instead).
+    /// equivalent at its centre, L A cos θ′ / d² (a sphere's L π r² / d², a tube's
+    /// L (2 r ℓ sin θ + π r²) / d², θ from its axis; nothing inside either), the floor's term (LTC
+    /// and BRDF mode integrate over its area instead).
     pub fn incidence(&self, p: DVec3) -> (DVec3, f64) {
         match self.kind {
             LightKind::Point => point::incidence(self, p),
@@ -505,6 +580,7 @@ impl Light {
             }
             LightKind::Rect { .. } => rect::incidence(self, p, f64::from(self.area())),
             LightKind::Disk { radius } => rect::incidence(self, p, disk::area(radius)),
+            LightKind::Sphere { .. } | LightKind::Tube { .. } => capsule::incidence(self, p),
             LightKind::Directional => directional::incidence(self),
         }
     }
@@ -519,8 +595,8 @@ impl Light {
 /// A light as JSON, in the KHR_lights_punctual vocabulary (`type`, `color`, `intensity`,
 /// `range`, `spot.innerConeAngle` / `outerConeAngle`), with its world `position` and `direction`;
 /// an area light's `intensity` is its luminance (nits), `direction` its unit emitting normal,
-/// a rectangle's size is `x_axis` (unit, along the width), `width` and `height`, a disk's its
-/// `radius`.
+/// a rectangle's size is `x_axis` (unit, along the width), `width` and `height`, a disk's and a
+/// sphere's its `radius`, a tube's its `axis` (unit), `length` (without its caps) and `radius`.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "camelCase")]
 struct KhrLight {
@@ -544,6 +620,10 @@ struct KhrLight {
     height: Option<f32>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     radius: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    axis: Option<[f32; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    length: Option<f32>,
 }
 
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
@@ -568,6 +648,7 @@ impl From<Light> for KhrLight {
             _ => None,
         };
         let directional = l.is_directional();
+        let tube = matches!(l.kind, LightKind::Tube { .. });
         let (x_axis, width, height) = match l.kind {
             LightKind::Rect { x_axis, width, height } => (Some(x_axis.to_array()), Some(width), Some(height)),
             _ => (None, None, None),
@@ -579,12 +660,19 @@ impl From<Light> for KhrLight {
             range: (l.range > 0.0 && !directional).then_some(l.range),
             spot,
             position: (!directional).then_some(l.position.to_array()),
-            direction: (l.kind != LightKind::Point).then_some(l.direction.to_array()),
+            direction: l.kind.light_type().has_direction().then_some(l.direction.to_array()),
             x_axis,
             width,
             height,
             radius: match l.kind {
-                LightKind::Disk { radius } => Some(radius),
+                LightKind::Disk { radius }
+                | LightKind::Sphere { radius }
+                | LightKind::Tube { radius, .. } => Some(radius),
+                _ => None,
+            },
+            axis: tube.then_some(l.direction.to_array()),
+            length: match l.kind {
+                LightKind::Tube { length, .. } => Some(length),
                 _ => None,
             },
         }
@@ -618,6 +706,16 @@ impl TryFrom<KhrLight> for Light {
             LightType::Disk => {
                 let radius = k.radius.ok_or("a disk light without its `radius`")?;
                 Light::disk(position, direction, radius, color, k.intensity)
+            }
+            LightType::Sphere => {
+                let radius = k.radius.ok_or("a sphere light without its `radius`")?;
+                Light::sphere(position, radius, color, k.intensity)
+            }
+            LightType::Tube => {
+                let axis = Vec3::from(k.axis.ok_or("a tube light without its `axis`")?);
+                let length = k.length.ok_or("a tube light without its `length`")?;
+                let radius = k.radius.ok_or("a tube light without its `radius`")?;
+                Light::tube(position, axis, length, radius, color, k.intensity)
             }
             LightType::Directional => return Ok(Light::directional(direction, color, k.intensity)),
         };
@@ -703,7 +801,8 @@ impl From<&Light> for GpuLight {
 /// The shape entry of a light, beside its [`GpuLight`] (two vec4, the same index; `LightShape`
 /// in `lights.wgsl`): the type's own ([`spot`]: the scaled axis and the cone offset, then zero;
 /// [`directional`]: the unit direction, then zero; [`rect`]: its two half axes; [`disk`]: two
-/// orthogonal radii); zero for a point light.
+/// orthogonal radii; [`sphere`] and [`tube`]: the half axis, zero for a sphere, and the radius,
+/// then zero); zero for a point light.
 pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
     match l.kind {
         LightKind::Point => [[0.0; 4]; 2],
@@ -712,19 +811,25 @@ pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
         }
         LightKind::Rect { x_axis, width, height } => rect::gpu_shape(l.direction, x_axis, width, height),
         LightKind::Disk { radius } => disk::gpu_shape(l.direction, radius),
+        LightKind::Sphere { radius } => [[0.0, 0.0, 0.0, radius], [0.0; 4]],
+        LightKind::Tube { length, radius } => {
+            let h = tube::half_axis(l.direction, length);
+            [[h.x, h.y, h.z, radius], [0.0; 4]]
+        }
         LightKind::Directional => [directional::gpu_cone(l.direction), [0.0; 4]],
     }
 }
 
 /// An area light's surface as the G-buffer pass draws it (`EmitterIn` in `gbuffer.wgsl`): its
-/// centre, half axes, and colour × luminance with its shape's code (0 a rectangle, 1 a disk);
-/// `None` for a punctual light.
+/// centre, half axes, and colour × luminance with its shape's code (0 a rectangle, 1 a disk, 2 a
+/// capsule: its half axis and its radius in the first half axis' w); `None` for a punctual light.
 pub(crate) fn gpu_emitter(l: &Light) -> Option<[[f32; 4]; 4]> {
     let ([x, y], shape) = match l.kind {
         LightKind::Rect { x_axis, width, height } => {
             (rect::gpu_shape(l.direction, x_axis, width, height), 0.0)
         }
         LightKind::Disk { radius } => (disk::gpu_shape(l.direction, radius), 1.0),
+        LightKind::Sphere { .. } | LightKind::Tube { .. } => (gpu_shape(l), 2.0),
         _ => return None,
     };
     let lum = l.color * l.intensity;
@@ -743,6 +848,8 @@ mod tests {
             Light::directional(Vec3::NEG_Y, Vec3::ONE, 2.0),
             Light::rect(Vec3::Y, Vec3::NEG_Y, Vec3::Z, 0.5, 0.25, Vec3::ONE, 40.0).with_range(3.0),
             Light::disk(Vec3::X, Vec3::NEG_X, 0.2, Vec3::ONE, 30.0),
+            Light::sphere(Vec3::Z, 0.1, Vec3::ONE, 20.0).with_range(4.0),
+            Light::tube(Vec3::NEG_Z, Vec3::Y, 0.5, 0.05, Vec3::ONE, 10.0),
         ];
         let json = serde_json::to_value(lights).expect("serialises");
         assert_eq!(json[1]["type"], "spot");
@@ -755,6 +862,9 @@ mod tests {
             (json[4]["type"].as_str(), json[4]["radius"].as_f64().map(|r| r as f32)),
             (Some("disk"), Some(0.2))
         );
+        assert!(json[5].get("direction").is_none() && json[5]["radius"].as_f64().is_some());
+        assert_eq!((json[6]["type"].as_str(), json[6]["length"].as_f64()), (Some("tube"), Some(0.5)));
+        assert_eq!(json[6]["axis"], serde_json::json!([0.0, 1.0, 0.0]));
         let back: Vec<Light> = serde_json::from_value(json).expect("deserialises");
         assert_eq!(back, lights);
         let bad = serde_json::from_str::<Light>(r#"{"type":"area","color":[1,1,1],"intensity":1}"#);

@@ -73,7 +73,7 @@ fn random_of_type(
     rng: &mut SplitMix64,
 ) -> Vec<Light> {
     let (min, max) = scene.light_bounds;
-    let local = mix[LightType::Point] + mix[LightType::Spot] + mix[LightType::Rect] + mix[LightType::Disk];
+    let local: usize = LightType::ALL.iter().filter(|t| t.is_clustered()).map(|&t| mix[t]).sum();
     let per = if local == 0 { 0.0 } else { scene.light_intensity / local as f32 };
     match t {
         LightType::Point => random_points(seed, mix[t], scene.light_bounds, per),
@@ -128,6 +128,35 @@ fn random_of_type(
                 })
                 .collect()
         }
+        LightType::Sphere => {
+            // Its own generator, as the rectangles'.
+            let mut r = SplitMix64::new(seed ^ 0x05b4_e7e5);
+            random_points(seed ^ 0x05b4_e7e5, mix[t], scene.light_bounds, per)
+                .into_iter()
+                .map(|l| {
+                    let radius = 0.05 + 0.2 * r.next_f32();
+                    let shown = std::f32::consts::PI * radius * radius;
+                    Light::sphere(l.position, radius, l.color, l.intensity / shown)
+                })
+                .collect()
+        }
+        LightType::Tube => {
+            // Its own generator, as the rectangles'.
+            let mut r = SplitMix64::new(seed ^ 0x0007_0be5);
+            random_points(seed ^ 0x0007_0be5, mix[t], scene.light_bounds, per)
+                .into_iter()
+                .map(|l| {
+                    let (length, radius) = (0.1 + 0.4 * r.next_f32(), 0.02 + 0.03 * r.next_f32());
+                    // A direction uniform on the sphere.
+                    let z = 2.0 * r.next_f32() - 1.0;
+                    let phi = std::f32::consts::TAU * r.next_f32();
+                    let s = (1.0 - z * z).max(0.0).sqrt();
+                    let axis = Vec3::new(s * phi.cos(), z, s * phi.sin());
+                    let tube = Light::tube(l.position, axis, length, radius, l.color, 1.0);
+                    tube.with_intensity(l.intensity / tube.largest_projected_area())
+                })
+                .collect()
+        }
         LightType::Directional => {
             let half_diagonal2 = ((max - min) * 0.5).length_squared().max(1e-12);
             let n = mix[t];
@@ -157,8 +186,10 @@ impl Scene {
     /// random point of the scene's bounds with an outer cone of 20°–50° and an inner cone of
     /// 0–80 % of it; rectangle lights have sides of 0.1–0.5 m and disk lights diameters of
     /// 0.1–0.5 m, each facing a random point of the scene's bounds (a rectangle turned by a
-    /// random angle about that direction), of the luminance that makes luminance × area the
-    /// point lights' share; directional lights shine from above
+    /// random angle about that direction); sphere lights have diameters of 0.1–0.5 m; tube
+    /// lights lengths of 0.1–0.5 m, radii of 0.02–0.05 m and axes uniform over the sphere; each
+    /// area light of the luminance that makes luminance × its largest projected area
+    /// ([`Light::largest_projected_area`]) the point lights' share; directional lights shine from above
     /// (30°–75° elevation), sharing an
     /// illuminance of light_intensity / (half the light box's diagonal)² lux. The same seed
     /// gives the same lights; a type's lights do not depend on the count of the types after it.
