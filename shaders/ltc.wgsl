@@ -313,12 +313,15 @@ fn ltc_quad_weights(px: LtcPixel, centre: vec3<f32>, hx: vec3<f32>, hy: vec3<f32
     return integrals * px.area_scale;
 }
 
-// The smallest eigenvalue mu of a symmetric matrix A, the spread p of its eigenvalues (p^2 half
-// their variance), and A - mu I divided by p, diagonal and off-diagonal (xy, xz, yz) as A's: the
-// matrix whose null vector is mu's eigenvector, with entries of order 1.
+// The smallest eigenvalue mu of a symmetric matrix A, the mean q and the spread p of its
+// eigenvalues (p^2 half their variance), the smallest root y of the normalised cubic (mu = q + 2 p y),
+// and A - mu I divided by p, diagonal and off-diagonal (xy, xz, yz) as A's: the matrix whose null
+// vector is mu's eigenvector, with entries of order 1.
 struct LtcEigen {
     mu: f32,
-    spread_squared: f32,
+    mean: f32,
+    spread: f32,
+    root: f32,
     d: vec3<f32>,
     o: vec3<f32>,
 }
@@ -338,7 +341,8 @@ fn ltc_smallest_eigen(d: vec3<f32>, o: vec3<f32>) -> LtcEigen {
     let c = o * inv_p;
     let det = b.x * (b.y * b.z - c.z * c.z) - c.x * (c.x * b.z - c.z * c.y) + c.y * (c.x * c.z - b.y * c.y);
     let y = ltc_cos_third_arccos(0.5 * det);
-    return LtcEigen(q + 2.0 * p2 * inv_p * y, p2, b - vec3<f32>(2.0 * y), c);
+    let p = p2 * inv_p;
+    return LtcEigen(q + 2.0 * p * y, q, p, y, b - vec3<f32>(2.0 * y), c);
 }
 
 // cos(arccos(x) / 3 + 2 pi / 3), the smallest root of 4 y^3 - 3 y = x, for x in [-1, 1] (clamped):
@@ -378,9 +382,13 @@ fn ltc_adjugate(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec4<f32> {
 // vector form factor lies along the cone's axis with length L1 L2 / sqrt((1 + L1^2)(1 + L2^2)),
 // L1, L2 the tangents of its half angles (Heitz and Hill 2017), both from the eigen-decomposition
 // of the cone's dual conic P = a a^T + b b^T - c c^T: its negative eigenvalue mu and that one's
-// eigenvector, |F|^2 = mu1 mu2 / ((mu1 - mu)(mu2 - mu)) = -(a.(b x c))^2 / (mu p'(mu)) for P's
-// characteristic polynomial p, which keeps its precision for a tiny disk. Horizon-clipped as the
-// sphere of the same F (ltc_horizon_clipped). CPU twin:
+// eigenvector, |F|^2 = mu1 mu2 / ((mu1 - mu)(mu2 - mu)) = P / (P - mu S + mu^2) for the product P and
+// the sum S of the positive eigenvalues. mu mu1 mu2 = det(P) = -(a.(b x c))^2 gives whichever of mu
+// and P f32 holds badly from the other: q + 2 p y holds mu to p's absolute precision, so a small
+// ellipse (|mu| of order p) takes mu from it and P = -det / mu; where |mu| << p, a lobe far
+// narrower than the ellipse (a sharp highlight inside a light: mu is then 1e-8 of p at roughness
+// 0, and its own rounding would be all of it), P is the product of the other two roots, from y, and
+// mu = -det / P. Horizon-clipped as the sphere of the same F (ltc_horizon_clipped). CPU twin:
 // ltc_fit::form_factor::ellipse_vector_form_factor, ltc_fit::Ltc::integrate_ellipse_clipless.
 fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> f32 {
     let tc = ltc_transform(m, c);
@@ -390,15 +398,24 @@ fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> 
     let o = vec3<f32>(ta.x * ta.y, ta.x * ta.z, ta.y * ta.z) + vec3<f32>(tb.x * tb.y, tb.x * tb.z, tb.y * tb.z)
         - vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
     let eigen = ltc_smallest_eigen(d, o);
-    let mu = eigen.mu;
     let det_m = dot(ta, cross(tb, tc));
-    // The axis v (unnormalised) and p'(mu) / p^2 for P - mu I over p.
-    let adj = ltc_adjugate(eigen.d, eigen.o, tc);
-    let v = adj.xyz;
-    // -mu p'(mu) > 0 wherever the ellipse is not seen edge-on (det_m = 0: no light).
-    let dd = max(-mu * eigen.spread_squared * adj.w, 1e-37);
-    // |F|^2, at most 1, then F = v |F| / |v|, one reciprocal square root for both.
-    let f2 = select(0.0, min(det_m * det_m, dd) / dd, mu < 0.0);
+    let det2 = det_m * det_m;
+    // The axis v (unnormalised): the eigenvector's precision does not depend on mu's.
+    let v = ltc_adjugate(eigen.d, eigen.o, tc).xyz;
+    // The other two roots, q + 2 p z for z^2 + y z + y^2 - 3/4 = 0 (their sum is -y, their
+    // product y^2 - 3/4), their product P and their sum S.
+    let q = eigen.mean;
+    let p = eigen.spread;
+    let y = eigen.root;
+    let half_gap = 0.5 * sqrt(max(3.0 * (1.0 - y * y), 0.0));
+    let product = (q + p * (2.0 * half_gap - y)) * (q - p * (2.0 * half_gap + y));
+    let sum = 2.0 * (q - p * y);
+    let small = abs(eigen.mu) >= 0.01 * p;
+    let mu = select(-det2 / max(product, 1e-37), eigen.mu, small);
+    let pm = select(product, -det2 / min(eigen.mu, -1e-37), small);
+    // |F|^2, at most 1 (0 for an ellipse seen edge-on, det_m = 0), then F = v |F| / |v|, one
+    // reciprocal square root for both.
+    let f2 = select(0.0, saturate(pm / max(pm - mu * sum + mu * mu, 1e-37)), mu < 0.0);
     return ltc_horizon_clipped(v * (f2 * inverseSqrt(max(f2 * dot(v, v), 1e-37))));
 }
 
