@@ -6,7 +6,10 @@
 //! - Culling: lights of range 0.35 m (each reaches a small part of the view), LTC brute force
 //!   against LTC and BRDF with clustered culling; the light-assignment pass is timed apart.
 //! - Light types: the lighting pass at 1000 lights (or the sweep's largest count below it) of
-//!   one type each — point, spot (aimed at the scene), directional — in every mode, brute force.
+//!   one type each — point, spot (aimed at the scene), rectangle, disk, sphere, tube (100 of an
+//!   area type), directional — in every mode, brute force.
+//! - Clustered area lights: 2000 and 20,000 lights of derived range, the four area shapes alike
+//!   against as many point lights, LTC; each pass, and how each grows with the count.
 //!
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
 //! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken), `LTC_SWEEP_SCENE=file.glb`
@@ -411,66 +414,75 @@ fn light_types(
     md
 }
 
-/// Area lights in the clustered loop: 2000 of them (half rectangles, half disks) against 2000
-/// point lights, every light with the range the clustered loop derives (`LightRange::Own`), LTC
-/// mode; the whole frame and each pass.
+/// Area lights in the clustered loop: 2000 of them, 500 of each shape (rectangle, disk, sphere,
+/// tube), against 2000 point lights, and the same two sets at 20,000 lights; every light with the
+/// range the clustered loop derives (`LightRange::Own`), LTC mode; the whole frame and each pass,
+/// with how much each grows from 2000 to 20,000 lights.
 fn area_clustered(s: &mut Setup, frames: usize, timestamps: &mut bool, csv: &mut String) -> String {
-    let n = 2000;
     let case = Case {
         name: "ltc-clustered-derived",
         mode: ShadingMode::Ltc,
         light_loop: LightLoop::Clustered,
         lights: Lights::Local,
     };
+    let shapes = [LightType::Rect, LightType::Disk, LightType::Sphere, LightType::Tube];
+    let mix = |n: usize| shapes.iter().fold(LightMix::default(), |m, &t| m.with(t, n / shapes.len()));
     let derived = |lights: Vec<Light>| -> Vec<Light> {
         lights.into_iter().map(|l| ltc_render::LightRange::Own.apply(l, LightLoop::Clustered)).collect()
     };
-    let sets = [
-        ("point", derived(s.scene.random_lights(SEED, n))),
-        (
-            "rect + disk",
-            derived(
-                s.scene
-                    .random_lights(SEED, LightMix::of(LightType::Rect, n / 2).with(LightType::Disk, n / 2)),
-            ),
-        ),
-    ];
-    let mut md = format!(
-        "\n## Clustered area lights: {n} lights of derived range, LTC\n\n\
-         | lights | frame (ms) | G-buffer (ms) | assignment (ms) | lighting (ms) | resolve (ms) | light refs in clusters | most lights in a cluster |\n|---|---|---|---|---|---|---|---|\n"
+    let mut md = String::from(
+        "\n## Clustered area lights: the four shapes alike, of derived range, LTC\n\n\
+         | lights | frame (ms) | G-buffer (ms) | assignment (ms) | lighting (ms) | resolve (ms) | light refs in clusters | most lights in a cluster |\n|---|---|---|---|---|---|---|---|\n",
     );
-    let mut totals = vec![];
-    for (name, lights) in sets {
-        s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
-        let t = measure(s, &case, frames.min(5), timestamps);
-        let refs = s.renderer.cluster_stats().unwrap_or_default();
-        csv.push_str(&format!(
-            "area-clustered-{name},{n},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
-            case.name,
-            t.total() * 1e3,
-            t.gbuffer * 1e3,
-            t.assign * 1e3,
-            t.lighting * 1e3,
-            t.resolve * 1e3,
-            1.0 / t.total()
-        ));
-        md.push_str(&format!(
-            "| {n} {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} |\n",
-            t.total() * 1e3,
-            t.gbuffer * 1e3,
-            t.assign * 1e3,
-            t.lighting * 1e3,
-            t.resolve * 1e3,
-            refs.total,
-            refs.max_per_cluster
-        ));
-        totals.push(t);
+    // (count, name, times) per set, in the order point, shapes at 2000, then at 20,000.
+    let mut rows: Vec<(usize, &str, PassTimes)> = vec![];
+    for n in [2000, 20_000] {
+        let sets = [
+            ("point", derived(s.scene.random_lights(SEED, n))),
+            ("rect + disk + sphere + tube", derived(s.scene.random_lights(SEED, mix(n)))),
+        ];
+        for (name, lights) in sets {
+            s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
+            let t = measure(s, &case, frames.min(5), timestamps);
+            let refs = s.renderer.cluster_stats().unwrap_or_default();
+            csv.push_str(&format!(
+                "area-clustered-{},{n},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
+                name.replace(" + ", "-"),
+                case.name,
+                t.total() * 1e3,
+                t.gbuffer * 1e3,
+                t.assign * 1e3,
+                t.lighting * 1e3,
+                t.resolve * 1e3,
+                1.0 / t.total()
+            ));
+            md.push_str(&format!(
+                "| {n} {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} |\n",
+                t.total() * 1e3,
+                t.gbuffer * 1e3,
+                t.assign * 1e3,
+                t.lighting * 1e3,
+                t.resolve * 1e3,
+                refs.total,
+                refs.max_per_cluster
+            ));
+            rows.push((n, name, t));
+        }
     }
-    md.push_str(&format!(
-        "\nFrame ratio area / point lights: {:.2}× (lighting pass {:.2}×).\n",
-        totals[1].total() / totals[0].total(),
-        totals[1].lighting / totals[0].lighting
-    ));
+    md.push_str("\n| ratio | frame | lighting pass | assignment |\n|---|---|---|---|\n");
+    let ratio = |a: &PassTimes, b: &PassTimes| {
+        format!(
+            "{:.2}× | {:.2}× | {:.2}×",
+            a.total() / b.total(),
+            a.lighting / b.lighting,
+            a.assign / b.assign
+        )
+    };
+    let [p2, a2, p20, a20] = [&rows[0].2, &rows[1].2, &rows[2].2, &rows[3].2];
+    md.push_str(&format!("| area / point, 2000 lights | {} |\n", ratio(a2, p2)));
+    md.push_str(&format!("| area / point, 20,000 lights | {} |\n", ratio(a20, p20)));
+    md.push_str(&format!("| 20,000 / 2000 point lights | {} |\n", ratio(p20, p2)));
+    md.push_str(&format!("| 20,000 / 2000 area lights | {} |\n", ratio(a20, a2)));
     md
 }
 

@@ -402,17 +402,19 @@ fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> 
     let det2 = det_m * det_m;
     // The axis v (unnormalised): the eigenvector's precision does not depend on mu's.
     let v = ltc_adjugate(eigen.d, eigen.o, tc).xyz;
-    // The other two roots, q + 2 p z for z^2 + y z + y^2 - 3/4 = 0 (their sum is -y, their
-    // product y^2 - 3/4), their product P and their sum S.
-    let q = eigen.mean;
+    // The other two roots are q + 2 p z for z^2 + y z + y^2 - 3/4 = 0 (the cubic's roots sum to 0,
+    // their pairwise products to -3/4): q - p y -+ p sqrt(3 (1 - y^2)), so their sum S is
+    // 2 (q - p y) and their product P (q - p y)^2 - 3 p^2 (1 - y^2), no square root.
     let p = eigen.spread;
     let y = eigen.root;
-    let half_gap = 0.5 * sqrt(max(3.0 * (1.0 - y * y), 0.0));
-    let product = (q + p * (2.0 * half_gap - y)) * (q - p * (2.0 * half_gap + y));
-    let sum = 2.0 * (q - p * y);
+    let w = eigen.mean - p * y;
+    let product = w * w - 3.0 * p * p * (1.0 - y * y);
+    let sum = 2.0 * w;
+    // One quotient: -det / mu where mu holds, else -det / P.
     let small = abs(eigen.mu) >= 0.01 * p;
-    let mu = select(-det2 / max(product, 1e-37), eigen.mu, small);
-    let pm = select(product, -det2 / min(eigen.mu, -1e-37), small);
+    let other = -det2 / select(max(product, 1e-37), min(eigen.mu, -1e-37), small);
+    let mu = select(other, eigen.mu, small);
+    let pm = select(product, other, small);
     // |F|^2, at most 1 (0 for an ellipse seen edge-on, det_m = 0), then F = v |F| / |v|, one
     // reciprocal square root for both.
     let f2 = select(0.0, saturate(pm / max(pm - mu * sum + mu * mu, 1e-37)), mu < 0.0);
@@ -463,13 +465,29 @@ fn ltc_orthonormal(w: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x);
 }
 
+// The integral of a broad lobe (M^-1 as LtcPixel holds it, of determinant det) over the circular
+// cone about the unit direction w with 1 - cos(half angle) = k, taken as the circular cone about
+// M^-1 w of the solid angle the cone's is mapped to at its axis: the map's Jacobian there is
+// det / |M^-1 w|^3, and a cone of solid angle 2 pi k' has |F| = sin^2 = k' (2 - k'). Exact for a small
+// cone; for the diffuse lobe, which M^-1 distorts little, within 1 % (relL1 over roughness, view
+// and placement; docs/method.md, §10), at a quarter of ltc_disk_integral's cost. CPU twin:
+// ltc_render::cpu::cone_integral.
+fn ltc_cone_integral(m: vec4<f32>, w: vec3<f32>, k: f32) -> f32 {
+    let u = ltc_transform(m, w);
+    let inv_len = inverseSqrt(dot(u, u));
+    let det = m.x * m.w - m.y * m.z;
+    let k2 = min(k * det * inv_len * inv_len * inv_len, 1.0);
+    return ltc_horizon_clipped(u * (inv_len * k2 * (2.0 - k2)));
+}
+
 // A sphere light's integrals (one per lobe, before area_scale) for its centre `local` in the
 // pixel's local frame and its radius r, for a point outside it (the caller's test): the sphere
-// covers the cone of half angle s, sin(s) = r / d, which is the cone over a disk facing the point
-// at its centre, of radius r d / sqrt(d^2 - r^2) (the silhouette disk, moved along the cone to the
-// centre: the same directions, so the same integral). Scaled to a unit distance, as
+// covers the cone of half angle s, sin(s) = r / d. The specular lobe's is over the disk facing the
+// point at its centre, of radius r d / sqrt(d^2 - r^2) (the silhouette disk, moved along the cone to
+// the centre: the same directions, so the same integral); scaled to a unit distance, as
 // ltc_disk_weights does, its radii are tan(s) times a basis orthogonal to the unit direction, a x b
-// along it (the disk's emitting side faces the point). CPU twin: ltc_render::cpu::sphere_ltc_sums.
+// along it (the disk's emitting side faces the point). The diffuse lobe's is ltc_cone_integral's.
+// CPU twin: ltc_render::cpu::sphere_integrals.
 fn ltc_sphere_integrals(px: LtcPixel, local: vec3<f32>, r: f32) -> vec2<f32> {
     let d2 = dot(local, local);
     let inv_d = inverseSqrt(max(d2, 1e-30));
@@ -477,7 +495,10 @@ fn ltc_sphere_integrals(px: LtcPixel, local: vec3<f32>, r: f32) -> vec2<f32> {
     let tan_s = r * inverseSqrt(max(d2 - r * r, 1e-30 * d2));
     let a = ltc_orthonormal(c) * tan_s;
     let b = cross(c, a);
-    return vec2<f32>(ltc_disk_integral(px.spec, c, a, b), ltc_disk_integral(px.diff, c, a, b));
+    // 1 - cos(s), without cancellation for a small sphere.
+    let x = min(r * r / max(d2, 1e-30), 1.0);
+    let k = x / (1.0 + sqrt(1.0 - x));
+    return vec2<f32>(ltc_disk_integral(px.spec, c, a, b), ltc_cone_integral(px.diff, c, k));
 }
 
 // A sphere light's (specular, diffuse) weights at the pixel, for its centre in world space and

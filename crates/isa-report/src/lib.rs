@@ -263,7 +263,7 @@ pub fn markdown(rows: &[KernelRow], mesa: &str) -> String {
          SIMD: the driver's occupancy figure for the kernel's registers. Each light type has its \
          own loop: a kernel's plain row is the point lights' loop of its pipeline for point lights \
          only, the `/spot` and `/directional` rows the loops of its pipeline for the punctual \
-         types (used for sets without area lights), the `/rect` and `/disk` rows those of its \
+         types (used for sets without area lights), the `/rect`, `/disk`, `/sphere` and `/tube` rows those of its \
          pipeline for every type (used for sets with area lights); each of these also loops over \
          the types before it. A \
          light with a range takes the same path as one without (the range window has no branch), \

@@ -479,15 +479,35 @@ pub fn shade_capsule_ltc(
     (scale * sums_spec, m.diffuse_color() * ld.magnitude * sums_diff)
 }
 
-/// Integrates an LTC lobe over the sphere of centre `c` (relative to the point, in its local
-/// frame) and radius `r`, seen from outside it: over the disk facing the point that subtends the
-/// same cone, scaled to a unit distance (the twin of `ltc_sphere_integrals`).
-fn sphere_integral(ltc: &ltc_fit::Ltc, c: DVec3, r: f64, table: &FormFactorTable) -> f64 {
+/// Integrates the specular and the diffuse LTC lobe over the sphere of centre `c` (relative to
+/// the point, in its local frame) and radius `r`, seen from outside it (the twin of
+/// `ltc_sphere_integrals`): the specular lobe over the disk facing the point that subtends the
+/// same cone, scaled to a unit distance; the diffuse lobe by [`cone_integral`].
+fn sphere_integrals(
+    spec: &ltc_fit::Ltc,
+    diff: &ltc_fit::Ltc,
+    c: DVec3,
+    r: f64,
+    table: &FormFactorTable,
+) -> [f64; 2] {
     let d2 = c.length_squared();
     let w = c / d2.sqrt();
     let tan_s = r / (d2 - r * r).max(1e-30 * d2).sqrt();
     let a = crate::lights::capsule::orthonormal(w) * tan_s;
-    ltc.integrate_ellipse_clipless(w, a, w.cross(a), table)
+    let x = (r * r / d2).min(1.0);
+    let k = x / (1.0 + (1.0 - x).sqrt());
+    [spec.integrate_ellipse_clipless(w, a, w.cross(a), table), cone_integral(diff, w, k, table)]
+}
+
+/// Integrates a broad LTC lobe over the circular cone about the unit `w` with 1 − cos(half angle)
+/// = `k`, as the circular cone about M⁻¹w of the solid angle the map's Jacobian at the axis,
+/// |M⁻¹| / |M⁻¹w|³, gives it (the twin of `ltc_cone_integral`; `docs/method.md` §10).
+fn cone_integral(ltc: &ltc_fit::Ltc, w: DVec3, k: f64, table: &FormFactorTable) -> f64 {
+    let u = ltc.transform_inverse(w);
+    let len = u.length();
+    let det = ltc.m00 * ltc.m22 - ltc.m02 * ltc.m20;
+    let k2 = (k * det / (len * len * len)).min(1.0);
+    table.horizon_clipped(u / len * (k2 * (2.0 - k2)))
 }
 
 /// The two sums of a sphere or tube light by LTC, before the resolve's factors (the twin of
@@ -508,19 +528,23 @@ fn capsule_ltc_sums(
     let (c, h, r) = (local(k.centre - s.position), local(k.half_axis), k.radius);
     let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
     let table = FormFactorTable::renderer();
-    let lobe = |ltc: &ltc_fit::Ltc| {
-        if h == DVec3::ZERO {
-            return sphere_integral(ltc, c, r, table);
-        }
+    let sphere = |c: DVec3| sphere_integrals(&ls.ltc, &ld.ltc, c, r, table);
+    let [spec, diff] = if h == DVec3::ZERO {
+        sphere(c)
+    } else {
         // The cylinder's rectangle facing the point, its half width r d / sqrt(d² - r²) for the
         // point's distance d to the axis (at least r √2), and half of each cap's sphere.
         let across = c.cross(h);
         let q = across.length_squared();
         let y = across * (r / (q - r * r * h.length_squared()).max(0.5 * q).max(1e-300).sqrt());
-        let body = ltc.integrate_polygon_clipless(&[c + h + y, c - h + y, c - h - y, c + h - y], table);
-        body + 0.5 * (sphere_integral(ltc, c - h, r, table) + sphere_integral(ltc, c + h, r, table))
+        let quad = [c + h + y, c - h + y, c - h - y, c + h - y];
+        let (ends, starts) = (sphere(c + h), sphere(c - h));
+        [
+            ls.ltc.integrate_polygon_clipless(&quad, table) + 0.5 * (ends[0] + starts[0]),
+            ld.ltc.integrate_polygon_clipless(&quad, table) + 0.5 * (ends[1] + starts[1]),
+        ]
     };
-    (k.luminance * lobe(&ls.ltc), k.luminance * lobe(&ld.ltc))
+    (k.luminance * spec, k.luminance * diff)
 }
 
 /// Computes the specular and diffuse radiance of a sphere or tube light at a surface point by the

@@ -1,6 +1,7 @@
 //! The `ltc-render` binary as a user runs it on hostile arguments and files: it creates a
 //! missing output folder, refuses one it cannot create before any work, refuses non-finite
-//! numbers, and loads a 20,000-deep node chain without overflowing its stack.
+//! numbers, loads a 20,000-deep node chain without overflowing its stack, and writes sphere and
+//! tube lights into its JSON sidecar.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -25,6 +26,32 @@ fn a_missing_output_folder_is_created() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     for ext in ["png", "exr", "json"] {
         assert!(prefix.with_extension(ext).is_file(), "no {ext}");
+    }
+}
+
+#[test]
+fn sphere_and_tube_lights_are_written_to_the_sidecar() {
+    let prefix = tmp("volume-lights").join("frame");
+    let out = ltc_render()
+        .args(SMALL)
+        .args(["--sphere-lights", "2", "--tube-lights", "3", "--out"])
+        .arg(&prefix)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(prefix.with_extension("json")).expect("json")).expect("parses");
+    let lights = json["lights"].as_array().expect("a light list");
+    let of = |t: &str| lights.iter().filter(|l| l["type"] == t).collect::<Vec<_>>();
+    let (spheres, tubes) = (of("sphere"), of("tube"));
+    assert_eq!((spheres.len(), tubes.len()), (2, 3), "{lights:?}");
+    assert!(spheres.iter().all(|l| l["radius"].as_f64().is_some_and(|r| (0.05..=0.25).contains(&r))));
+    for t in tubes {
+        let length = t["length"].as_f64().expect("a length");
+        let axis: Vec<f64> =
+            t["axis"].as_array().expect("an axis").iter().filter_map(|v| v.as_f64()).collect();
+        let norm = axis.iter().map(|v| v * v).sum::<f64>().sqrt();
+        assert!((0.1..=0.5).contains(&length) && (norm - 1.0).abs() < 1e-5, "{t}");
     }
 }
 

@@ -1,8 +1,8 @@
 //! # viewer
 //!
 //! The interactive egui viewer of `ltc-render`: many lights of every KHR_lights_punctual type
-//! (point, spot, directional) and rectangle and disk area lights, LTC against the exact BRDF, their difference and what each costs,
-//! live. `cargo run --release -p viewer`.
+//! (point, spot, directional) and rectangle, disk, sphere and tube area lights, LTC against the
+//! exact BRDF, their difference and what each costs, live. `cargo run --release -p viewer`.
 //!
 //! - [`ViewCore`]: the render core (settings, scene, lights, renderer), usable without a window.
 //! - [`ViewerApp`]: the eframe application around it.

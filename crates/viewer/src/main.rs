@@ -1,6 +1,6 @@
 //! `viewer`: an egui window that shades many lights of every KHR_lights_punctual type (point,
-//! spot and directional) and rectangle and disk area lights with LTC or the exact BRDF, toggled
-//! live.
+//! spot and directional) and rectangle, disk, sphere and tube area lights with LTC or the exact
+//! BRDF, toggled live.
 
 use anyhow::{bail, Result};
 use clap::Parser;
@@ -12,8 +12,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use viewer::{max_lights, DisplayMode, ScreenshotRequest, ViewSettings, ViewerApp};
 
-/// Many lights of every KHR_lights_punctual type and rectangle and disk area lights, shaded with
-/// LTC or the exact BRDF; every panel setting is also a flag.
+/// Many lights of every KHR_lights_punctual type and rectangle, disk, sphere and tube area
+/// lights, shaded with LTC or the exact BRDF; every panel setting is also a flag.
 #[derive(Parser)]
 #[command(name = "viewer", version)]
 struct Args {

@@ -30,7 +30,7 @@ pub struct ViewSettings {
     /// Number of random lights of each type, each 0 to [`max_lights`] (spot lights aimed at
     /// random points of the scene).
     pub light_counts: LightMix,
-    /// Scale of each area-light type's sizes (1: the random lights' 0.1–0.5 m sides; every light
+    /// Scale of each area-light type's sizes (1: the random lights' sizes, [`Scene::random_lights`]; every light
     /// of the type, a scene's own included); ignored for the punctual types.
     pub area_sizes: PerType<f32>,
     /// Seed of the light set.
