@@ -627,3 +627,46 @@ fn capsule_brdf_sums(s: &SurfacePoint, k: &CapsuleLight, n: u32) -> (DVec3, DVec
     let cells = f64::from(n * n);
     (k.luminance * spec / cells, k.luminance * diff / cells)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ltc_fit::{embedded_table, Lobe};
+
+    /// The sphere's diffuse lobe by [`cone_integral`] against the disk integral it stands for, per
+    /// roughness, over views and spheres of every size all over the hemisphere (docs/method.md
+    /// §10): within relL1 0.01; and the same cone for the specular lobe would not be.
+    #[test]
+    fn the_jacobian_cone_holds_the_diffuse_lobe_of_a_sphere() {
+        let table = FormFactorTable::renderer();
+        for (lobe, bound) in [(Lobe::Diffuse, 0.01), (Lobe::Specular, f64::INFINITY)] {
+            let t = embedded_table(lobe);
+            for roughness in [0.0, 0.05, 0.2, 0.5, 1.0] {
+                let (mut num, mut den) = (0.0, 0.0);
+                for nv in [0.95, 0.7, 0.4, 0.15] {
+                    let ltc = t.lookup(roughness, nv).ltc;
+                    for k in 0..600 {
+                        let sin_s: f64 = [0.01, 0.05, 0.1, 0.2, 0.4, 0.7][k % 6];
+                        let (u1, u2) = ((k as f64 * 0.618_034).fract(), (k as f64 * 0.754_877_7).fract());
+                        let z = u1 * 1.1 - 0.1;
+                        let r = (1.0 - z * z).max(0.0).sqrt();
+                        let phi = std::f64::consts::TAU * u2;
+                        let w = DVec3::new(r * phi.cos(), r * phi.sin(), z);
+                        let a =
+                            crate::lights::capsule::orthonormal(w) * (sin_s / (1.0 - sin_s * sin_s).sqrt());
+                        let exact = ltc.integrate_ellipse_clipless(w, a, w.cross(a), table);
+                        let cone = cone_integral(&ltc, w, 1.0 - (1.0 - sin_s * sin_s).sqrt(), table);
+                        num += (cone - exact).abs();
+                        den += exact.abs();
+                    }
+                }
+                let e = num / den;
+                println!("{lobe:?}, roughness {roughness}: relL1 {e:.4}");
+                assert!(e <= bound, "{lobe:?}, roughness {roughness}: relL1 {e}");
+                if lobe == Lobe::Specular && roughness < 0.6 {
+                    assert!(e > 0.1, "the specular lobe's cone is {e} off: it could replace the disk");
+                }
+            }
+        }
+    }
+}
