@@ -132,6 +132,44 @@ fn brdf_specular_at(px: BrdfPixel, l: vec3<f32>, h: vec3<f32>, nl: f32) -> BrdfA
     return BrdfAt(f * nl, d * nh / max(4.0 * lh, 1e-8));
 }
 
+// A light cell of the area lights' quadratures: the direction l (unit, n.l = nl > 0) from the
+// light's own cells, of solid-angle density pdf_light: its specular term weighted by the balance
+// heuristic against GGX's half-vector density (Veach 1997), and its diffuse term / c.
+struct CellTerms {
+    spec: vec3<f32>,
+    diff: f32,
+}
+
+fn brdf_light_cell(px: BrdfPixel, l: vec3<f32>, nl: f32, pdf_light: f32) -> CellTerms {
+    let h = normalize(px.v + l);
+    let b = brdf_specular_at(px, l, h, nl);
+    let diff = diffuse_burley(px.nv, nl, clamp(dot(l, h), 0.0, 1.0), px.roughness) * nl / pdf_light;
+    return CellTerms(b.f_cos / (pdf_light + b.pdf), diff);
+}
+
+// GGX's half vector h at cell (u, w) and its reflected ray r, with v.h and n.r: the ray counts
+// where both are positive and it meets the light.
+struct GgxRay {
+    h: vec3<f32>,
+    r: vec3<f32>,
+    vh: f32,
+    nr: f32,
+}
+
+fn ggx_ray(px: BrdfPixel, u: f32, w: f32) -> GgxRay {
+    let h = ggx_half_vector(px.n, px.alpha, u, w);
+    let vh = dot(px.v, h);
+    let r = 2.0 * vh * h - px.v;
+    return GgxRay(h, r, vh, dot(px.n, r));
+}
+
+// A GGX ray that meets the light, where the light's cells have the density pdf_light: its
+// specular term by the balance heuristic.
+fn brdf_ggx_cell(px: BrdfPixel, g: GgxRay, pdf_light: f32) -> vec3<f32> {
+    let b = brdf_specular_at(px, g.r, g.h, g.nr);
+    return b.f_cos / (pdf_light + b.pdf);
+}
+
 // Point (x, y) of the unit disk at cell (u, w) of the unit square, by Shirley and Chiu's
 // concentric map (area-preserving, so each cell is an equal share of the disk).
 fn concentric_disk(u: f32, w: f32) -> vec2<f32> {
@@ -187,27 +225,20 @@ fn brdf_area_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, di
             let nl = dot(px.n, l);
             let facing = dot(l, z);
             if nl > 0.0 && facing > 0.0 {
-                let pdf_area = d2 / (area * facing);
-                let h = normalize(px.v + l);
-                let b = brdf_specular_at(px, l, h, nl);
-                spec += b.f_cos / (pdf_area + b.pdf);
-                diff += diffuse_burley(px.nv, nl, clamp(dot(l, h), 0.0, 1.0), px.roughness) * nl / pdf_area;
+                let cell = brdf_light_cell(px, l, nl, d2 / (area * facing));
+                spec += cell.spec;
+                diff += cell.diff;
             }
             // GGX's half vector at the cell, and where its reflected ray meets the light.
-            let h = ggx_half_vector(px.n, px.alpha, u, w);
-            let vh = dot(px.v, h);
-            let r = 2.0 * vh * h - px.v;
-            let nr = dot(px.n, r);
-            let toward = dot(r, z);
-            if vh > 0.0 && nr > 0.0 && toward > 0.0 {
+            let g = ggx_ray(px, u, w);
+            let toward = dot(g.r, z);
+            if g.vh > 0.0 && g.nr > 0.0 && toward > 0.0 {
                 let t = dot(to_centre, z) / toward;
-                let q = r * t - to_centre;
+                let q = g.r * t - to_centre;
                 let s = vec2<f32>(dot(q, hx) / dot(hx, hx), dot(q, hy) / dot(hy, hy));
                 let inside = select(max(abs(s.x), abs(s.y)) <= 1.0, dot(s, s) <= 1.0, disk);
                 if t > 0.0 && inside {
-                    let pdf_area = t * t / (area * toward);
-                    let b = brdf_specular_at(px, r, h, nr);
-                    spec += b.f_cos / (pdf_area + b.pdf);
+                    spec += brdf_ggx_cell(px, g, t * t / (area * toward));
                 }
             }
         }
@@ -256,19 +287,14 @@ fn brdf_sphere_light(px: BrdfPixel, c: vec3<f32>, r: f32, luminance: vec3<f32>, 
             let l = t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + w * cos_t;
             let nl = dot(px.n, l);
             if nl > 0.0 {
-                let h = normalize(px.v + l);
-                let f = brdf_specular_at(px, l, h, nl);
-                spec += f.f_cos / (pdf_cone + f.pdf);
-                diff += diffuse_burley(px.nv, nl, clamp(dot(l, h), 0.0, 1.0), px.roughness) * nl / pdf_cone;
+                let cell = brdf_light_cell(px, l, nl, pdf_cone);
+                spec += cell.spec;
+                diff += cell.diff;
             }
             // GGX's half vector at the cell, and whether its reflected ray meets the sphere.
-            let hg = ggx_half_vector(px.n, px.alpha, u, v);
-            let vh = dot(px.v, hg);
-            let rr = 2.0 * vh * hg - px.v;
-            let nr = dot(px.n, rr);
-            if vh > 0.0 && nr > 0.0 && dot(rr, w) >= cos_s {
-                let f = brdf_specular_at(px, rr, hg, nr);
-                spec += f.f_cos / (pdf_cone + f.pdf);
+            let g = ggx_ray(px, u, v);
+            if g.vh > 0.0 && g.nr > 0.0 && dot(g.r, w) >= cos_s {
+                spec += brdf_ggx_cell(px, g, pdf_cone);
             }
         }
     }
@@ -308,24 +334,17 @@ fn brdf_tube_light(px: BrdfPixel, c: vec3<f32>, h: vec3<f32>, r: f32, luminance:
             let nl = dot(px.n, l);
             let facing = -dot(l, q.normal);
             if nl > 0.0 && facing > 0.0 {
-                let pdf_area = d2 / (area * facing);
-                let hv = normalize(px.v + l);
-                let f = brdf_specular_at(px, l, hv, nl);
-                spec += f.f_cos / (pdf_area + f.pdf);
-                diff += diffuse_burley(px.nv, nl, clamp(dot(l, hv), 0.0, 1.0), px.roughness) * nl / pdf_area;
+                let cell = brdf_light_cell(px, l, nl, d2 / (area * facing));
+                spec += cell.spec;
+                diff += cell.diff;
             }
             // GGX's half vector at the cell, and where its reflected ray meets the capsule.
-            let hg = ggx_half_vector(px.n, px.alpha, u, v);
-            let vh = dot(px.v, hg);
-            let rr = 2.0 * vh * hg - px.v;
-            let nr = dot(px.n, rr);
-            if vh > 0.0 && nr > 0.0 {
-                let th = ray_enters_capsule(px.position, rr, c, h, r);
+            let g = ggx_ray(px, u, v);
+            if g.vh > 0.0 && g.nr > 0.0 {
+                let th = ray_enters_capsule(px.position, g.r, c, h, r);
                 if th > 0.0 {
-                    let normal = capsule_normal(px.position + rr * th - c, h);
-                    let toward = max(-dot(rr, normal), 1e-6);
-                    let f = brdf_specular_at(px, rr, hg, nr);
-                    spec += f.f_cos / (th * th / (area * toward) + f.pdf);
+                    let normal = capsule_normal(px.position + g.r * th - c, h);
+                    spec += brdf_ggx_cell(px, g, th * th / (area * max(-dot(g.r, normal), 1e-6)));
                 }
             }
         }

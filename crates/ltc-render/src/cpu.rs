@@ -280,7 +280,18 @@ pub fn shade_disk_ltc(
     specular: &LtcTable,
     diffuse: &LtcTable,
 ) -> (DVec3, DVec3) {
-    let (sums_spec, sums_diff) = disk_ltc_sums(s, d, specular, diffuse);
+    resolve_sums(s, disk_ltc_sums(s, d, specular, diffuse), specular, diffuse)
+}
+
+/// Turns an area light's two LTC sums into specular and diffuse radiance at `s`: the magnitudes
+/// and Fresnel factors of the point lights, the diffuse colour (the twin of `ltc_resolve`'s
+/// factors without the |M⁻¹|/π that the area lights' weights undo).
+fn resolve_sums(
+    s: &SurfacePoint,
+    (sums_spec, sums_diff): (DVec3, DVec3),
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> (DVec3, DVec3) {
     let (nv, m) = (shading_n_dot_v(s), s.material);
     let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
     let f0 = m.f0();
@@ -377,6 +388,17 @@ fn ggx_half_vector(n: DVec3, alpha: f64, u: f64, w: f64) -> DVec3 {
     t * (sin_t * phi.cos()) + n.cross(t) * (sin_t * phi.sin()) + n * cos2.sqrt()
 }
 
+/// A light cell of the area lights' quadratures, the direction `l` (unit, n·l = `nl` > 0) from the
+/// light's own cells at solid-angle density `pdf_light`: its specular term by the balance
+/// heuristic against GGX's half-vector density, and its diffuse term before the diffuse colour
+/// (the twin of `brdf_light_cell`).
+fn light_cell(s: &SurfacePoint, alpha: f64, nv: f64, l: DVec3, nl: f64, pdf_light: f64) -> (DVec3, f64) {
+    let h = (s.view + l).normalize();
+    let (f, pdf) = specular_at(s, alpha, nv, l, h, nl);
+    let diff = diffuse_burley(nv, nl, l.dot(h).clamp(0.0, 1.0), s.material.roughness) * nl / pdf_light;
+    (f / (pdf_light + pdf), diff)
+}
+
 /// A unit vector orthogonal to `n` (Duff et al. 2017): the twin of `orthonormal_tangent`.
 fn orthonormal_tangent(n: DVec3) -> DVec3 {
     let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
@@ -415,11 +437,9 @@ fn area_brdf_sums(s: &SurfacePoint, light: &Planar, luminance: DVec3, n: u32) ->
                 let l = to / d2.sqrt();
                 let (nl, facing) = (nrm.dot(l), l.dot(z));
                 if nl > 0.0 && facing > 0.0 {
-                    let pdf_area = d2 / (area * facing);
-                    let h = (s.view + l).normalize();
-                    let (f, pdf) = specular_at(s, alpha, nv, l, h, nl);
-                    spec += f / (pdf_area + pdf);
-                    diff += diffuse_burley(nv, nl, l.dot(h).clamp(0.0, 1.0), m.roughness) * nl / pdf_area;
+                    let (sp, di) = light_cell(s, alpha, nv, l, nl, d2 / (area * facing));
+                    spec += sp;
+                    diff += di;
                 }
             }
             // GGX's half vector at the cell, and where its reflected ray meets the light.
@@ -471,12 +491,7 @@ pub fn shade_capsule_ltc(
     specular: &LtcTable,
     diffuse: &LtcTable,
 ) -> (DVec3, DVec3) {
-    let (sums_spec, sums_diff) = capsule_ltc_sums(s, k, specular, diffuse);
-    let (nv, m) = (shading_n_dot_v(s), s.material);
-    let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
-    let f0 = m.f0();
-    let scale = DVec3::new(ls.specular_scale(f0.x), ls.specular_scale(f0.y), ls.specular_scale(f0.z));
-    (scale * sums_spec, m.diffuse_color() * ld.magnitude * sums_diff)
+    resolve_sums(s, capsule_ltc_sums(s, k, specular, diffuse), specular, diffuse)
 }
 
 /// Integrates the specular and the diffuse LTC lobe over the sphere of centre `c` (relative to
@@ -599,10 +614,9 @@ fn capsule_brdf_sums(s: &SurfacePoint, k: &CapsuleLight, n: u32) -> (DVec3, DVec
             if let Some((l, pdf_light)) = sample {
                 let nl = nrm.dot(l);
                 if nl > 0.0 {
-                    let h = (s.view + l).normalize();
-                    let (f, pdf) = specular_at(s, alpha, nv, l, h, nl);
-                    spec += f / (pdf_light + pdf);
-                    diff += diffuse_burley(nv, nl, l.dot(h).clamp(0.0, 1.0), m.roughness) * nl / pdf_light;
+                    let (sp, di) = light_cell(s, alpha, nv, l, nl, pdf_light);
+                    spec += sp;
+                    diff += di;
                 }
             }
             // GGX's half vector at the cell, and where its reflected ray meets the light.

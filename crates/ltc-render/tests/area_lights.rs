@@ -271,38 +271,11 @@ fn hostile_rectangles_give_finite_non_negative_light_and_none_from_behind() {
         scene.camera.position = eye;
         let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
         let mut r = common::renderer(&gpu, (128, 96));
-        for &light_loop in LightLoop::ALL {
-            let drawn: Vec<Light> = lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
-            r.set_lights(&gpu.device, &drawn).expect("lights");
-            for &mode in ShadingMode::ALL {
-                for view in [View::Specular, View::Diffuse] {
-                    let s = FrameSettings {
-                        output: ltc_render::Output { view, ..Default::default() },
-                        ..settings(mode, light_loop)
-                    };
-                    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
-                    let px =
-                        r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
-                    let bad = px.iter().position(|p| p[..3].iter().any(|x| !x.is_finite() || *x < 0.0));
-                    assert!(
-                        bad.is_none(),
-                        "{name} {mode:?} {light_loop:?} {view:?}: bad radiance at pixel {bad:?}"
-                    );
-                }
-            }
-        }
+        assert_finite_non_negative(&gpu, &mut r, &gs, &scene, &lights, name);
         // Nothing from behind: a panel above the grid facing up lights no point below it.
         let up = Light::rect(Vec3::new(0.0, 2.5, 0.0), Vec3::Y, Vec3::X, 3.0, 3.0, w, 50.0);
         let disk_up = Light::disk(Vec3::new(0.5, 2.5, 0.5), Vec3::Y, 1.5, w, 50.0);
-        r.set_lights(&gpu.device, &[up, disk_up]).expect("lights");
-        for &mode in ShadingMode::ALL {
-            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::Clustered))
-                .expect("render");
-            let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
-            let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
-            let lit = (0..px.len())
-                .filter(|&i| g.distance[i] > 0.0 && (0..3).any(|k| px[i][k] > g.emissive[i][k]))
-                .count();
+        for (mode, lit) in lit_pixels(&gpu, &mut r, &gs, &scene, &[up, disk_up]) {
             assert_eq!(lit, 0, "{name} {mode:?}: a panel facing away lit {lit} pixels");
         }
     }
@@ -440,40 +413,12 @@ fn hostile_spheres_and_tubes_give_finite_non_negative_light() {
         scene.camera.position = eye;
         let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
         let mut r = common::renderer(&gpu, (128, 96));
-        for &light_loop in LightLoop::ALL {
-            let drawn: Vec<Light> = lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
-            r.set_lights(&gpu.device, &drawn).expect("lights");
-            for &mode in ShadingMode::ALL {
-                for view in [View::Specular, View::Diffuse] {
-                    let s = FrameSettings {
-                        output: ltc_render::Output { view, ..Default::default() },
-                        ..settings(mode, light_loop)
-                    };
-                    r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
-                    let px =
-                        r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
-                    let bad = px.iter().position(|p| p[..3].iter().any(|x| !x.is_finite() || *x < 0.0));
-                    assert!(
-                        bad.is_none(),
-                        "{name} {mode:?} {light_loop:?} {view:?}: bad radiance at pixel {bad:?}"
-                    );
-                }
-            }
-        }
+        assert_finite_non_negative(&gpu, &mut r, &gs, &scene, &lights, name);
         // Nothing inside: a sphere around the whole grid lights none of it.
         let around = Light::sphere(Vec3::ZERO, 30.0, w, 50.0);
         let tube_around = Light::tube(Vec3::ZERO, Vec3::X, 10.0, 30.0, w, 50.0);
         for light in [around, tube_around] {
-            r.set_lights(&gpu.device, &[light]).expect("lights");
-            for &mode in ShadingMode::ALL {
-                r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings(mode, LightLoop::Clustered))
-                    .expect("render");
-                let px =
-                    r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
-                let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
-                let lit = (0..px.len())
-                    .filter(|&i| g.distance[i] > 0.0 && (0..3).any(|k| px[i][k] > g.emissive[i][k]))
-                    .count();
+            for (mode, lit) in lit_pixels(&gpu, &mut r, &gs, &scene, &[light]) {
                 assert_eq!(lit, 0, "{name} {mode:?}: a light around the scene lit {lit} pixels inside it");
             }
         }
@@ -531,4 +476,60 @@ fn a_sphere_and_a_tube_are_drawn_with_their_luminance_unless_hidden() {
         }
     }
     gpu.check().expect("no validation error");
+}
+
+/// Renders `lights` in every loop, mode and lobe, and checks that every radiance value is finite
+/// and ≥ 0.
+fn assert_finite_non_negative(
+    gpu: &GpuContext,
+    r: &mut ltc_render::Renderer,
+    gs: &GpuScene,
+    scene: &Scene,
+    lights: &[Light],
+    name: &str,
+) {
+    for &light_loop in LightLoop::ALL {
+        let drawn: Vec<Light> = lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
+        r.set_lights(&gpu.device, &drawn).expect("lights");
+        for &mode in ShadingMode::ALL {
+            for view in [View::Specular, View::Diffuse] {
+                let s = FrameSettings {
+                    output: ltc_render::Output { view, ..Default::default() },
+                    ..settings(mode, light_loop)
+                };
+                r.render(&gpu.device, &gpu.queue, gs, &scene.camera, &s).expect("render");
+                let px =
+                    r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
+                let bad = px.iter().position(|p| p[..3].iter().any(|x| !x.is_finite() || *x < 0.0));
+                assert!(
+                    bad.is_none(),
+                    "{name} {mode:?} {light_loop:?} {view:?}: bad radiance at pixel {bad:?}"
+                );
+            }
+        }
+    }
+}
+
+/// Renders `lights` in every mode (clustered) and counts, per mode, the surface pixels they
+/// light (radiance above the pixel's own emission).
+fn lit_pixels(
+    gpu: &GpuContext,
+    r: &mut ltc_render::Renderer,
+    gs: &GpuScene,
+    scene: &Scene,
+    lights: &[Light],
+) -> Vec<(ShadingMode, usize)> {
+    r.set_lights(&gpu.device, lights).expect("lights");
+    let mut counts = vec![];
+    for &mode in ShadingMode::ALL {
+        r.render(&gpu.device, &gpu.queue, gs, &scene.camera, &settings(mode, LightLoop::Clustered))
+            .expect("render");
+        let px = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
+        let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("gbuffer");
+        let lit = (0..px.len())
+            .filter(|&i| g.distance[i] > 0.0 && (0..3).any(|k| px[i][k] > g.emissive[i][k]))
+            .count();
+        counts.push((mode, lit));
+    }
+    counts
 }
