@@ -8,15 +8,17 @@
 //! - Light types: the lighting pass at 1000 lights (or the sweep's largest count below it) of
 //!   one type each — point, spot (aimed at the scene), rectangle, disk, sphere, tube (100 of an
 //!   area type), directional — in every mode, brute force.
+//! - Area lights by shape: a table per shape (rectangle, disk, sphere, tube) at 10, 100 and 1000
+//!   lights, brute force, LTC and the floor (BRDF mode up to 100), against as many point lights.
 //! - Clustered area lights: 2000 and 20,000 lights of derived range, the four area shapes alike
 //!   against as many point lights, LTC; each pass, and how each grows with the count.
 //!
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
 //! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken), `LTC_SWEEP_SCENE=file.glb`
 //! (a glTF scene instead of the built-in sphere grid; the culling lights' range and intensity
-//! scale with its bounds), `LTC_SWEEP_SECTIONS=types,area` (the report's sections after Table 1
-//! and the culling sweep: `types`, the light-type table; `area`, area lights in the clustered
-//! loop; both unless set, `none` for neither).
+//! scale with its bounds), `LTC_SWEEP_SECTIONS=types,shapes,area` (the report's sections after
+//! Table 1 and the culling sweep: `types`, the light-type table; `shapes`, a table per area shape;
+//! `area`, area lights in the clustered loop; all three unless set, `none` for none).
 //! Under `cargo test` (criterion's test mode) each case renders once and no report is written.
 
 use criterion::{criterion_group, Criterion};
@@ -332,10 +334,13 @@ fn report() {
             refs[i].max_per_cluster
         ));
     }
-    let sections = std::env::var("LTC_SWEEP_SECTIONS").unwrap_or_else(|_| "types,area".into());
+    let sections = std::env::var("LTC_SWEEP_SECTIONS").unwrap_or_else(|_| "types,shapes,area".into());
     let section = |name: &str| sections.split(',').any(|s| s.trim() == name);
     if section("types") {
         md.push_str(&light_types(&mut s, &counts, frames, &mut timestamps, &mut csv));
+    }
+    if section("shapes") {
+        md.push_str(&area_shapes(&mut s, frames, &mut timestamps, &mut csv));
     }
     if section("area") {
         md.push_str(&area_clustered(&mut s, frames, &mut timestamps, &mut csv));
@@ -410,6 +415,65 @@ fn light_types(
             l / f,
             l / count as f64 / point_ltc
         ));
+    }
+    md
+}
+
+/// The counts of the per-shape table, and the largest at which BRDF mode's quadrature is timed.
+const SHAPE_COUNTS: [usize; 3] = [10, 100, 1000];
+const SHAPE_BRDF_MAX: usize = 100;
+
+/// Each area shape's own table: the lighting pass at 10, 100 and 1000 lights of the shape
+/// (brute force, unbounded), LTC and the floor, BRDF mode up to [`SHAPE_BRDF_MAX`] lights; each
+/// light's LTC time against the point lights' at the same count.
+fn area_shapes(s: &mut Setup, frames: usize, timestamps: &mut bool, csv: &mut String) -> String {
+    let mut md = format!(
+        "\n## Area lights by shape: brute force, unbounded (BRDF mode at {} × {} cells per light, up to {SHAPE_BRDF_MAX} lights)\n",
+        s.renderer.area_light_samples(),
+        s.renderer.area_light_samples(),
+    );
+    let lighting =
+        |s: &mut Setup, lights: &[Light], case: &Case, timestamps: &mut bool, csv: &mut String, tag: &str| {
+            s.renderer.set_lights(&s.gpu.device, lights).unwrap_or_else(|e| panic!("{e}"));
+            let m = measure(s, case, frames, timestamps);
+            csv.push_str(&format!(
+                "shapes-{tag},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
+                lights.len(),
+                case.name,
+                m.total() * 1e3,
+                m.gbuffer * 1e3,
+                m.assign * 1e3,
+                m.lighting * 1e3,
+                m.resolve * 1e3,
+                1.0 / m.total()
+            ));
+            m.lighting
+        };
+    let [brdf, ltc, floor] = &TABLE1;
+    let mut points = vec![];
+    for &n in &SHAPE_COUNTS {
+        let lights = s.scene.random_lights(SEED, n);
+        points.push(lighting(s, &lights, ltc, timestamps, csv, "point"));
+    }
+    for t in LightType::ALL.into_iter().filter(|t| t.is_area()) {
+        md.push_str(&format!(
+            "\n### {}\n\n| lights | lighting BRDF (ms) | lighting LTC (ms) | lighting floor (ms) | LTC per light (µs) | LTC vs as many point lights |\n|---|---|---|---|---|---|\n",
+            t.name()
+        ));
+        for (k, &n) in SHAPE_COUNTS.iter().enumerate() {
+            let lights = s.scene.random_lights(SEED, LightMix::of(t, n));
+            let b = (n <= SHAPE_BRDF_MAX).then(|| lighting(s, &lights, brdf, timestamps, csv, t.name()));
+            let l = lighting(s, &lights, ltc, timestamps, csv, t.name());
+            let f = lighting(s, &lights, floor, timestamps, csv, t.name());
+            md.push_str(&format!(
+                "| {n} | {} | {:.2} | {:.2} | {:.2} | {:.2}× |\n",
+                b.map_or("—".to_string(), |b| format!("{:.2}", b * 1e3)),
+                l * 1e3,
+                f * 1e3,
+                l * 1e6 / n as f64,
+                l / points[k]
+            ));
+        }
     }
     md
 }

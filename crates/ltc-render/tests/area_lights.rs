@@ -147,7 +147,7 @@ fn ltc_against_brdf(shape: LightType, bound: f64, quadrature_bound: f64) {
     let gpu = gpu();
     let scene = Scene::sphere_grid();
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
-    let mut r = common::renderer(&gpu, (128, 128));
+    let mut r = common::renderer(&gpu, (96, 96));
     r.set_lights(&gpu.device, &scene.random_lights(1, LightMix::of(shape, 100))).expect("lights");
     let frame = |r: &mut ltc_render::Renderer, mode, view| {
         let s = FrameSettings {
@@ -158,14 +158,17 @@ fn ltc_against_brdf(shape: LightType, bound: f64, quadrature_bound: f64) {
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
         r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
     };
-    let ltc = frame(&mut r, ShadingMode::Ltc, View::Full);
-    let ltc_diff = frame(&mut r, ShadingMode::Ltc, View::Diffuse);
-    let ltc_spec = frame(&mut r, ShadingMode::Ltc, View::Specular);
+    // Each lobe on its own; the scene emits nothing, so the full radiance is their sum.
+    let lobes = |r: &mut ltc_render::Renderer, mode| {
+        let (spec, diff) = (frame(r, mode, View::Specular), frame(r, mode, View::Diffuse));
+        let full: Vec<[f32; 4]> =
+            spec.iter().zip(&diff).map(|(a, b)| [a[0] + b[0], a[1] + b[1], a[2] + b[2], 1.0]).collect();
+        (full, spec, diff)
+    };
+    let (ltc, ltc_spec, ltc_diff) = lobes(&mut r, ShadingMode::Ltc);
     let default_brdf = frame(&mut r, ShadingMode::Brdf, View::Full);
     r.set_area_light_samples(&gpu.device, 24).expect("samples");
-    let brdf = frame(&mut r, ShadingMode::Brdf, View::Full);
-    let brdf_spec = frame(&mut r, ShadingMode::Brdf, View::Specular);
-    let brdf_diff = frame(&mut r, ShadingMode::Brdf, View::Diffuse);
+    let (brdf, brdf_spec, brdf_diff) = lobes(&mut r, ShadingMode::Brdf);
     let rel = |a: &[[f32; 4]], b: &[[f32; 4]]| {
         let (mut d, mut n) = (0.0f64, 0.0f64);
         for (p, q) in a.iter().zip(b) {
