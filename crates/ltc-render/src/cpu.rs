@@ -7,6 +7,7 @@
 
 use crate::lights::area::Planar;
 pub use crate::lights::area::{DiskLight, QuadLight};
+use crate::lights::capsule::orthonormal;
 pub use crate::lights::capsule::CapsuleLight;
 use crate::lights::rect::DEFAULT_AREA_SAMPLES;
 use crate::{Camera, Light, ShadingMode};
@@ -384,7 +385,7 @@ fn ggx_half_vector(n: DVec3, alpha: f64, u: f64, w: f64) -> DVec3 {
     let cos2 = (1.0 - u) / (1.0 + (alpha * alpha - 1.0) * u);
     let sin_t = (1.0 - cos2).max(0.0).sqrt();
     let phi = 2.0 * std::f64::consts::PI * w;
-    let t = orthonormal_tangent(n);
+    let t = orthonormal(n);
     t * (sin_t * phi.cos()) + n.cross(t) * (sin_t * phi.sin()) + n * cos2.sqrt()
 }
 
@@ -397,14 +398,6 @@ fn light_cell(s: &SurfacePoint, alpha: f64, nv: f64, l: DVec3, nl: f64, pdf_ligh
     let (f, pdf) = specular_at(s, alpha, nv, l, h, nl);
     let diff = diffuse_burley(nv, nl, l.dot(h).clamp(0.0, 1.0), s.material.roughness) * nl / pdf_light;
     (f / (pdf_light + pdf), diff)
-}
-
-/// A unit vector orthogonal to `n` (Duff et al. 2017): the twin of `orthonormal_tangent`.
-fn orthonormal_tangent(n: DVec3) -> DVec3 {
-    let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
-    let a = -1.0 / (sign + n.z);
-    let b = n.x * n.y * a;
-    DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
 }
 
 /// [`shade_quad_brdf`]'s specular radiance and its diffuse sum before the diffuse colour (the
@@ -508,7 +501,7 @@ fn sphere_integrals(
     let d2 = c.length_squared();
     let w = c / d2.sqrt();
     let tan_s = r / (d2 - r * r).max(1e-30 * d2).sqrt();
-    let a = crate::lights::capsule::orthonormal(w) * tan_s;
+    let a = orthonormal(w) * tan_s;
     let x = (r * r / d2).min(1.0);
     let k = x / (1.0 + (1.0 - x).sqrt());
     [spec.integrate_ellipse_clipless(w, a, w.cross(a), table), cone_integral(diff, w, k, table)]
@@ -591,7 +584,8 @@ fn capsule_brdf_sums(s: &SurfacePoint, k: &CapsuleLight, n: u32) -> (DVec3, DVec
     let x = k.radius * k.radius / d2c;
     let one_minus_cos = x / (1.0 + (1.0 - x).sqrt());
     let pdf_cone = 1.0 / (2.0 * std::f64::consts::PI * one_minus_cos);
-    let (t, b) = (orthonormal_tangent(w), w.cross(orthonormal_tangent(w)));
+    let t = orthonormal(w);
+    let b = w.cross(t);
     let area = k.area();
     let (mut spec, mut diff) = (DVec3::ZERO, 0.0);
     for i in 0..n {
@@ -666,8 +660,7 @@ mod tests {
                         let r = (1.0 - z * z).max(0.0).sqrt();
                         let phi = std::f64::consts::TAU * u2;
                         let w = DVec3::new(r * phi.cos(), r * phi.sin(), z);
-                        let a =
-                            crate::lights::capsule::orthonormal(w) * (sin_s / (1.0 - sin_s * sin_s).sqrt());
+                        let a = orthonormal(w) * (sin_s / (1.0 - sin_s * sin_s).sqrt());
                         let exact = ltc.integrate_ellipse_clipless(w, a, w.cross(a), table);
                         let cone = cone_integral(&ltc, w, 1.0 - (1.0 - sin_s * sin_s).sqrt(), table);
                         num += (cone - exact).abs();

@@ -111,8 +111,8 @@ impl CapsuleLight {
     }
 }
 
-/// A unit vector orthogonal to the unit `w` (Duff et al. 2017): the twin of `orthonormal_tangent`
-/// and `ltc_orthonormal`.
+/// A unit vector orthogonal to the unit `w` (Duff et al. 2017), the first of the basis
+/// (t, w × t): the twin of `orthonormal_tangent` and `ltc_orthonormal`, and the CPU's one copy.
 pub(crate) fn orthonormal(w: DVec3) -> DVec3 {
     let sign = if w.z >= 0.0 { 1.0 } else { -1.0 };
     let a = -1.0 / (sign + w.z);

@@ -403,12 +403,23 @@ impl Light {
             LightKind::Rect { x_axis, width, height } => {
                 rect::validate(x_axis, width, height, self.direction)?
             }
-            LightKind::Disk { radius } | LightKind::Sphere { radius } => sphere::validate_radius(radius)?,
-            LightKind::Tube { length, radius } => tube::validate(length, radius)?,
+            LightKind::Disk { radius } | LightKind::Sphere { radius } => validate_size("radius", radius)?,
+            LightKind::Tube { length, radius } => {
+                validate_size("length", length)?;
+                validate_size("radius", radius)?
+            }
             LightKind::Point | LightKind::Directional => {}
         }
         Ok(())
     }
+}
+
+/// Checks a size in metres (a radius, a tube's length; [`Light::validate`]): finite and ≥ 0.
+fn validate_size(quantity: &'static str, metres: f32) -> Result<(), InvalidLight> {
+    if metres.is_finite() && metres >= 0.0 {
+        return Ok(());
+    }
+    Err(InvalidLight { quantity, value: metres.to_string(), expected: "a finite number ≥ 0 m" })
 }
 
 /// Irradiance below which a light without a range is taken to end (in the units of E = I / d²,

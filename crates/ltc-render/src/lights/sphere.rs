@@ -5,7 +5,7 @@
 //! subtends. Seen from afar it is the point light of L π r² candela.
 
 use super::capsule::CapsuleLight;
-use super::{InvalidLight, Light, LightKind, LightTypeInfo};
+use super::{Light, LightKind, LightTypeInfo};
 use glam::Vec3;
 
 /// The sphere light's entry of the type table.
@@ -44,14 +44,6 @@ impl Light {
             range: 0.0,
         }
     }
-}
-
-/// Checks a radius ([`Light::validate`]): finite and ≥ 0.
-pub(super) fn validate_radius(radius: f32) -> Result<(), InvalidLight> {
-    if radius.is_finite() && radius >= 0.0 {
-        return Ok(());
-    }
-    Err(InvalidLight { quantity: "radius", value: radius.to_string(), expected: "a finite number ≥ 0 m" })
 }
 
 /// The light as the CPU's area-light functions take it: a capsule of length 0.

@@ -6,7 +6,7 @@
 //! BRDF mode integrates the exact BRDF over its visible surface.
 
 use super::capsule::CapsuleLight;
-use super::{InvalidLight, Light, LightKind, LightTypeInfo};
+use super::{Light, LightKind, LightTypeInfo};
 use glam::Vec3;
 
 /// The tube light's entry of the type table.
@@ -48,18 +48,6 @@ impl Light {
             range: 0.0,
         }
     }
-}
-
-/// Checks a tube's length and radius ([`Light::validate`]): finite and ≥ 0.
-pub(super) fn validate(length: f32, radius: f32) -> Result<(), InvalidLight> {
-    if !(length.is_finite() && length >= 0.0) {
-        return Err(InvalidLight {
-            quantity: "length",
-            value: length.to_string(),
-            expected: "a finite number ≥ 0 m",
-        });
-    }
-    super::sphere::validate_radius(radius)
 }
 
 /// The half axis: the unit axis times half the length.
