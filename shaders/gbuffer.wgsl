@@ -3,6 +3,7 @@
 // ALPHA_* and TEXTURE_* come from the generated constants (ltc_render::shaders::constants).
 
 #import ltc_render::capsule::{capsule_normal, ray_enters_capsule}
+#import ltc_render::ltc::ltc_orthonormal
 #import ltc_render::constants::{ALPHA_MASK, ALPHA_BLEND, TEXTURE_BASE_COLOR, TEXTURE_METALLIC_ROUGHNESS, TEXTURE_NORMAL, TEXTURE_OCCLUSION, TEXTURE_EMISSIVE, HALF_MAX}
 
 struct Camera {
@@ -234,10 +235,7 @@ fn capsule_billboard(centre: vec3<f32>, bound: f32) -> mat2x3<f32> {
     let w = select(to * inverseSqrt(max(d2, 1e-30)), camera.forward.xyz, ortho);
     let inside = !ortho && d2 <= bound * bound * 1.0001;
     let size = select(select(bound * sqrt(d2 / max(d2 - bound * bound, 1e-30)), bound, ortho), 0.0, inside);
-    let sign = select(-1.0, 1.0, w.z >= 0.0);
-    let a = -1.0 / (sign + w.z);
-    let b = w.x * w.y * a;
-    let t = vec3<f32>(1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x);
+    let t = ltc_orthonormal(w);
     // t x (w x t) = w: the square's emitting side, -w as the panels' wind it, faces the camera.
     return mat2x3<f32>(t * size, cross(w, t) * size);
 }

@@ -280,6 +280,14 @@ fn lanes_wanted(covered: bool) -> bool {
     return subgroupAny(covered) && lanes_on;
 }
 
+// Whether `b` holds for every lane of the subgroup, under the lane fetch; else for this lane.
+fn lanes_all(b: bool) -> bool {
+    if !lanes_fetch() {
+        return b;
+    }
+    return subgroupAll(b);
+}
+
 // Whether the covered lanes' pixels share one cluster (the clustered loop). Some lane is
 // covered: a subgroup with none has returned (lanes_wanted).
 var<private> lanes_together: bool;
@@ -374,6 +382,10 @@ fn lanes_wanted(covered: bool) -> bool {
     return false;
 }
 
+fn lanes_all(b: bool) -> bool {
+    return b;
+}
+
 @compute @workgroup_size(8, 8, 1)
 fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
     light_pixel(gid.xy);
@@ -381,6 +393,17 @@ fn lighting(@builtin(global_invocation_id) gid: vec3<u32>) {
 #endif
 
 // ---- One pixel ----
+
+// How many lights the pixel's ranges hold: the cluster's list (its clustered types' ranges follow
+// each other) and every unclustered light.
+fn lights_looped(lights: PixelLights) -> u32 {
+    let listed = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
+    var looped = lights.ranges[listed - 1u].end - lights.ranges[0].first;
+    for (var k = listed; k < LIGHT_TYPE_COUNT; k++) {
+        looped += lights.ranges[k].end - lights.ranges[k].first;
+    }
+    return looped;
+}
 
 // One pixel: its lights of every type, added into the frame's sums.
 fn light_pixel(p: vec2<u32>) {
@@ -395,6 +418,14 @@ fn light_pixel(p: vec2<u32>) {
     lane_shades = s.covered;
 #endif
     let lights = pixel_lights(p, s);
+    // The clustered loop adds into cleared sums: a pixel whose ranges hold no light adds nothing
+    // (its light count is 0 too) and returns before the shading set-up (LTC's table lookups),
+    // which it would pay for nothing; under the lane fetch, a subgroup all of whose lanes hold
+    // none (lanes_all: the lanes stay in uniform control flow).
+    let looped = lights_looped(lights);
+    if LIGHT_LOOP == LOOP_CLUSTERED && lanes_all(looped == 0u) {
+        return;
+    }
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
     // Each type's loop, by its constant code (the list of lights/types.wgsl).
@@ -415,14 +446,8 @@ fn light_pixel(p: vec2<u32>) {
     }
 #endif
     // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums,
-    // with the number of lights it went through for the light-count view: the cluster's list
-    // (its clustered types' ranges follow each other) and every unclustered light.
+    // with the number of lights it went through for the light-count view.
     let o = pixel_index(p);
-    let listed = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
-    var looped = lights.ranges[listed - 1u].end - lights.ranges[0].first;
-    for (var k = listed; k < LIGHT_TYPE_COUNT; k++) {
-        looped += lights.ranges[k].end - lights.ranges[k].first;
-    }
     let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED);
     sums[o] += vec4<f32>(acc.spec, 0.0);
     sums[o + 1u] += vec4<f32>(acc.diff, tested);

@@ -97,10 +97,7 @@ fn ltc_tangent(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     if len2 > 1e-10 {
         return t * inverseSqrt(len2);
     }
-    let sign = select(-1.0, 1.0, n.z >= 0.0);
-    let a = -1.0 / (sign + n.z);
-    let b = n.x * n.y * a;
-    return vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+    return ltc_orthonormal(n);
 }
 
 // The LTC set-up of a shading point, once per pixel: the local frame, the position's
@@ -353,24 +350,22 @@ fn ltc_cos_third_arccos(x: f32) -> f32 {
     return -0.5 + s * (-0.408240583 + s * (0.055438825 + s * (-0.018297802 + s * (0.006726583 + s * (-0.001932781 + s * 0.000280376)))));
 }
 
-// For a symmetric matrix A of diagonal d and off-diagonal o: adj(A) t in xyz and the trace of
-// adj(A) in w. Where A is singular, of rank 2 with positive nonzero eigenvalues, adj(A) is
-// (their product) v v^T for its unit null vector v: adj(A) t points along v on the side of t (one
-// product of a matrix and a vector; no choice among cross products); and for A = P - mu I the trace
-// is p'(mu), the slope of P's characteristic polynomial (d/dl det(l I - P) = tr adj(l I - P)), at
-// any mu. Of order |t| for the entries of (P - mu I) / p (LtcEigen): no overflow, no underflow.
-fn ltc_adjugate(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec4<f32> {
+// adj(A) t for the symmetric matrix A of diagonal d and off-diagonal o. Where A is singular, of
+// rank 2 with positive nonzero eigenvalues, adj(A) is (their product) v v^T for its unit null
+// vector v: adj(A) t points along v on the side of t (one product of a matrix and a vector; no
+// choice among cross products). Of order |t| for the entries of (P - mu I) / p (LtcEigen): no
+// overflow, no underflow.
+fn ltc_adjugate(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec3<f32> {
     let a00 = d.y * d.z - o.z * o.z;
     let a11 = d.x * d.z - o.y * o.y;
     let a22 = d.x * d.y - o.x * o.x;
     let a01 = o.y * o.z - o.x * d.z;
     let a02 = o.x * o.z - o.y * d.y;
     let a12 = o.x * o.y - d.x * o.z;
-    return vec4<f32>(
+    return vec3<f32>(
         a00 * t.x + a01 * t.y + a02 * t.z,
         a01 * t.x + a11 * t.y + a12 * t.z,
         a02 * t.x + a12 * t.y + a22 * t.z,
-        a00 + a11 + a22,
     );
 }
 
@@ -401,7 +396,7 @@ fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> 
     let det_m = dot(ta, cross(tb, tc));
     let det2 = det_m * det_m;
     // The axis v (unnormalised): the eigenvector's precision does not depend on mu's.
-    let v = ltc_adjugate(eigen.d, eigen.o, tc).xyz;
+    let v = ltc_adjugate(eigen.d, eigen.o, tc);
     // The other two roots are q + 2 p z for z^2 + y z + y^2 - 3/4 = 0 (the cubic's roots sum to 0,
     // their pairwise products to -3/4): q - p y -+ p sqrt(3 (1 - y^2)), so their sum S is
     // 2 (q - p y) and their product P (q - p y)^2 - 3 p^2 (1 - y^2), no square root.
@@ -457,7 +452,8 @@ fn ltc_resolve(n: vec3<f32>, v: vec3<f32>, roughness: f32, f0: vec3<f32>) -> Ltc
 // ---- Sphere and tube lights: the silhouette seen from the shading point ----
 
 // A unit vector orthogonal to the unit w, with (t, w x t) a right-handed basis about it (Duff et
-// al. 2017, as ltc_tangent's fallback).
+// al. 2017): ltc_tangent's fallback, and every basis the crate's shaders build about a direction
+// (the BRDF's sampled half vectors, the cells of spheres and tubes, the emitters' billboards).
 fn ltc_orthonormal(w: vec3<f32>) -> vec3<f32> {
     let sign = select(-1.0, 1.0, w.z >= 0.0);
     let a = -1.0 / (sign + w.z);

@@ -19,7 +19,7 @@
 #import ltc_render::constants::{MODE_LTC, MODE_BRDF, MODE_FLOOR}
 #import ltc_render::frame::{Surface, shading_n_dot_v}
 #import ltc_render::brdf::{PI, alpha_from_roughness, d_ggx, v_smith_ggx_correlated, fresnel_schlick, diffuse_burley}
-#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights, ltc_quad_weights, ltc_disk_weights, ltc_sphere_weights, ltc_tube_weights}
+#import ltc_render::ltc::{LtcPixel, ltc_pixel, ltc_light_local, ltc_direction_local, ltc_light_weights, ltc_quad_weights, ltc_disk_weights, ltc_sphere_weights, ltc_tube_weights, ltc_orthonormal}
 #import ltc_render::lights::{LightSample, Sums}
 #import ltc_render::capsule::{capsule_point, capsule_normal, ray_enters_capsule}
 
@@ -98,22 +98,13 @@ fn brdf_light(px: BrdfPixel, s: LightSample, intensity: vec3<f32>, acc: ptr<func
     (*acc).diff += irradiance * diffuse_burley(px.nv, nl, lh, px.roughness);
 }
 
-// A unit vector orthogonal to n, the first of an orthonormal basis (t, n x t) about it (Duff et
-// al. 2017).
-fn orthonormal_tangent(n: vec3<f32>) -> vec3<f32> {
-    let sign = select(-1.0, 1.0, n.z >= 0.0);
-    let a = -1.0 / (sign + n.z);
-    let b = n.x * n.y * a;
-    return vec3<f32>(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
-}
-
 // The half vector of cell (u, w) of GGX's normal distribution sampled by inversion (Walter et al.
 // 2007, Eqs. 35-36): cos^2(theta_h) = (1 - u) / (1 + (alpha^2 - 1) u), phi = 2 pi w, about n.
 fn ggx_half_vector(n: vec3<f32>, alpha: f32, u: f32, w: f32) -> vec3<f32> {
     let cos2 = (1.0 - u) / (1.0 + (alpha * alpha - 1.0) * u);
     let sin_t = sqrt(max(1.0 - cos2, 0.0));
     let phi = 2.0 * PI * w;
-    let t = orthonormal_tangent(n);
+    let t = ltc_orthonormal(n);
     return t * (sin_t * cos(phi)) + cross(n, t) * (sin_t * sin(phi)) + n * sqrt(cos2);
 }
 
@@ -271,7 +262,7 @@ fn brdf_sphere_light(px: BrdfPixel, c: vec3<f32>, r: f32, luminance: vec3<f32>, 
     let one_minus_cos = x / (1.0 + sqrt(1.0 - x));
     let cos_s = 1.0 - one_minus_cos;
     let pdf_cone = 1.0 / (2.0 * PI * one_minus_cos);
-    let t = orthonormal_tangent(w);
+    let t = ltc_orthonormal(w);
     let b = cross(w, t);
     let cells = f32(n * n);
     var spec = vec3<f32>(0.0);
@@ -316,7 +307,7 @@ fn brdf_tube_light(px: BrdfPixel, c: vec3<f32>, h: vec3<f32>, r: f32, luminance:
     }
     let hl = length(h);
     let a = select(vec3<f32>(0.0, 0.0, 1.0), h / hl, hl > 0.0);
-    let t = orthonormal_tangent(a);
+    let t = ltc_orthonormal(a);
     let b = cross(a, t);
     let area = 4.0 * PI * r * (hl + r);
     let cells = f32(n * n);

@@ -97,10 +97,7 @@ pub fn tangent_t1(n: DVec3, v: DVec3) -> DVec3 {
     if t.length_squared() > 1e-10 {
         return t.normalize();
     }
-    let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
-    let a = -1.0 / (sign + n.z);
-    let b = n.x * n.y * a;
-    DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x)
+    orthonormal(n)
 }
 
 /// Computes the specular and diffuse radiance of one surface point lit by `lights` (any type:

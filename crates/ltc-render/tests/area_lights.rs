@@ -129,7 +129,8 @@ fn clustered_area_lights_equal_brute_force_and_are_culled_by_their_plane() {
 /// (the default quadrature's distance from it is the other figure printed): within 3 % for the
 /// flat lights and the sphere, 5 % for the tube. The default 8 × 8 cells are within 0.5 % of the
 /// 24 × 24 ones for every shape but the tube, whose half-hidden surface cells and thin
-/// highlights leave them within 2 %.
+/// highlights leave them within 2 %. One frame per mode and quadrature: the two lobes' errors on
+/// their own are the CLI's (`ltc-render --compare`), at 256².
 #[test]
 fn ltc_area_lights_are_within_three_percent_of_the_exact_brdf() {
     let shapes = [
@@ -149,41 +150,19 @@ fn ltc_against_brdf(shape: LightType, bound: f64, quadrature_bound: f64) {
     let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
     let mut r = common::renderer(&gpu, (96, 96));
     r.set_lights(&gpu.device, &scene.random_lights(1, LightMix::of(shape, 100))).expect("lights");
-    let frame = |r: &mut ltc_render::Renderer, mode, view| {
-        let s = FrameSettings {
-            output: ltc_render::Output { view, ..Default::default() },
-            hide_emitters: true,
-            ..settings(mode, LightLoop::BruteForce)
-        };
+    let frame = |r: &mut ltc_render::Renderer, mode| {
+        let s = FrameSettings { hide_emitters: true, ..settings(mode, LightLoop::BruteForce) };
         r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
         r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
     };
-    // Each lobe on its own; the scene emits nothing, so the full radiance is their sum.
-    let lobes = |r: &mut ltc_render::Renderer, mode| {
-        let (spec, diff) = (frame(r, mode, View::Specular), frame(r, mode, View::Diffuse));
-        let full: Vec<[f32; 4]> =
-            spec.iter().zip(&diff).map(|(a, b)| [a[0] + b[0], a[1] + b[1], a[2] + b[2], 1.0]).collect();
-        (full, spec, diff)
-    };
-    let (ltc, ltc_spec, ltc_diff) = lobes(&mut r, ShadingMode::Ltc);
-    let default_brdf = frame(&mut r, ShadingMode::Brdf, View::Full);
+    let ltc = frame(&mut r, ShadingMode::Ltc);
+    let default_brdf = frame(&mut r, ShadingMode::Brdf);
     r.set_area_light_samples(&gpu.device, 24).expect("samples");
-    let (brdf, brdf_spec, brdf_diff) = lobes(&mut r, ShadingMode::Brdf);
-    let rel = |a: &[[f32; 4]], b: &[[f32; 4]]| {
-        let (mut d, mut n) = (0.0f64, 0.0f64);
-        for (p, q) in a.iter().zip(b) {
-            for k in 0..3 {
-                d += (f64::from(p[k]) - f64::from(q[k])).abs();
-                n += f64::from(q[k]).abs();
-            }
-        }
-        d / n.max(1e-30)
-    };
-    let (total, spec, quadrature) = (rel(&ltc, &brdf), rel(&ltc_spec, &brdf_spec), rel(&default_brdf, &brdf));
-    let diff = rel(&ltc_diff, &brdf_diff);
+    let brdf = frame(&mut r, ShadingMode::Brdf);
+    let (total, quadrature) = (rel_l1(&ltc, &brdf), rel_l1(&default_brdf, &brdf));
     let name = shape.name();
     println!(
-        "{name}: relL1 LTC vs BRDF (24² cells): total {total:.4}, specular {spec:.4}, diffuse {diff:.4}; default BRDF quadrature vs 24²: {quadrature:.4}"
+        "{name}: relL1 LTC vs BRDF (24² cells) {total:.4}; default BRDF quadrature vs 24²: {quadrature:.4}"
     );
     assert!(total <= bound, "{name}: relL1 {total} > {bound}");
     assert!(

@@ -111,8 +111,9 @@ impl CapsuleLight {
     }
 }
 
-/// A unit vector orthogonal to the unit `w` (Duff et al. 2017), the first of the basis
-/// (t, w × t): the twin of `orthonormal_tangent` and `ltc_orthonormal`, and the CPU's one copy.
+/// Returns a unit vector orthogonal to the unit `w` (Duff et al. 2017), the first of the basis
+/// (t, w × t), as `ltc_orthonormal` in `ltc.wgsl`: the CPU's one copy, for the cells of spheres
+/// and tubes here and for `cpu`'s local frame and BRDF samples.
 pub(crate) fn orthonormal(w: DVec3) -> DVec3 {
     let sign = if w.z >= 0.0 { 1.0 } else { -1.0 };
     let a = -1.0 / (sign + w.z);
