@@ -205,6 +205,20 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// One line of the report's CSV: section, light count, case, then the frame's and each pass's
+/// milliseconds and the frame rate.
+fn csv_row(section: &str, lights: usize, case: &str, t: &PassTimes) -> String {
+    format!(
+        "{section},{lights},{case},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
+        t.total() * 1e3,
+        t.gbuffer * 1e3,
+        t.assign * 1e3,
+        t.lighting * 1e3,
+        t.resolve * 1e3,
+        1.0 / t.total()
+    )
+}
+
 /// Median pass times of `frames` frames after one warm-up frame.
 fn measure(s: &mut Setup, case: &Case, frames: usize, timestamps: &mut bool) -> PassTimes {
     frame(s, case);
@@ -291,18 +305,8 @@ fn report() {
         ));
         for (k, case) in TABLE1.iter().chain(&CULLING).enumerate() {
             let t = r[k];
-            csv.push_str(&format!(
-                "{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
-                if k < TABLE1.len() { "table1" } else { "culling" },
-                counts[i],
-                case.name,
-                ms(t.total()),
-                ms(t.gbuffer),
-                ms(t.assign),
-                ms(t.lighting),
-                ms(t.resolve),
-                1.0 / t.total()
-            ));
+            let section = if k < TABLE1.len() { "table1" } else { "culling" };
+            csv.push_str(&csv_row(section, counts[i], case.name, &t));
         }
     }
     md.push_str("\n| mode | fixed cost per frame (ms) | per-light cost (µs per light) |\n|---|---|---|\n");
@@ -389,16 +393,7 @@ fn light_types(
         for (k, case) in TABLE1.iter().enumerate() {
             let m = measure(s, case, frames, timestamps);
             t[k] = m.lighting;
-            csv.push_str(&format!(
-                "types-{name},{count},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
-                case.name,
-                m.total() * 1e3,
-                m.gbuffer * 1e3,
-                m.assign * 1e3,
-                m.lighting * 1e3,
-                m.resolve * 1e3,
-                1.0 / m.total()
-            ));
+            csv.push_str(&csv_row(&format!("types-{name}"), count, case.name, &m));
         }
         let [b, l, f] = t;
         // Per light, over the point lights' per light (the pass's fixed cost is small at these
@@ -436,17 +431,7 @@ fn area_shapes(s: &mut Setup, frames: usize, timestamps: &mut bool, csv: &mut St
         |s: &mut Setup, lights: &[Light], case: &Case, timestamps: &mut bool, csv: &mut String, tag: &str| {
             s.renderer.set_lights(&s.gpu.device, lights).unwrap_or_else(|e| panic!("{e}"));
             let m = measure(s, case, frames, timestamps);
-            csv.push_str(&format!(
-                "shapes-{tag},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
-                lights.len(),
-                case.name,
-                m.total() * 1e3,
-                m.gbuffer * 1e3,
-                m.assign * 1e3,
-                m.lighting * 1e3,
-                m.resolve * 1e3,
-                1.0 / m.total()
-            ));
+            csv.push_str(&csv_row(&format!("shapes-{tag}"), lights.len(), case.name, &m));
             m.lighting
         };
     let [brdf, ltc, floor] = &TABLE1;
@@ -509,17 +494,7 @@ fn area_clustered(s: &mut Setup, frames: usize, timestamps: &mut bool, csv: &mut
             s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
             let t = measure(s, &case, frames.min(5), timestamps);
             let refs = s.renderer.cluster_stats().unwrap_or_default();
-            csv.push_str(&format!(
-                "area-clustered-{},{n},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3}\n",
-                name.replace(" + ", "-"),
-                case.name,
-                t.total() * 1e3,
-                t.gbuffer * 1e3,
-                t.assign * 1e3,
-                t.lighting * 1e3,
-                t.resolve * 1e3,
-                1.0 / t.total()
-            ));
+            csv.push_str(&csv_row(&format!("area-clustered-{}", name.replace(" + ", "-")), n, case.name, &t));
             md.push_str(&format!(
                 "| {n} {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} |\n",
                 t.total() * 1e3,
