@@ -1,9 +1,10 @@
-// The lighting pass: per pixel, the loop over its lights, written once and run once per light
-// type with the type's code as a constant (the types' own code is in lights/, dispatched by
-// lights/types.wgsl). Get the light, test it, add its term: the pipeline-overridable LIGHT_LOOP
-// picks where the lights come from (every light of a batch, or the pixel's cluster and every
-// unclustered light) and SHADING_MODE (shading.wgsl) what each light adds. The two per-pixel
-// sums are added into the storage buffer that the resolve reads.
+// The lighting pass: per pixel, the loops over its lights, one per family of types (the punctual
+// types, the area types), each written once and run once per light type with the type's code as
+// a constant (the types' own code is in lights/, dispatched by lights/types.wgsl). Get the light,
+// test it, add its term: the pipeline-overridable LIGHT_LOOP picks where the lights come from
+// (every light of a batch, or the pixel's cluster and every unclustered light) and SHADING_MODE
+// (shading.wgsl) what each light adds. The two per-pixel sums are added into the storage buffer
+// that the resolve reads.
 //
 // Composed with the shader def LIGHT_LANES (the renderer's choice for CPU adapters), the
 // brute-force loop fetches its lights one per SIMD lane and broadcasts them (the lane fetch).
@@ -13,7 +14,8 @@
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}
 #import ltc_render::clusters::{ClusterGrid, cluster_slot, pixel_cluster}
 #import ltc_render::shading::{ShadingPoint, shading_point, shade_light}
-#import ltc_render::lights::types::{light_at_point, light_reaches, light_windowed, light_reads_shape, light_is_area, shade_area_light}
+#import ltc_render::lights::types::{punctual_light_at_point, punctual_light_reaches, punctual_light_windowed, area_light_at_point, light_reads_shape, shade_area_light}
+#import ltc_render::lights::area::{area_light_reaches, area_light_window}
 
 override LIGHT_LOOP: u32 = LOOP_BRUTE_FORCE;
 // Whether the light set has lights of other types than point lights: a pipeline for point
@@ -156,10 +158,10 @@ struct LightAtPoint {
     reaches: bool,
 }
 
-// Tests a light of type `kind` at the point.
-fn test_light(px: ShadingPoint, light: Light, shape: LightShape, kind: u32) -> LightAtPoint {
-    let sample = light_at_point(kind, px, light, shape);
-    return LightAtPoint(light, shape, sample, light_reaches(kind, sample, light));
+// Tests a punctual light of type `kind` at the point.
+fn test_punctual_light(px: ShadingPoint, light: Light, shape: LightShape, kind: u32) -> LightAtPoint {
+    let sample = punctual_light_at_point(kind, px, light, shape);
+    return LightAtPoint(light, shape, sample, punctual_light_reaches(kind, sample, light));
 }
 
 // The record and shape of entry `i` of a range of lights of type `kind`.
@@ -173,26 +175,21 @@ fn light_records(i: u32, kind: u32) -> LightRecords {
     return LightRecords(light_record(index), light_shape(index, kind));
 }
 
-// Gets entry `i` of a range of lights of type `kind` and tests it.
-fn get_light(px: ShadingPoint, i: u32, kind: u32) -> LightAtPoint {
+// Gets entry `i` of a range of punctual lights of type `kind` and tests it.
+fn get_punctual_light(px: ShadingPoint, i: u32, kind: u32) -> LightAtPoint {
     let r = light_records(i, kind);
-    return test_light(px, r.light, r.shape, kind);
+    return test_punctual_light(px, r.light, r.shape, kind);
 }
 
-// Adds the term of a light that reaches the point, with its window: a punctual light's
-// (shading.wgsl), or an area light's integral over its surface (its type's module).
-fn add_light(px: ShadingPoint, l: LightAtPoint, kind: u32, acc: ptr<function, Sums>) {
+// Adds the term of a punctual light that reaches the point, with its window (shading.wgsl).
+fn add_punctual_light(px: ShadingPoint, l: LightAtPoint, kind: u32, acc: ptr<function, Sums>) {
     if l.reaches {
-        let s = light_windowed(kind, l.sample, l.light);
-        if light_is_area(kind) {
-            shade_area_light(kind, px, s, l.light, l.shape, acc);
-        } else {
-            shade_light(px, s, l.light.intensity.xyz, acc);
-        }
+        let s = punctual_light_windowed(kind, l.sample, l.light);
+        shade_light(px, s, l.light.intensity.xyz, acc);
     }
 }
 
-// ---- The loop over one type's lights ----
+// ---- The loops over one type's lights: one for each family of types (lights/types.wgsl) ----
 
 // Lights are fetched in groups of four: a group's loads issue at once, its lights' geometry and
 // tests are computed before any branch, and the loop's own scalar work is shared by the group.
@@ -202,18 +199,16 @@ fn add_light(px: ShadingPoint, l: LightAtPoint, kind: u32, acc: ptr<function, Su
 // holds one light pays for one.
 const LIGHT_GROUP: u32 = 4u;
 
-// Every light of a range of type `kind` (a constant at each call, so each type's loop compiles
-// to its own code). An area light's term is a loop of its own, many times a punctual light's:
-// its lights are taken one at a time, each term in one place of the code, and none is computed
-// for an index past the range.
-fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
+// Every light of a range of punctual type `kind` (a constant at each call, so each type's loop
+// compiles to its own code).
+fn shade_punctual_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
 #ifdef LIGHT_LANES
     if lanes_fetch() {
         // Every lane has the same range: brute force's batch, and in the clustered loop an
         // unclustered type's lights or, where the covered pixels share a cluster, its list.
         // The subgroup walks it once; otherwise each covered lane walks its own below.
         let together = LIGHT_LOOP == LOOP_BRUTE_FORCE || kind >= LIGHT_CLUSTERED_TYPES || lanes_together;
-        if together && !light_is_area(kind) {
+        if together {
             for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
                 shade_lane_group(px, i, lights.end, kind, acc);
             }
@@ -224,12 +219,6 @@ fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<functi
         }
     }
 #endif
-    if light_is_area(kind) {
-        for (var i = lights.first; i < lights.end; i++) {
-            add_light(px, get_light(px, i, kind), kind, acc);
-        }
-        return;
-    }
     let first = lights.first;
     let grouped = first + (lights.end - min(first, lights.end)) % LIGHT_GROUP;
     // The first light's records are loaded on every path, before both loops, which then reuse
@@ -238,19 +227,40 @@ fn shade_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<functi
     // another light, or a clamped one, which is not shaded).
     var next = light_records(first, kind);
     for (var i = first; i < grouped; i++) {
-        let l = test_light(px, next.light, next.shape, kind);
+        let l = test_punctual_light(px, next.light, next.shape, kind);
         next = light_records(i + 1u, kind);
-        add_light(px, l, kind, acc);
+        add_punctual_light(px, l, kind, acc);
     }
     for (var i = grouped; i < lights.end; i += LIGHT_GROUP) {
-        let l0 = get_light(px, i, kind);
-        let l1 = get_light(px, i + 1u, kind);
-        let l2 = get_light(px, i + 2u, kind);
-        let l3 = get_light(px, i + 3u, kind);
-        add_light(px, l0, kind, acc);
-        add_light(px, l1, kind, acc);
-        add_light(px, l2, kind, acc);
-        add_light(px, l3, kind, acc);
+        let l0 = get_punctual_light(px, i, kind);
+        let l1 = get_punctual_light(px, i + 1u, kind);
+        let l2 = get_punctual_light(px, i + 2u, kind);
+        let l3 = get_punctual_light(px, i + 3u, kind);
+        add_punctual_light(px, l0, kind, acc);
+        add_punctual_light(px, l1, kind, acc);
+        add_punctual_light(px, l2, kind, acc);
+        add_punctual_light(px, l3, kind, acc);
+    }
+}
+
+// Every light of a range of area type `kind` (a constant at each call). An area light's term is
+// a loop of its own, many times a punctual light's: its lights are taken one at a time, each term
+// in one place of the code, and none is computed for an index past the range. Under the lane
+// fetch each covered lane walks its own range.
+fn shade_area_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
+#ifdef LIGHT_LANES
+    if lanes_fetch() && !lane_shades {
+        return;
+    }
+#endif
+    for (var i = lights.first; i < lights.end; i++) {
+        let r = light_records(i, kind);
+        let s = area_light_at_point(kind, px, r.light, r.shape);
+        if area_light_reaches(s, r.light) {
+            var w = s;
+            w.window = area_light_window(s, r.light);
+            shade_area_light(kind, px, w, r.light, r.shape, acc);
+        }
     }
 }
 
@@ -319,9 +329,9 @@ fn lane_light_index(i: u32, end: u32, kind: u32) -> u32 {
 // takes a constant lane, so the eight calls are written out). The lane fetch serves the
 // punctual types, whose shape is its first vec4 (area lights take their own loop).
 fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32, acc: ptr<function, Sums>) {
-    var l = test_light(px, light, LightShape(cone, vec4<f32>(0.0)), kind);
+    var l = test_punctual_light(px, light, LightShape(cone, vec4<f32>(0.0)), kind);
     l.reaches = l.reaches && lane_shades;
-    add_light(px, l, kind, acc);
+    add_punctual_light(px, l, kind, acc);
 }
 
 // Lights i .. min(i + LANE_COUNT, end) of a range ending at `end` (i < end), one loaded per
@@ -429,16 +439,16 @@ fn light_pixel(p: vec2<u32>) {
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
     // Each type's loop, by its constant code (the list of lights/types.wgsl).
-    shade_lights(px, lights.ranges[LIGHT_POINT], LIGHT_POINT, &acc);
+    shade_punctual_lights(px, lights.ranges[LIGHT_POINT], LIGHT_POINT, &acc);
     if OTHER_LIGHT_TYPES {
-        shade_lights(px, lights.ranges[LIGHT_SPOT], LIGHT_SPOT, &acc);
+        shade_punctual_lights(px, lights.ranges[LIGHT_SPOT], LIGHT_SPOT, &acc);
         if AREA_LIGHT_TYPES {
-            shade_lights(px, lights.ranges[LIGHT_RECT], LIGHT_RECT, &acc);
-            shade_lights(px, lights.ranges[LIGHT_DISK], LIGHT_DISK, &acc);
-            shade_lights(px, lights.ranges[LIGHT_SPHERE], LIGHT_SPHERE, &acc);
-            shade_lights(px, lights.ranges[LIGHT_TUBE], LIGHT_TUBE, &acc);
+            shade_area_lights(px, lights.ranges[LIGHT_RECT], LIGHT_RECT, &acc);
+            shade_area_lights(px, lights.ranges[LIGHT_DISK], LIGHT_DISK, &acc);
+            shade_area_lights(px, lights.ranges[LIGHT_SPHERE], LIGHT_SPHERE, &acc);
+            shade_area_lights(px, lights.ranges[LIGHT_TUBE], LIGHT_TUBE, &acc);
         }
-        shade_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
+        shade_punctual_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
     }
 #ifdef LIGHT_LANES
     if !s.covered {

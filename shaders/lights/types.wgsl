@@ -9,7 +9,7 @@
 #import ltc_render::clusters::{ClusterGrid, FroxelBox, LightVolume}
 #import ltc_render::lights::point::{point_light_sample, point_light_reaches, point_light_window, point_light_volume}
 #import ltc_render::lights::spot::{spot_light_sample, spot_light_reaches, spot_light_window, spot_light_volume, spot_light_touches_froxel}
-#import ltc_render::lights::area::{area_light_reaches, area_light_window, area_light_volume, area_light_touches_froxel}
+#import ltc_render::lights::area::{area_light_volume, area_light_touches_froxel}
 #import ltc_render::lights::rect::{rect_light_sample, shade_rect_light}
 #import ltc_render::lights::disk::{disk_light_sample, shade_disk_light}
 #import ltc_render::lights::sphere::{sphere_light_sample, shade_sphere_light}
@@ -21,18 +21,50 @@ fn light_reads_shape(kind: u32) -> bool {
     return kind != LIGHT_POINT;
 }
 
-// Whether lights of the type have an area: their term is an integral over it (shade_area_light),
-// not the point lights' shade_light.
-fn light_is_area(kind: u32) -> bool {
-    return kind == LIGHT_RECT || kind == LIGHT_DISK || kind == LIGHT_SPHERE || kind == LIGHT_TUBE;
-}
+// The types come in two families, each with its own functions below and its own loop in
+// lighting.wgsl: the punctual lights (point, spot, directional), whose term is the shading mode's
+// shade_light, and the area lights (rect, disk, sphere, tube), whose term is an integral over the
+// light (shade_area_light). A loop calls its family's functions only: a compiler that inlines
+// every call before it folds the constant code (Mesa's) then never copies one family's code into
+// the other's loop, and each pipeline compiles in a fraction of the time.
 
-// A light at the shading point, as the shading mode needs it: for the types with a cone, its
-// attenuation is the window so far; for an area light, whether it can light the point.
-fn light_at_point(kind: u32, px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
+// A punctual light at the shading point, as the shading mode needs it: for the types with a cone,
+// its attenuation is the window so far.
+fn punctual_light_at_point(kind: u32, px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
     if kind == LIGHT_SPOT {
         return spot_light_sample(px, light, shape);
     }
+    if kind == LIGHT_DIRECTIONAL {
+        return directional_light_sample(px, shape);
+    }
+    return point_light_sample(px, light);
+}
+
+// Whether a punctual light reaches the shading point.
+fn punctual_light_reaches(kind: u32, s: LightSample, light: Light) -> bool {
+    if kind == LIGHT_SPOT {
+        return spot_light_reaches(s, light);
+    }
+    if kind == LIGHT_DIRECTIONAL {
+        return directional_light_reaches(s, light);
+    }
+    return point_light_reaches(s, light);
+}
+
+// A reaching punctual light's sample with its final window.
+fn punctual_light_windowed(kind: u32, s: LightSample, light: Light) -> LightSample {
+    var w = s;
+    if kind == LIGHT_SPOT {
+        w.window = spot_light_window(s, light);
+    } else if kind == LIGHT_POINT {
+        w.window = point_light_window(s, light);
+    }
+    return w;
+}
+
+// An area light at the shading point, as the shading mode needs it, with whether it can light
+// the point as its window so far.
+fn area_light_at_point(kind: u32, px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
     if kind == LIGHT_RECT {
         return rect_light_sample(px, light, shape);
     }
@@ -42,43 +74,10 @@ fn light_at_point(kind: u32, px: ShadingPoint, light: Light, shape: LightShape) 
     if kind == LIGHT_SPHERE {
         return sphere_light_sample(px, light, shape);
     }
-    if kind == LIGHT_TUBE {
-        return tube_light_sample(px, light, shape);
-    }
-    if kind == LIGHT_DIRECTIONAL {
-        return directional_light_sample(px, shape);
-    }
-    return point_light_sample(px, light);
+    return tube_light_sample(px, light, shape);
 }
 
-// Whether a light reaches the shading point.
-fn light_reaches(kind: u32, s: LightSample, light: Light) -> bool {
-    if kind == LIGHT_SPOT {
-        return spot_light_reaches(s, light);
-    }
-    if light_is_area(kind) {
-        return area_light_reaches(s, light);
-    }
-    if kind == LIGHT_DIRECTIONAL {
-        return directional_light_reaches(s, light);
-    }
-    return point_light_reaches(s, light);
-}
-
-// A reaching light's sample with its final window.
-fn light_windowed(kind: u32, s: LightSample, light: Light) -> LightSample {
-    var w = s;
-    if kind == LIGHT_SPOT {
-        w.window = spot_light_window(s, light);
-    } else if light_is_area(kind) {
-        w.window = area_light_window(s, light);
-    } else if kind == LIGHT_POINT {
-        w.window = point_light_window(s, light);
-    }
-    return w;
-}
-
-// The term of a reaching area light (light_is_area), with its window, into the sums.
+// The term of a reaching area light (area_light_reaches; with area_light_window), into the sums.
 fn shade_area_light(kind: u32, px: ShadingPoint, s: LightSample, light: Light, shape: LightShape, acc: ptr<function, Sums>) {
     if kind == LIGHT_RECT {
         shade_rect_light(px, s, light, shape, acc);
