@@ -38,12 +38,11 @@ fn ray_enters_capsule(o: vec3<f32>, d: vec3<f32>, c: vec3<f32>, h: vec3<f32>, r:
             }
         }
     }
-    for (var k = 0; k < 2; k++) {
-        let t = ray_enters_ball(o, d, c + h * f32(2 * k - 1), r);
-        if t > 0.0 {
-            best = min(best, t);
-        }
-    }
+    // Both ends written out, not as a loop: every loop iteration counts against lavapipe's limit
+    // per invocation (lighting.wgsl's Batch), and BRDF mode calls this once per cell of a tube.
+    let t0 = ray_enters_ball(o, d, c - h, r);
+    let t1 = ray_enters_ball(o, d, c + h, r);
+    best = min(best, min(select(1e30, t0, t0 > 0.0), select(1e30, t1, t1 > 0.0)));
     return select(-1.0, best, best < 1e30);
 }
 

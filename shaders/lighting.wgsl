@@ -13,7 +13,7 @@
 #import ltc_render::frame::{frame, Surface, pixel_surface}
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}
 #import ltc_render::clusters::{ClusterGrid, cluster_slot, pixel_cluster}
-#import ltc_render::shading::{ShadingPoint, shading_point, shade_light}
+#import ltc_render::shading::{ShadingPoint, shading_point, shade_light, area_light_loops}
 #import ltc_render::lights::types::{punctual_light_at_point, punctual_light_reaches, punctual_light_windowed, area_light_at_point, light_reads_shape, shade_area_light}
 #import ltc_render::lights::area::{area_light_reaches, area_light_window}
 
@@ -40,6 +40,13 @@ struct Batch {
     // many lights it has.
     first: u32,
     count: u32,
+    // The area lights this dispatch shades, [x, y) of each pixel's area lights in type order
+    // (counted from its first); the punctual lights, where x is 0. One dispatch shades them all
+    // (y = 0xffffffff), except in BRDF mode on a CPU adapter: Mesa's llvmpipe ends every loop of
+    // an invocation once its loops have run 65,535 iterations in all, and BRDF mode's quadrature
+    // runs n^2 + n + 1 per area light, so the renderer splits a pixel's area lights into windows
+    // that stay under it (the clustered loop binds these records too).
+    area_window: vec2<u32>,
     // Where each type's lights begin within the batch (its lights are in type order), by type
     // code, followed by where they end (type_begin_at).
     type_begin: array<vec4<u32>, 2>,
@@ -243,17 +250,34 @@ fn shade_punctual_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: p
     }
 }
 
-// Every light of a range of area type `kind` (a constant at each call). An area light's term is
-// a loop of its own, many times a punctual light's: its lights are taken one at a time, each term
-// in one place of the code, and none is computed for an index past the range. Under the lane
-// fetch each covered lane walks its own range.
-fn shade_area_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
+// Whether the kernel's dispatches take windows of the pixels' area lights (Batch.area_window): it
+// has area lights, and their term loops over cells.
+fn windowed_area_lights() -> bool {
+    return AREA_LIGHT_TYPES && area_light_loops();
+}
+
+// Every light of a range of area type `kind` (a constant at each call) inside the dispatch's
+// window (Batch.area_window; `area_first` is where the pixel's area lights begin). An area light's
+// term is a loop of its own, many times a punctual light's: its lights are taken one at a time,
+// each term in one place of the code, and none is computed for an index past the range. Under the
+// lane fetch each covered lane walks its own range.
+fn shade_area_lights(px: ShadingPoint, lights: IndexRange, area_first: u32, kind: u32, acc: ptr<function, Sums>) {
 #ifdef LIGHT_LANES
     if lanes_fetch() && !lane_shades {
         return;
     }
 #endif
-    for (var i = lights.first; i < lights.end; i++) {
+    var first = lights.first;
+    var end = lights.end;
+    if windowed_area_lights() {
+        // The range and the window as offsets from area_first, so that no sum overflows.
+        let begin = lights.first - area_first;
+        let stop = max(lights.end - area_first, begin);
+        let lo = clamp(batch.area_window.x, begin, stop);
+        first = area_first + lo;
+        end = area_first + clamp(batch.area_window.y, lo, stop);
+    }
+    for (var i = first; i < end; i++) {
         let r = light_records(i, kind);
         let s = area_light_at_point(kind, px, r.light, r.shape);
         if area_light_reaches(s, r.light) {
@@ -433,22 +457,34 @@ fn light_pixel(p: vec2<u32>) {
     // which it would pay for nothing; under the lane fetch, a subgroup all of whose lanes hold
     // none (lanes_all: the lanes stay in uniform control flow).
     let looped = lights_looped(lights);
-    if LIGHT_LOOP == LOOP_CLUSTERED && lanes_all(looped == 0u) {
+    // Whether the dispatch shades the punctual lights (the first window of the area lights; every
+    // dispatch of a kernel without windows), and whether its window holds any of the pixel's area
+    // lights.
+    let punctual = !windowed_area_lights() || batch.area_window.x == 0u;
+    let area_first = lights.ranges[LIGHT_RECT].first;
+    let windowed = windowed_area_lights() && batch.area_window.x < lights.ranges[LIGHT_TUBE].end - area_first;
+    if (LIGHT_LOOP == LOOP_CLUSTERED || !punctual) && lanes_all(looped == 0u || !(punctual || windowed)) {
         return;
     }
     let px = shading_point(s);
     var acc = Sums(vec3<f32>(0.0), vec3<f32>(0.0));
     // Each type's loop, by its constant code (the list of lights/types.wgsl).
-    shade_punctual_lights(px, lights.ranges[LIGHT_POINT], LIGHT_POINT, &acc);
+    if punctual {
+        shade_punctual_lights(px, lights.ranges[LIGHT_POINT], LIGHT_POINT, &acc);
+    }
     if OTHER_LIGHT_TYPES {
-        shade_punctual_lights(px, lights.ranges[LIGHT_SPOT], LIGHT_SPOT, &acc);
-        if AREA_LIGHT_TYPES {
-            shade_area_lights(px, lights.ranges[LIGHT_RECT], LIGHT_RECT, &acc);
-            shade_area_lights(px, lights.ranges[LIGHT_DISK], LIGHT_DISK, &acc);
-            shade_area_lights(px, lights.ranges[LIGHT_SPHERE], LIGHT_SPHERE, &acc);
-            shade_area_lights(px, lights.ranges[LIGHT_TUBE], LIGHT_TUBE, &acc);
+        if punctual {
+            shade_punctual_lights(px, lights.ranges[LIGHT_SPOT], LIGHT_SPOT, &acc);
         }
-        shade_punctual_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
+        if AREA_LIGHT_TYPES {
+            shade_area_lights(px, lights.ranges[LIGHT_RECT], area_first, LIGHT_RECT, &acc);
+            shade_area_lights(px, lights.ranges[LIGHT_DISK], area_first, LIGHT_DISK, &acc);
+            shade_area_lights(px, lights.ranges[LIGHT_SPHERE], area_first, LIGHT_SPHERE, &acc);
+            shade_area_lights(px, lights.ranges[LIGHT_TUBE], area_first, LIGHT_TUBE, &acc);
+        }
+        if punctual {
+            shade_punctual_lights(px, lights.ranges[LIGHT_DIRECTIONAL], LIGHT_DIRECTIONAL, &acc);
+        }
     }
 #ifdef LIGHT_LANES
     if !s.covered {
@@ -458,7 +494,7 @@ fn light_pixel(p: vec2<u32>) {
     // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums,
     // with the number of lights it went through for the light-count view.
     let o = pixel_index(p);
-    let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED);
+    let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED && punctual);
     sums[o] += vec4<f32>(acc.spec, 0.0);
     sums[o + 1u] += vec4<f32>(acc.diff, tested);
 }

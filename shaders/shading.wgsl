@@ -361,6 +361,13 @@ fn floor_light(s: LightSample, intensity: vec3<f32>, acc: ptr<function, Sums>) {
     (*acc).diff += intensity * (s.n_dot_l * inv_d * inv_d * inv_d * s.window);
 }
 
+// Whether the mode's term of an area light is a loop over its cells (BRDF mode's quadrature),
+// whose iterations a CPU adapter counts against a limit per invocation (lighting.wgsl's
+// Batch.area_window).
+fn area_light_loops() -> bool {
+    return SHADING_MODE == MODE_BRDF;
+}
+
 // A pixel as every mode shades it: the set-up of SHADING_MODE (the other modes' fields stay
 // unused and are compiled out).
 struct ShadingPoint {

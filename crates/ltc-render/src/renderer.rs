@@ -6,7 +6,7 @@ use crate::frame::{
 };
 use crate::passes::{GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass};
 use crate::scene::{Camera, GpuScene};
-use crate::settings::{FrameSettings, LightLoop};
+use crate::settings::{FrameSettings, LightLoop, ShadingMode};
 use crate::timing::{GpuTimer, PassTimes};
 use crate::{Light, LtcGpuTables, RenderError};
 
@@ -130,7 +130,8 @@ impl Renderer {
         let lighting_pass = LightingPass::with_fetch(device, &inputs, &tables, fetch)?;
         let resolve_pass = ResolvePass::new(device, &inputs, &tables, display_format)?;
         let targets = FrameTargets::new(device, size, display_format, &inputs)?;
-        let lights = LightSet::new(device, &inputs, &[], INITIAL_CLUSTER_CAPACITY)?;
+        let lights =
+            LightSet::new(device, &inputs, &[], INITIAL_CLUSTER_CAPACITY, lighting_pass.area_windows())?;
         Ok(Self {
             timer: GpuTimer::new(device, queue),
             tables,
@@ -199,7 +200,8 @@ impl Renderer {
     /// A new light set for lights already validated.
     fn rebuild_lights(&mut self, device: &wgpu::Device, lights: &[Light]) -> Result<(), RenderError> {
         let capacity = self.lights.cluster_capacity();
-        self.lights = LightSet::new(device, &self.inputs, lights, capacity)?;
+        self.lights =
+            LightSet::new(device, &self.inputs, lights, capacity, self.lighting_pass.area_windows())?;
         Ok(())
     }
 
@@ -220,11 +222,17 @@ impl Renderer {
 
     /// Sets BRDF mode's sampling of area lights: the exact BRDF on n × n cells of each light
     /// (at least 1; [`crate::lights::rect::DEFAULT_AREA_SAMPLES`] unless set), the reference the
-    /// LTC's closed form is measured against. Rebuilds the lighting pipelines.
+    /// LTC's closed form is measured against. Rebuilds the lighting pipelines. On a CPU adapter
+    /// (Mesa's llvmpipe) at most 250 per side: one light's n² cells are loop iterations of one
+    /// shader invocation there, which llvmpipe ends after 65,535.
     pub fn set_area_light_samples(&mut self, device: &wgpu::Device, n: u32) -> Result<(), RenderError> {
         if n.max(1) != self.lighting_pass.area_light_samples() {
             let fetch = self.lighting_pass.fetch();
             self.lighting_pass = LightingPass::build(device, &self.inputs, &self.tables, fetch, n)?;
+            if self.lighting_pass.area_windows() != self.lights.area_windows() {
+                let lights = self.lights.lights().to_vec();
+                self.rebuild_lights(device, &lights)?;
+            }
         }
         Ok(())
     }
@@ -321,7 +329,8 @@ impl Renderer {
 
     /// Encodes and submits a frame. With the clustered loop it reads the assignment's
     /// statistics back and, if the cluster lists overflowed, grows them and renders the frame
-    /// again, so no light is ever dropped.
+    /// again, so no light is ever dropped; so too in BRDF mode on a CPU adapter where a pixel
+    /// held more area lights than the frame's windows of them covered.
     pub fn render(
         &mut self,
         device: &wgpu::Device,
@@ -341,10 +350,14 @@ impl Renderer {
                 return Ok(());
             }
             let stats = self.read_cluster_stats(device)?;
-            if !stats.overflowed {
+            if stats.overflowed {
+                self.lights.grow_clusters(device, &self.inputs, stats.total)?;
+                continue;
+            }
+            let covered = self.lights.note_area_per_pixel(stats.max_per_cluster);
+            if covered || settings.mode != ShadingMode::Brdf || !self.lights.has_area_types() {
                 return Ok(());
             }
-            self.lights.grow_clusters(device, &self.inputs, stats.total)?;
         }
         Err(RenderError::ClusterListsUnsettled { capacity: self.lights.cluster_capacity() })
     }

@@ -325,7 +325,7 @@ mod tests {
         use Entry::{GBuffer, LightAssign, Lighting, Resolve};
         mirrors!(FrameUniform, Lighting, "Frame", [camera_pos, forward, right, up, size]);
         mirrors!(crate::lights::GpuLight, Lighting, "Light", [position_range, intensity]);
-        mirrors!(BatchUniform, Lighting, "Batch", [first, count, type_begin]);
+        mirrors!(BatchUniform, Lighting, "Batch", [first, count, area_window, type_begin]);
         mirrors!(GridUniform, Lighting, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
         mirrors!(GridUniform, LightAssign, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
         mirrors!(ClusterStatsRaw, LightAssign, "ClusterStats", [total, max_count, overflow, capacity]);

@@ -307,6 +307,40 @@ fn a_panel_is_drawn_with_its_luminance_unless_hidden() {
     gpu.check().expect("no validation error");
 }
 
+/// Mesa's llvmpipe ends every loop of a shader invocation once its loops have run 65,535
+/// iterations in all; BRDF mode's quadrature at 48 × 48 cells takes 2,353 per area light, so a
+/// pixel that 50 area lights reach needs twice that. The renderer gives such a pixel's area lights
+/// to several dispatches on a CPU adapter (on a GPU one dispatch takes them all): at 48² the frame
+/// is the one at 24², as a converged quadrature's is, in both loops, and the punctual lights beside
+/// them are added once (not once per dispatch). Before the windows, 40 rectangles alone at 48²
+/// gave relL1 0.15 against LTC on lavapipe.
+#[test]
+fn brdf_mode_adds_every_area_light_however_many_cells_a_pixel_takes() {
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let lights = scene.random_lights(
+        11,
+        LightMix::of(LightType::Rect, 30).with(LightType::Tube, 20).with(LightType::Point, 20),
+    );
+    let mut r = common::renderer(&gpu, (32, 32));
+    for &light_loop in LightLoop::ALL {
+        let drawn: Vec<Light> = lights.iter().map(|l| LightRange::Own.apply(*l, light_loop)).collect();
+        r.set_lights(&gpu.device, &drawn).expect("lights");
+        let mut frame = |cells| {
+            r.set_area_light_samples(&gpu.device, cells).expect("cells");
+            let s = FrameSettings { hide_emitters: true, ..settings(ShadingMode::Brdf, light_loop) };
+            r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &s).expect("render");
+            r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance")
+        };
+        let (coarse, fine) = (frame(24), frame(48));
+        let e = rel_l1(&fine, &coarse);
+        println!("{light_loop:?}: BRDF at 48 x 48 cells against 24 x 24, relL1 {e:.4}");
+        assert!(e < 0.01, "{light_loop:?}: 48 x 48 cells against 24 x 24: relL1 {e}");
+    }
+    gpu.check().expect("no validation error");
+}
+
 /// Renders `lights` in a mode (brute force, the lights' surfaces left out) and reads the radiance.
 fn radiance(
     gpu: &GpuContext,

@@ -48,8 +48,85 @@ fn type_begin(counts: &PerType<u32>) -> [u32; TYPE_BEGIN_LEN] {
 pub(crate) struct BatchUniform {
     pub(crate) first: u32,
     pub(crate) count: u32,
-    pub(crate) _pad: [u32; 2],
+    /// The area lights the dispatch shades, [x, y) of each pixel's, and its punctual lights
+    /// where x is 0 ([`AreaWindows`]).
+    pub(crate) area_window: [u32; 2],
     pub(crate) type_begin: [u32; TYPE_BEGIN_LEN],
+}
+
+impl BatchUniform {
+    /// The record with another window of the area lights.
+    fn with_window(mut self, area_window: [u32; 2]) -> Self {
+        self.area_window = area_window;
+        self
+    }
+}
+
+/// How many of a pixel's area lights one lighting dispatch shades. On a GPU every dispatch
+/// shades them all. Mesa's llvmpipe (lavapipe, and its OpenGL driver) ends every loop of a shader
+/// invocation once its loops have run 65,535 iterations in all, silently, and it runs a subgroup's
+/// invocations as the lanes of one loop; BRDF mode's quadrature runs n² + n + 1 iterations per
+/// area light (n × n cells), so on a CPU adapter a dispatch in BRDF mode shades a window of each
+/// pixel's area lights that stays under that count, and the lighting pass dispatches one window
+/// after the other.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct AreaWindows {
+    /// Area lights per brute-force dispatch in BRDF mode (`u32::MAX`: all of them). Every lane
+    /// of a subgroup has the batch's lights.
+    pub(crate) width: u32,
+}
+
+impl AreaWindows {
+    /// Iterations per invocation after which llvmpipe ends every loop (`LP_MAX_TGSI_LOOP_ITERATIONS`).
+    pub(crate) const LLVMPIPE_LOOP_LIMIT: u32 = 65_535;
+    /// Iterations the loops around the area lights may take (the punctual lights of a batch in
+    /// groups, the per-type loops), kept out of the area lights' share.
+    const OTHER_LOOPS: u32 = 2048;
+
+    /// The windows for a device of this type and BRDF mode's n × n cells per area light; an error
+    /// where one light alone needs more iterations than llvmpipe allows.
+    pub(crate) fn for_device(
+        device_type: wgpu::DeviceType,
+        cells_per_side: u32,
+    ) -> Result<Self, RenderError> {
+        if device_type != wgpu::DeviceType::Cpu {
+            return Ok(Self { width: u32::MAX });
+        }
+        let n = u64::from(cells_per_side.max(1));
+        let per_light = n * n + n + 1;
+        let budget = u64::from(Self::LLVMPIPE_LOOP_LIMIT - Self::OTHER_LOOPS);
+        if per_light > budget {
+            return Err(RenderError::Unsupported {
+                reason: format!(
+                    "BRDF mode at {n} x {n} cells per area light needs {per_light} loop iterations per light, more than a CPU adapter (llvmpipe) runs in one shader invocation ({}); use at most 250 cells per side",
+                    Self::LLVMPIPE_LOOP_LIMIT
+                ),
+            });
+        }
+        Ok(Self { width: (budget / per_light) as u32 })
+    }
+
+    /// The windows of the clustered loop, a quarter as wide: each lane of a subgroup walks its own
+    /// cluster's list, and each area type's loop runs as often as its longest lane needs, so a
+    /// subgroup may run up to one window per area type.
+    fn clustered(self) -> Self {
+        if self.width == u32::MAX {
+            return self;
+        }
+        let area_types = LightType::ALL.iter().filter(|t| t.is_area()).count() as u32;
+        Self { width: (self.width / area_types).max(1) }
+    }
+
+    /// Windows that cover `count` area lights (at least one window).
+    fn count_for(self, count: u32) -> u32 {
+        count.div_ceil(self.width).max(1)
+    }
+
+    /// Window `k`: [k w, (k + 1) w), the last one open-ended.
+    fn window(self, k: u32, windows: u32) -> [u32; 2] {
+        let first = k.saturating_mul(self.width);
+        [first, if k + 1 >= windows { u32::MAX } else { first + self.width }]
+    }
 }
 
 /// The cluster grid (`ClusterGrid` in `clusters.wgsl`).
@@ -160,6 +237,16 @@ pub struct LightSet {
     emitter_count: u32,
     batches: wgpu::Buffer,
     pub(crate) batch_stride: u64,
+    /// The windows the records were made for, and the records: per batch, where its records
+    /// begin (the whole batch first, then its windows where it has more than one); then the
+    /// clustered loop's windows.
+    windows: AreaWindows,
+    batch_records: Vec<(u32, u32)>,
+    clustered_windows: (u32, u32),
+    /// The most area lights a pixel held in the last clustered frame (as its fullest cluster's
+    /// count), every area light of the set until one was read back: the clustered loop's windows
+    /// cover this many.
+    area_per_pixel: std::sync::atomic::AtomicU32,
     pub(crate) clusters: ClusterLists,
     /// Group 3 of the lighting pass.
     pub(crate) lighting_group: wgpu::BindGroup,
@@ -190,6 +277,7 @@ impl LightSet {
         inputs: &FrameInputs,
         lights: &[Light],
         cluster_capacity: u32,
+        windows: AreaWindows,
     ) -> Result<Self, RenderError> {
         use wgpu::util::DeviceExt;
         let max = Self::max_lights(device);
@@ -234,18 +322,40 @@ impl LightSet {
         let batch_size = std::mem::size_of::<BatchUniform>();
         let batch_stride =
             u64::from(device.limits().min_uniform_buffer_offset_alignment).max(batch_size as u64);
-        let mut batch_bytes = vec![0u8; nbatches * batch_stride as usize];
         let begin = type_begin(&type_counts);
+        let area_of = |first: u32, count: u32| {
+            let [a, b] = [LightType::Rect as usize, LightType::Tube as usize + 1]
+                .map(|t| begin[t].saturating_sub(first).min(count));
+            b - a
+        };
+        let mut records: Vec<BatchUniform> = Vec::new();
+        let mut batch_records = Vec::with_capacity(nbatches);
         for b in 0..nbatches {
             let first = (b * batch) as u32;
             let count = (lights.len() as u32).saturating_sub(first).min(BATCH_SIZE);
-            let o = b * batch_stride as usize;
-            batch_bytes[o..o + batch_size].copy_from_slice(bytemuck::bytes_of(&BatchUniform {
+            let record = BatchUniform {
                 first,
                 count,
-                _pad: [0; 2],
+                area_window: [0, u32::MAX],
                 type_begin: begin.map(|at| at.saturating_sub(first).min(count)),
-            }));
+            };
+            let n = windows.count_for(area_of(first, count));
+            batch_records.push((records.len() as u32, if n > 1 { n } else { 0 }));
+            records.push(record);
+            if n > 1 {
+                records.extend((0..n).map(|k| record.with_window(windows.window(k, n))));
+            }
+        }
+        // The clustered loop reads only the window of its records.
+        let area_total = area_of(0, lights.len() as u32);
+        let n = windows.clustered().count_for(area_total);
+        let clustered_windows = (records.len() as u32, n);
+        let whole = records[0];
+        records.extend((0..n).map(|k| whole.with_window(windows.clustered().window(k, n))));
+        let mut batch_bytes = vec![0u8; records.len() * batch_stride as usize];
+        for (i, r) in records.iter().enumerate() {
+            let o = i * batch_stride as usize;
+            batch_bytes[o..o + batch_size].copy_from_slice(bytemuck::bytes_of(r));
         }
         let batches = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("light batches"),
@@ -266,8 +376,52 @@ impl LightSet {
             emitter_count,
             batches,
             batch_stride,
+            windows,
+            batch_records,
+            clustered_windows,
+            area_per_pixel: area_total.into(),
             clusters,
         })
+    }
+
+    /// Returns the area windows the set was made for.
+    pub(crate) fn area_windows(&self) -> AreaWindows {
+        self.windows
+    }
+
+    /// Returns the batch records (offsets into the records' buffer, in bytes) of batch `b`'s
+    /// dispatches: the whole batch, or one per window of its area lights where `windowed`.
+    pub(crate) fn batch_dispatches(&self, b: u32, windowed: bool) -> impl Iterator<Item = u32> + '_ {
+        let (whole, n) = self.batch_records[b as usize];
+        let (first, n) = if windowed && n > 1 { (whole + 1, n) } else { (whole, 1) };
+        (first..first + n).map(|r| (u64::from(r) * self.batch_stride) as u32)
+    }
+
+    /// Returns the records (byte offsets) of the clustered loop's dispatches: the whole list, or
+    /// where `windowed` the first windows, enough for the area lights a pixel held in the last
+    /// clustered frame ([`LightSet::note_area_per_pixel`]; at most every window, the last of
+    /// which is open-ended).
+    pub(crate) fn clustered_dispatches(&self, windowed: bool) -> impl Iterator<Item = u32> + '_ {
+        let (windows, all) = self.clustered_windows;
+        let area_per_pixel = self.area_per_pixel.load(std::sync::atomic::Ordering::Relaxed);
+        // The whole list is the first batch's whole record (the loop reads only its window).
+        let (first, n) = if windowed {
+            (windows, self.windows.clustered().count_for(area_per_pixel).min(all))
+        } else {
+            (0, 1)
+        };
+        (first..first + n).map(|r| (u64::from(r) * self.batch_stride) as u32)
+    }
+
+    /// Notes the most area lights a pixel of the last clustered frame held (an upper bound: its
+    /// fullest cluster's count) and tells whether that frame's windows covered them; where not,
+    /// the next frame's windows do.
+    pub(crate) fn note_area_per_pixel(&self, most: u32) -> bool {
+        use std::sync::atomic::Ordering::Relaxed;
+        let (_, all) = self.clustered_windows;
+        let clustered = self.windows.clustered();
+        let windows = clustered.count_for(self.area_per_pixel.swap(most, Relaxed)).min(all);
+        windows == all || most <= windows * clustered.width
     }
 
     /// Returns the lights, as given.

@@ -20,7 +20,7 @@ mod uniforms;
 
 pub(crate) use bindings::{buffer_entry, storage_entry, texture_entry, uniform_entry};
 pub(crate) use light_set::{
-    BatchUniform, ClusterStatsRaw, GridUniform, BATCH_BYTES, INITIAL_CLUSTER_CAPACITY,
+    AreaWindows, BatchUniform, ClusterStatsRaw, GridUniform, BATCH_BYTES, INITIAL_CLUSTER_CAPACITY,
 };
 pub use light_set::{ClusterStats, LightSet, BATCH_SIZE, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
 pub use readback::{DisplayTarget, GBufferTargets, RadianceTarget, SumsBuffer, TargetReadback};

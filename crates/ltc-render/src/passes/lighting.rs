@@ -1,5 +1,5 @@
 use super::compute_pipeline;
-use crate::frame::{Frame, FrameInputs, BATCH_BYTES};
+use crate::frame::{AreaWindows, Frame, FrameInputs, BATCH_BYTES};
 use crate::settings::{LightLoop, ShadingMode};
 use crate::shaders::{Entry, AREA_LIGHT_SAMPLES_KEY, LIGHT_LANES, SHADING_MODE_KEY};
 use crate::{LightSet, LightType, LtcGpuTables, RenderError};
@@ -128,6 +128,7 @@ pub struct LightingPass {
     module: wgpu::ShaderModule,
     fetch: LightFetch,
     area_samples: u32,
+    area_windows: AreaWindows,
 }
 
 impl LightingPass {
@@ -172,6 +173,7 @@ impl LightingPass {
         area_samples: u32,
     ) -> Result<Self, RenderError> {
         let area_samples = area_samples.max(1);
+        let area_windows = AreaWindows::for_device(device.adapter_info().device_type, area_samples)?;
         let defs: &[&str] = match fetch {
             LightFetch::Uniform => &[],
             LightFetch::Lanes if device.features().contains(wgpu::Features::SUBGROUP) => &[LIGHT_LANES],
@@ -194,7 +196,8 @@ impl LightingPass {
         });
         let pipelines =
             (0..KernelTypes::ALL.len() * Self::KERNELS.len()).map(|_| std::sync::OnceLock::new()).collect();
-        let pass = Self { pipelines, device: device.clone(), layout, module, fetch, area_samples };
+        let pass =
+            Self { pipelines, device: device.clone(), layout, module, fetch, area_samples, area_windows };
         // The default kernel now, so that what a device refuses shows where the pass is made.
         pass.pipeline(ShadingMode::Ltc, LightLoop::BruteForce, KernelTypes::Points);
         Ok(pass)
@@ -221,6 +224,12 @@ impl LightingPass {
         self.area_samples
     }
 
+    /// Returns how many area lights per pixel one dispatch shades in BRDF mode on this device:
+    /// the light sets it draws are made for them.
+    pub(crate) fn area_windows(&self) -> AreaWindows {
+        self.area_windows
+    }
+
     fn pipeline(
         &self,
         mode: ShadingMode,
@@ -244,7 +253,9 @@ impl LightingPass {
 
     /// Clears the sums and adds the lights: one dispatch per batch for the brute-force loop, one
     /// for the clustered loop (whose cluster lists [`super::LightAssignPass::encode`] must have built
-    /// earlier in the same frame).
+    /// earlier in the same frame). In BRDF mode on a CPU adapter, a dispatch shades a window of each
+    /// pixel's area lights at a time, one after the other, so that no invocation runs more loop
+    /// iterations than llvmpipe allows.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -266,18 +277,22 @@ impl LightingPass {
         pass.set_bind_group(2, &targets.sums_group, &[]);
         let (w, h) = targets.size();
         let groups = (w.div_ceil(8), h.div_ceil(8));
+        let windowed = mode == ShadingMode::Brdf && lights.has_area_types();
         match light_loop {
             LightLoop::BruteForce => {
                 for b in 0..lights.batch_count() {
                     let light_offset = (u64::from(b) * BATCH_BYTES) as u32;
-                    let batch_offset = (u64::from(b) * lights.batch_stride) as u32;
-                    pass.set_bind_group(3, &lights.lighting_group, &[light_offset, batch_offset]);
-                    pass.dispatch_workgroups(groups.0, groups.1, 1);
+                    for record in lights.batch_dispatches(b, windowed) {
+                        pass.set_bind_group(3, &lights.lighting_group, &[light_offset, record]);
+                        pass.dispatch_workgroups(groups.0, groups.1, 1);
+                    }
                 }
             }
             LightLoop::Clustered => {
-                pass.set_bind_group(3, &lights.lighting_group, &[0, 0]);
-                pass.dispatch_workgroups(groups.0, groups.1, 1);
+                for record in lights.clustered_dispatches(windowed) {
+                    pass.set_bind_group(3, &lights.lighting_group, &[0, record]);
+                    pass.dispatch_workgroups(groups.0, groups.1, 1);
+                }
             }
         }
     }
