@@ -223,8 +223,8 @@ impl Renderer {
     /// Sets BRDF mode's sampling of area lights: the exact BRDF on n × n cells of each light
     /// (at least 1; [`crate::lights::rect::DEFAULT_AREA_SAMPLES`] unless set), the reference the
     /// LTC's closed form is measured against. Rebuilds the lighting pipelines. On a CPU adapter
-    /// (Mesa's llvmpipe) at most 250 per side: one light's n² cells are loop iterations of one
-    /// shader invocation there, which llvmpipe ends after 65,535.
+    /// (Mesa's llvmpipe) at most 125 per side: the n² cells of a light of each area type are loop
+    /// iterations of one shader invocation there, which llvmpipe ends after 65,535 in all.
     pub fn set_area_light_samples(&mut self, device: &wgpu::Device, n: u32) -> Result<(), RenderError> {
         if n.max(1) != self.lighting_pass.area_light_samples() {
             let fetch = self.lighting_pass.fetch();

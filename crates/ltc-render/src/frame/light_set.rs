@@ -84,7 +84,7 @@ impl AreaWindows {
     const OTHER_LOOPS: u32 = 2048;
 
     /// The windows for a device of this type and BRDF mode's n × n cells per area light; an error
-    /// where one light alone needs more iterations than llvmpipe allows.
+    /// where a light of each area type needs more iterations than llvmpipe allows.
     pub(crate) fn for_device(
         device_type: wgpu::DeviceType,
         cells_per_side: u32,
@@ -95,10 +95,13 @@ impl AreaWindows {
         let n = u64::from(cells_per_side.max(1));
         let per_light = n * n + n + 1;
         let budget = u64::from(Self::LLVMPIPE_LOOP_LIMIT - Self::OTHER_LOOPS);
-        if per_light > budget {
+        // A clustered window holds at least one light of each area type.
+        let area_types = u64::from(Self::area_types());
+        if area_types * per_light > budget {
+            let most = (1..n).take_while(|m| area_types * (m * m + m + 1) <= budget).last().unwrap_or(1);
             return Err(RenderError::Unsupported {
                 reason: format!(
-                    "BRDF mode at {n} x {n} cells per area light needs {per_light} loop iterations per light, more than a CPU adapter (llvmpipe) runs in one shader invocation ({}); use at most 250 cells per side",
+                    "BRDF mode at {n} x {n} cells per area light needs {per_light} loop iterations per light, more than a CPU adapter (llvmpipe) runs in one shader invocation ({}); use at most {most} cells per side",
                     Self::LLVMPIPE_LOOP_LIMIT
                 ),
             });
@@ -113,8 +116,12 @@ impl AreaWindows {
         if self.width == u32::MAX {
             return self;
         }
-        let area_types = LightType::ALL.iter().filter(|t| t.is_area()).count() as u32;
-        Self { width: (self.width / area_types).max(1) }
+        Self { width: (self.width / Self::area_types()).max(1) }
+    }
+
+    /// The area light types (each has a loop of its own).
+    fn area_types() -> u32 {
+        LightType::ALL.iter().filter(|t| t.is_area()).count() as u32
     }
 
     /// Windows that cover `count` area lights (at least one window).
@@ -608,4 +615,33 @@ fn gpu_lights(lights: &[Light]) -> (Vec<GpuLight>, Vec<[[f32; 4]; 2]>) {
         }
     }
     (raw, shapes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::AreaWindows;
+    use wgpu::DeviceType::{Cpu, DiscreteGpu};
+
+    #[test]
+    fn area_windows_stay_under_llvmpipes_loop_limit_and_are_whole_on_a_gpu() {
+        assert_eq!(AreaWindows::for_device(DiscreteGpu, 1000).expect("a GPU").width, u32::MAX);
+        assert_eq!(AreaWindows::for_device(DiscreteGpu, 8).expect("a GPU").clustered().width, u32::MAX);
+        for (n, brute, clustered) in [(8, 869, 217), (48, 26, 6), (125, 4, 1)] {
+            let w = AreaWindows::for_device(Cpu, n).expect("within the limit");
+            assert_eq!((w.width, w.clustered().width), (brute, clustered), "{n} cells per side");
+            // Four area types of one window each, and the loops around them, under the limit.
+            let per_light = n * n + n + 1;
+            assert!(
+                4 * w.clustered().width * per_light + AreaWindows::OTHER_LOOPS
+                    <= AreaWindows::LLVMPIPE_LOOP_LIMIT
+            );
+            assert!(w.width * per_light + AreaWindows::OTHER_LOOPS <= AreaWindows::LLVMPIPE_LOOP_LIMIT);
+        }
+        let e = AreaWindows::for_device(Cpu, 126).expect_err("a light of each area type past the limit");
+        assert!(e.to_string().contains("at most 125 cells per side"), "{e}");
+        let w = AreaWindows { width: 26 };
+        assert_eq!(w.count_for(0), 1);
+        assert_eq!(w.count_for(53), 3);
+        assert_eq!([w.window(0, 3), w.window(1, 3), w.window(2, 3)], [[0, 26], [26, 52], [52, u32::MAX]]);
+    }
 }
