@@ -452,18 +452,19 @@ fn light_pixel(p: vec2<u32>) {
     lane_shades = s.covered;
 #endif
     let lights = pixel_lights(p, s);
-    // The clustered loop adds into cleared sums: a pixel whose ranges hold no light adds nothing
-    // (its light count is 0 too) and returns before the shading set-up (LTC's table lookups),
-    // which it would pay for nothing; under the lane fetch, a subgroup all of whose lanes hold
-    // none (lanes_all: the lanes stay in uniform control flow).
     let looped = lights_looped(lights);
     // Whether the dispatch shades the punctual lights (the first window of the area lights; every
     // dispatch of a kernel without windows), and whether its window holds any of the pixel's area
     // lights.
     let punctual = !windowed_area_lights() || batch.area_window.x == 0u;
     let area_first = lights.ranges[LIGHT_RECT].first;
-    let windowed = windowed_area_lights() && batch.area_window.x < lights.ranges[LIGHT_TUBE].end - area_first;
-    if (LIGHT_LOOP == LOOP_CLUSTERED || !punctual) && lanes_all(looped == 0u || !(punctual || windowed)) {
+    let in_window = windowed_area_lights() && batch.area_window.x < lights.ranges[LIGHT_TUBE].end - area_first;
+    // The clustered loop adds into cleared sums: a pixel whose ranges hold no light adds nothing
+    // (its light count is 0 too) and returns before the shading set-up (LTC's table lookups),
+    // which it would pay for nothing; so does, in either loop, a pixel with no area light in a
+    // later window. Under the lane fetch, a subgroup all of whose lanes have nothing to add
+    // (lanes_all: the lanes stay in uniform control flow).
+    if (LIGHT_LOOP == LOOP_CLUSTERED || !punctual) && lanes_all(looped == 0u || !(punctual || in_window)) {
         return;
     }
     let px = shading_point(s);
