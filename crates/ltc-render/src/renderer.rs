@@ -6,7 +6,7 @@ use crate::frame::{
 };
 use crate::passes::{GBufferPass, LightAssignPass, LightFetch, LightingPass, ResolvePass};
 use crate::scene::{Camera, GpuScene};
-use crate::settings::{FrameSettings, LightLoop, ShadingMode};
+use crate::settings::{FrameSettings, LightLoop};
 use crate::timing::{GpuTimer, PassTimes};
 use crate::{Light, LtcGpuTables, RenderError};
 
@@ -355,7 +355,7 @@ impl Renderer {
                 continue;
             }
             let covered = self.lights.note_area_per_pixel(stats.max_per_cluster);
-            if covered || settings.mode != ShadingMode::Brdf || !self.lights.has_area_types() {
+            if covered || !LightingPass::takes_windows(settings.mode, &self.lights) {
                 return Ok(());
             }
         }

@@ -101,7 +101,8 @@ impl AreaWindows {
             let most = (1..n).take_while(|m| area_types * (m * m + m + 1) <= budget).last().unwrap_or(1);
             return Err(RenderError::Unsupported {
                 reason: format!(
-                    "BRDF mode at {n} x {n} cells per area light needs {per_light} loop iterations per light, more than a CPU adapter (llvmpipe) runs in one shader invocation ({}); use at most {most} cells per side",
+                    "BRDF mode at {n} x {n} cells per area light needs {per_light} loop iterations per light, and a clustered dispatch {} for a light of each area type, more than a CPU adapter (llvmpipe) runs in one shader invocation ({}); use at most {most} cells per side",
+                    area_types * per_light,
                     Self::LLVMPIPE_LOOP_LIMIT
                 ),
             });
@@ -243,7 +244,7 @@ pub struct LightSet {
     emitters: wgpu::Buffer,
     emitter_count: u32,
     batches: wgpu::Buffer,
-    pub(crate) batch_stride: u64,
+    batch_stride: u64,
     /// The windows the records were made for, and the records: per batch, where its records
     /// begin (the whole batch first, then its windows where it has more than one); then the
     /// clustered loop's windows.

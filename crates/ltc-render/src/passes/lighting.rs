@@ -230,6 +230,12 @@ impl LightingPass {
         self.area_windows
     }
 
+    /// Tells whether a frame of `lights` in `mode` gives each pixel's area lights to windows, one
+    /// dispatch each (BRDF mode's quadrature; a single window on a GPU).
+    pub(crate) fn takes_windows(mode: ShadingMode, lights: &LightSet) -> bool {
+        mode == ShadingMode::Brdf && lights.has_area_types()
+    }
+
     fn pipeline(
         &self,
         mode: ShadingMode,
@@ -277,7 +283,7 @@ impl LightingPass {
         pass.set_bind_group(2, &targets.sums_group, &[]);
         let (w, h) = targets.size();
         let groups = (w.div_ceil(8), h.div_ceil(8));
-        let windowed = mode == ShadingMode::Brdf && lights.has_area_types();
+        let windowed = Self::takes_windows(mode, lights);
         match light_loop {
             LightLoop::BruteForce => {
                 for b in 0..lights.batch_count() {
