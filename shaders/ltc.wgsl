@@ -26,6 +26,9 @@ struct LtcTables {
 
 const LTC_PI: f32 = 3.14159265358979;
 
+// The horizon-clipped sphere's nodes per axis (ltc_fit::form_factor::FORM_FACTOR_TABLE_SIZE).
+const LTC_HORIZON_NODES: u32 = 32u;
+
 // The least height above the tangent plane at which a light is shaded: n.L in metres for a
 // light at a position, the cosine for a direction. A light nearer the plane adds nothing
 // measurable, and the bound keeps |L| >= 1e-6 m, so that (w.w)^2 in ltc_light_weights stays a
@@ -204,18 +207,47 @@ fn ltc_point_light(px: LtcPixel, light_position: vec3<f32>) -> vec2<f32> {
 // type tests that too. CPU twins: ltc_fit::form_factor, ltc_fit::Ltc::integrate_polygon_clipless.
 
 // The clamped cosine's integral over the part above z = 0 of a shape of vector form factor f:
-// |f| times the table of the horizon-clipped sphere over its form factor, at cos(theta) = f.z / |f|
-// and 1 - sqrt(1 - |f|), bilinear (ltc_fit::form_factor::FormFactorTable::lookup); 0 for f = 0.
+// ltc_horizon_clipped_polar at |f| and f.z / |f|; 0 for f = 0.
 fn ltc_horizon_clipped(f: vec3<f32>) -> f32 {
     let len2 = dot(f, f);
     let inv_len = inverseSqrt(max(len2, 1e-30));
-    let len = min(len2 * inv_len, 1.0);
-    let n = ltc_tables.form_factor.y;
-    let u = saturate(f.z * inv_len * 0.5 + 0.5) * ltc_last_cell_end(n);
+    return ltc_horizon_clipped_polar(len2 * inv_len, f.z * inv_len);
+}
+
+// The same for a vector form factor of length `len` at cos(theta) = `cos_theta` from the normal
+// (+z): len times the table of the horizon-clipped sphere over its form factor, at cos(theta)
+// and 1 - sqrt(1 - len), bilinear (ltc_fit::form_factor::FormFactorTable::lookup). The integrals
+// that find F as a length along an axis (LtcAxis) pass them as they are.
+fn ltc_horizon_clipped_polar(length: f32, cos_theta: f32) -> f32 {
+    let len = min(length, 1.0);
+    let n = LTC_HORIZON_NODES;
+    let u = saturate(cos_theta * 0.5 + 0.5) * ltc_last_cell_end(n);
     let v = saturate(1.0 - sqrt(1.0 - len)) * ltc_last_cell_end(n);
-    let c = ltc_tables.nodes[ltc_tables.form_factor.x + u32(u) + (n - 1u) * u32(v)];
-    let fu = fract(u);
-    return len * mix(mix(c.x, c.y, fu), mix(c.z, c.w, fu), fract(v));
+    // The cell's index from the floors in f32 (exact below 2^24), one conversion.
+    let iu = floor(u);
+    let iv = floor(v);
+    let c = ltc_tables.nodes[ltc_tables.form_factor.x + u32(fma(iv, f32(n - 1u), iu))];
+    let fu = u - iu;
+    return len * mix(mix(c.x, c.y, fu), mix(c.z, c.w, fu), v - iv);
+}
+
+// A vector form factor F as an integral finds it: along the direction of v, F = v scale len,
+// scale = 1 / |v| and len = |F|, so that the horizon (ltc_axis_clipped) takes len and v.z scale
+// as they are and a sum of form factors (ltc_axis_vector) multiplies out only once.
+struct LtcAxis {
+    v: vec3<f32>,
+    scale: f32,
+    len: f32,
+}
+
+// F of an LtcAxis.
+fn ltc_axis_vector(f: LtcAxis) -> vec3<f32> {
+    return f.v * (f.scale * f.len);
+}
+
+// The horizon-clipped integral of an LtcAxis (ltc_horizon_clipped_polar).
+fn ltc_axis_clipped(f: LtcAxis) -> f32 {
+    return ltc_horizon_clipped_polar(f.len, f.v.z * f.scale);
 }
 
 // Where a table of n nodes per axis ends in node units: just short of node n - 1 (by 2^-20 of
@@ -252,13 +284,13 @@ fn ltc_edge_weight(aa: f32, bb: f32, ab: f32) -> f32 {
     return ltc_theta_over_two_pi_sin(ab * r) * r;
 }
 
-// The integral of one LTC lobe (M^-1 as LtcPixel holds it, row 2 multiplied back by alpha:
-// rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]) over a rectangle (or any parallelogram) seen
-// from the shading point: its centre c relative to the point and its half axes hx, hy, in the
-// pixel's local frame (corners c + hx + hy, c - hx + hy, c - hx - hy, c + hx - hy,
-// counter-clockwise about the light's own +Z, hx x hy; it emits along -Z), for a point in front
-// of it (the caller's test: from behind, F is reversed, not 0). CPU twin:
-// ltc_fit::Ltc::integrate_polygon_clipless.
+// The vector form factor of a rectangle (or any parallelogram) transformed by one LTC lobe's
+// M^-1 (as LtcPixel holds it, row 2 multiplied back by alpha: rows [[m.x, 0, m.y], [0, 1, 0],
+// [m.z, 0, m.w]]), seen from the shading point: its centre c relative to the point and its half
+// axes hx, hy, in the pixel's local frame (corners c + hx + hy, c - hx + hy, c - hx - hy,
+// c + hx - hy, counter-clockwise about the light's own +Z, hx x hy; it emits along -Z), for a
+// point in front of it (the caller's test: from behind, F is reversed, not 0). CPU twin:
+// ltc_fit::Ltc::polygon_form_factor.
 //
 // Lambert's edge sum, written for a parallelogram: M^-1 is linear, so the transformed corners
 // are c' +- x' +- y'; their squared lengths and the neighbours' dot products are sums of the six
@@ -267,7 +299,7 @@ fn ltc_edge_weight(aa: f32, bb: f32, ab: f32) -> f32 {
 // F = 2 [(w2 - w0) c' x x' + (w3 - w1) c' x y' + (w0 + w1 + w2 + w3) x' x y'] for the edge
 // weights w. No corner is formed and no cross product of two nearly parallel corners, so the
 // term of a small or distant light keeps f32's relative precision.
-fn ltc_quad_integral(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -> f32 {
+fn ltc_quad_form_factor(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -> vec3<f32> {
     let tc = ltc_transform(m, c);
     let x = ltc_transform(m, hx);
     let y = ltc_transform(m, hy);
@@ -293,7 +325,13 @@ fn ltc_quad_integral(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -
     let w2 = ltc_edge_weight(n2, n3, p - 2.0 * cy);
     let w3 = ltc_edge_weight(n3, n0, q + 2.0 * cx);
     let f = cross(tc, x) * (w2 - w0) + cross(tc, y) * (w3 - w1) + cross(x, y) * (w0 + w1 + w2 + w3);
-    return ltc_horizon_clipped(2.0 * f);
+    return 2.0 * f;
+}
+
+// The integral of one LTC lobe over a rectangle (ltc_quad_form_factor's arguments): its vector
+// form factor horizon-clipped (ltc_horizon_clipped).
+fn ltc_quad_integral(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -> f32 {
+    return ltc_horizon_clipped(ltc_quad_form_factor(m, c, hx, hy));
 }
 
 // A rectangle light's (specular, diffuse) weights at the pixel, for its centre and half axes in
@@ -369,10 +407,10 @@ fn ltc_adjugate(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec3<f32> {
     );
 }
 
-// The integral of one LTC lobe (M^-1 as LtcPixel holds it) over an ellipse seen from the
-// shading point: its centre c relative to the point and two conjugate half axes a, b (a disk's
-// orthogonal radii), in the pixel's local frame, for a point in front of it (the caller's test),
-// scaled so that |c| is about 1 (ltc_disk_weights does: P's entries are fourth powers of lengths).
+// The vector form factor of an ellipse transformed by one LTC lobe's M^-1 (as LtcPixel holds
+// it), seen from the shading point: its centre c relative to the point and two conjugate half
+// axes a, b (a disk's orthogonal radii), in the pixel's local frame, for a point in front of it
+// (the caller's test), scaled so that |c| is about 1 (ltc_disk_weights does: P's entries are fourth powers of lengths).
 // M^-1 maps the ellipse to another; the cone from the origin over it is elliptical, and its
 // vector form factor lies along the cone's axis with length L1 L2 / sqrt((1 + L1^2)(1 + L2^2)),
 // L1, L2 the tangents of its half angles (Heitz and Hill 2017), both from the eigen-decomposition
@@ -383,17 +421,34 @@ fn ltc_adjugate(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec3<f32> {
 // ellipse (|mu| of order p) takes mu from it and P = -det / mu; where |mu| << p, a lobe far
 // narrower than the ellipse (a sharp highlight inside a light: mu is then 1e-8 of p at roughness
 // 0, and its own rounding would be all of it), P is the product of the other two roots, from y, and
-// mu = -det / P. Horizon-clipped as the sphere of the same F (ltc_horizon_clipped). CPU twin:
-// ltc_fit::form_factor::ellipse_vector_form_factor, ltc_fit::Ltc::integrate_ellipse_clipless.
-fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> f32 {
+// mu = -det / P. CPU twin: ltc_fit::form_factor::ellipse_vector_form_factor,
+// ltc_fit::Ltc::ellipse_form_factor.
+fn ltc_disk_form_factor(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
+    return ltc_axis_vector(ltc_disk_axis(m, c, a, b));
+}
+
+// ltc_disk_form_factor as an LtcAxis.
+fn ltc_disk_axis(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> LtcAxis {
     let tc = ltc_transform(m, c);
     let ta = ltc_transform(m, a);
     let tb = ltc_transform(m, b);
     let d = ta * ta + tb * tb - tc * tc;
     let o = vec3<f32>(ta.x * ta.y, ta.x * ta.z, ta.y * ta.z) + vec3<f32>(tb.x * tb.y, tb.x * tb.z, tb.y * tb.z)
         - vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
+    return ltc_conic_axis(d, o, tc, dot(ta, cross(tb, tc)));
+}
+
+// The integral of one LTC lobe over an ellipse (ltc_disk_form_factor's arguments): its vector
+// form factor horizon-clipped (ltc_horizon_clipped_polar).
+fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> f32 {
+    return ltc_axis_clipped(ltc_disk_axis(m, c, a, b));
+}
+
+// The vector form factor of the elliptical cone of dual conic P (diagonal d, off-diagonal
+// o = (xy, xz, yz)) about the transformed centre tc, of det_m = a'.(b' x c') for its transformed
+// centre and half axes (ltc_disk_axis; ltc_sphere_axis writes P directly), as an LtcAxis.
+fn ltc_conic_axis(d: vec3<f32>, o: vec3<f32>, tc: vec3<f32>, det_m: f32) -> LtcAxis {
     let eigen = ltc_smallest_eigen(d, o);
-    let det_m = dot(ta, cross(tb, tc));
     let det2 = det_m * det_m;
     // The axis v (unnormalised): the eigenvector's precision does not depend on mu's.
     let v = ltc_adjugate(eigen.d, eigen.o, tc);
@@ -410,10 +465,9 @@ fn ltc_disk_integral(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> 
     let other = -det2 / select(max(product, 1e-37), min(eigen.mu, -1e-37), small);
     let mu = select(other, eigen.mu, small);
     let pm = select(product, other, small);
-    // |F|^2, at most 1 (0 for an ellipse seen edge-on, det_m = 0), then F = v |F| / |v|, one
-    // reciprocal square root for both.
+    // |F|^2, at most 1 (0 for an ellipse seen edge-on, det_m = 0), and F's direction v / |v|.
     let f2 = select(0.0, saturate(pm / max(pm - mu * sum + mu * mu, 1e-37)), mu < 0.0);
-    return ltc_horizon_clipped(v * (f2 * inverseSqrt(max(f2 * dot(v, v), 1e-37))));
+    return LtcAxis(v, inverseSqrt(max(dot(v, v), 1e-37)), sqrt(f2));
 }
 
 // A disk light's (specular, diffuse) weights at the pixel, for its centre and two orthogonal
@@ -461,46 +515,65 @@ fn ltc_orthonormal(w: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x);
 }
 
-// The integral of a broad lobe (M^-1 as LtcPixel holds it, of determinant det) over the circular
-// cone about the unit direction w with 1 - cos(half angle) = k, taken as the circular cone about
-// M^-1 w of the solid angle the cone's is mapped to at its axis: the map's Jacobian there is
-// det / |M^-1 w|^3, and a cone of solid angle 2 pi k' has |F| = sin^2 = k' (2 - k'). Exact for a small
-// cone; for the diffuse lobe, which M^-1 distorts little, within 1 % (relL1 over roughness, view
-// and placement; docs/method.md, §10), at a quarter of ltc_disk_integral's cost. CPU twin:
-// ltc_render::cpu::cone_integral.
-fn ltc_cone_integral(m: vec4<f32>, w: vec3<f32>, k: f32) -> f32 {
+// A sphere's vector form factors, one per lobe, before the horizon: what ltc_sphere_weights
+// clips, and ltc_tube_weights adds to its cylinder's.
+struct LtcFormFactors {
+    spec: LtcAxis,
+    diff: LtcAxis,
+}
+
+// The vector form factor of a broad lobe (M^-1 as LtcPixel holds it, of determinant det) over
+// the circular cone about the unit direction w with 1 - cos(half angle) = k, taken as the circular
+// cone about M^-1 w of the solid angle the cone's is mapped to at its axis: the map's Jacobian
+// there is det / |M^-1 w|^3, and a cone of solid angle 2 pi k' has |F| = sin^2 = k' (2 - k'). Exact
+// for a small cone; for the diffuse lobe, which M^-1 distorts little, within 1 % (relL1 over
+// roughness, view and placement; docs/method.md, §10), at a quarter of ltc_sphere_axis's
+// cost; as an LtcAxis. CPU twin: ltc_render::cpu::cone_form_factor.
+fn ltc_cone_axis(m: vec4<f32>, w: vec3<f32>, k: f32) -> LtcAxis {
     let u = ltc_transform(m, w);
     let inv_len = inverseSqrt(dot(u, u));
     let det = m.x * m.w - m.y * m.z;
     let k2 = min(k * det * inv_len * inv_len * inv_len, 1.0);
-    return ltc_horizon_clipped(u * (inv_len * k2 * (2.0 - k2)));
+    return LtcAxis(u, inv_len, k2 * (2.0 - k2));
 }
 
-// A sphere light's integrals (one per lobe, before area_scale) for its centre `local` in the
-// pixel's local frame and its radius r, for a point outside it (the caller's test): the sphere
-// covers the cone of half angle s, sin(s) = r / d. The specular lobe's is over the disk facing the
-// point at its centre, of radius r d / sqrt(d^2 - r^2) (the silhouette disk, moved along the cone to
-// the centre: the same directions, so the same integral); scaled to a unit distance, as
-// ltc_disk_weights does, its radii are tan(s) times a basis orthogonal to the unit direction, a x b
-// along it (the disk's emitting side faces the point). The diffuse lobe's is ltc_cone_integral's.
-// CPU twin: ltc_render::cpu::sphere_integrals.
-fn ltc_sphere_integrals(px: LtcPixel, local: vec3<f32>, r: f32) -> vec2<f32> {
-    let d2 = dot(local, local);
-    let inv_d = inverseSqrt(max(d2, 1e-30));
-    let c = local * inv_d;
-    let tan_s = r * inverseSqrt(max(d2 - r * r, 1e-30 * d2));
-    let a = ltc_orthonormal(c) * tan_s;
-    let b = cross(c, a);
-    // 1 - cos(s), without cancellation for a small sphere.
-    let x = min(r * r / max(d2, 1e-30), 1.0);
-    let k = x / (1.0 + sqrt(1.0 - x));
-    return vec2<f32>(ltc_disk_integral(px.spec, c, a, b), ltc_cone_integral(px.diff, c, k));
+// The vector form factor of one lobe (M^-1 as LtcPixel holds it) over a sphere's cone, about the
+// unit direction w to its centre, of half angle s with tan(s)^2 = t2: the cone over the disk
+// facing the point at unit distance, of radius tan(s) (the silhouette disk, moved along the cone:
+// the same directions, so the same integral), whose dual conic a a^T + b b^T - w w^T is
+// t2 I - (1 + t2) w w^T for any orthogonal radii a, b (a a^T + b b^T = t2 (I - w w^T)). Transformed,
+// P = t2 M M^T - (1 + t2) (M w)(M w)^T, M M^T of diagonal (m.x^2 + m.y^2, 1, m.z^2 + m.w^2) and
+// off-diagonal xz m.x m.z + m.y m.w, and a'.(b' x w') = |M| t2: ltc_disk_form_factor's result
+// for that disk, no basis built; as an LtcAxis. CPU twin: ltc_render::cpu::sphere_cone_form_factor.
+fn ltc_sphere_axis(m: vec4<f32>, w: vec3<f32>, t2: f32) -> LtcAxis {
+    let tc = ltc_transform(m, w);
+    let k = 1.0 + t2;
+    let d = t2 * vec3<f32>(m.x * m.x + m.y * m.y, 1.0, m.z * m.z + m.w * m.w) - k * (tc * tc);
+    let o = vec3<f32>(0.0, t2 * (m.x * m.z + m.y * m.w), 0.0) - k * vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
+    return ltc_conic_axis(d, o, tc, (m.x * m.w - m.y * m.z) * t2);
+}
+
+// A sphere light's vector form factors for its centre `local` in the pixel's local frame and its
+// radius r, for a point outside it (the caller's test): the sphere covers the cone of half angle s,
+// sin(s)^2 = r^2 / d^2 = x; the specular lobe's over it is ltc_sphere_axis's (tan(s)^2 =
+// x / (1 - x)), the diffuse lobe's ltc_cone_axis's (1 - cos(s) = x / (1 + sqrt(1 - x)),
+// without cancellation for a small sphere). CPU twin: ltc_render::cpu::sphere_form_factors.
+fn ltc_sphere_form_factors(px: LtcPixel, local: vec3<f32>, r: f32) -> LtcFormFactors {
+    let d2 = max(dot(local, local), 1e-30);
+    let inv_d = inverseSqrt(d2);
+    let w = local * inv_d;
+    let x = min(r * r / d2, 1.0);
+    let y = 1.0 - x;
+    let t2 = x / max(y, 1e-30);
+    let k = x / (1.0 + sqrt(y));
+    return LtcFormFactors(ltc_sphere_axis(px.spec, w, t2), ltc_cone_axis(px.diff, w, k));
 }
 
 // A sphere light's (specular, diffuse) weights at the pixel, for its centre in world space and
 // its radius, in the units of ltc_quad_weights (times its luminance, cd/m^2).
 fn ltc_sphere_weights(px: LtcPixel, centre: vec3<f32>, radius: f32) -> vec2<f32> {
-    return ltc_sphere_integrals(px, ltc_light_local(px, centre), radius) * px.area_scale;
+    let f = ltc_sphere_form_factors(px, ltc_light_local(px, centre), radius);
+    return vec2<f32>(ltc_axis_clipped(f.spec), ltc_axis_clipped(f.diff)) * px.area_scale;
 }
 
 // A tube light's (specular, diffuse) weights at the pixel: the capsule of centre `centre`, half
@@ -511,11 +584,12 @@ fn ltc_sphere_weights(px: LtcPixel, centre: vec3<f32>, radius: f32) -> vec2<f32>
 // across it (d the point's distance to the axis: the planes tangent to the cylinder through the
 // point cut that plane at that distance from the axis), exact between the caps; each cap is half
 // of its sphere's cone (the plane through the point and the rectangle's end cuts the cone along
-// its axis), taken as half of the sphere's integral. A tube of length 0 is its sphere; a thin one
-// tends to a line light of width 2r facing the point (Heitz and Hill 2017). Where the point is
-// near the axis' line beyond an end, d is taken as at least r sqrt(2), so that the rectangle,
-// seen edge-on there, stays no wider than its sphere's silhouette. CPU twin:
-// ltc_render::cpu::tube_ltc_sums.
+// its axis), taken as half of the sphere's vector form factor. Form factors add: each lobe's is
+// the rectangle's plus half of each sphere's, horizon-clipped once, as one shape. A tube of
+// length 0 is its sphere; a thin one tends to a line light of width 2r facing the point (Heitz
+// and Hill 2017). Where the point is near the axis' line beyond an end, d is taken as at least
+// r sqrt(2), so that the rectangle, seen edge-on there, stays no wider than its sphere's
+// silhouette. CPU twin: ltc_render::cpu::capsule_ltc_sums.
 fn ltc_tube_weights(px: LtcPixel, centre: vec3<f32>, half_axis: vec3<f32>, radius: f32) -> vec2<f32> {
     let c = ltc_light_local(px, centre);
     let h = ltc_direction_local(px, half_axis);
@@ -523,7 +597,9 @@ fn ltc_tube_weights(px: LtcPixel, centre: vec3<f32>, half_axis: vec3<f32>, radiu
     let across = cross(c, h);
     let q = dot(across, across);
     let y = across * (radius * inverseSqrt(max(q - radius * radius * dot(h, h), max(0.5 * q, 1e-30))));
-    let body = vec2<f32>(ltc_quad_integral(px.spec, c, h, y), ltc_quad_integral(px.diff, c, h, y));
-    let caps = 0.5 * (ltc_sphere_integrals(px, c - h, radius) + ltc_sphere_integrals(px, c + h, radius));
-    return (body + caps) * px.area_scale;
+    let ends = ltc_sphere_form_factors(px, c + h, radius);
+    let starts = ltc_sphere_form_factors(px, c - h, radius);
+    let spec = ltc_quad_form_factor(px.spec, c, h, y) + 0.5 * (ltc_axis_vector(ends.spec) + ltc_axis_vector(starts.spec));
+    let diff = ltc_quad_form_factor(px.diff, c, h, y) + 0.5 * (ltc_axis_vector(ends.diff) + ltc_axis_vector(starts.diff));
+    return vec2<f32>(ltc_horizon_clipped(spec), ltc_horizon_clipped(diff)) * px.area_scale;
 }

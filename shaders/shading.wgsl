@@ -398,6 +398,15 @@ fn position_sample(px: ShadingPoint, light_position: vec3<f32>) -> LightSample {
     }
 }
 
+// The height above the point's tangent plane of a light at `to_light` from it (n.L, unnormalised)
+// whose sample is s: the LTC sample's local z, else computed.
+fn sample_height(px: ShadingPoint, s: LightSample, to_light: vec3<f32>) -> f32 {
+    if SHADING_MODE == MODE_LTC {
+        return s.l.z;
+    }
+    return dot(px.n, to_light);
+}
+
 // The geometry of a directional light shining along `direction` (unit), with d = 1 so that the
 // point-light terms give E = illuminance; its window is 1.
 fn direction_sample(px: ShadingPoint, direction: vec3<f32>) -> LightSample {

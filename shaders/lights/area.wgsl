@@ -1,13 +1,13 @@
 // What the one-sided planar lights of glTF's draft EXT_lights_area (lights/rect.wgsl,
 // lights/disk.wgsl) share: a surface of uniform luminance (colour x intensity in cd/m^2) centred
-// at the light's position, spanned by its shape entry's half axes a (shape.a) and b (shape.b),
-// emitting towards -(a x b); the range window on the distance to its centre (docs/method.md,
+// at the light's position, spanned by its shape entry's half axes a (shape.a.xyz) and b
+// (shape.b.xyz), emitting towards -(a x b), with |a x b|^2 in shape.a.w; the range window on the distance to its centre (docs/method.md,
 // §9); and its plane for the clustered loop. CPU twin: crates/ltc-render/src/lights/rect.rs,
 // disk.rs and ltc_render::cpu.
 #define_import_path ltc_render::lights::area
 
 #import ltc_render::lights::{Light, LightShape, LightSample, out_of_range, range_window}
-#import ltc_render::shading::{ShadingPoint, position_sample}
+#import ltc_render::shading::{ShadingPoint, position_sample, sample_height}
 #import ltc_render::clusters::{ClusterGrid, FroxelBox, LightVolume}
 
 // The light at the shading point, as the shading mode needs it for its range (the distance to
@@ -23,8 +23,8 @@ fn area_light_sample(px: ShadingPoint, light: Light, shape: LightShape, reach: f
     let to_light = c - px.position;
     let normal = cross(shape.a.xyz, shape.b.xyz);
     let height = dot(to_light, normal);
-    let in_front = height > 0.0 && height * height > 1e-8 * dot(normal, normal) * dot(to_light, to_light);
-    let top = dot(px.n, to_light) + reach;
+    let in_front = height > 0.0 && height * height > 1e-8 * shape.a.w * s.dist_sq;
+    let top = sample_height(px, s, to_light) + reach;
     s.window = select(0.0, 1.0, in_front && top > 0.0);
     return s;
 }

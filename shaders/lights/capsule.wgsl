@@ -9,7 +9,7 @@
 #define_import_path ltc_render::lights::capsule
 
 #import ltc_render::lights::{Light, LightShape, LightSample}
-#import ltc_render::shading::{ShadingPoint, position_sample}
+#import ltc_render::shading::{ShadingPoint, position_sample, sample_height}
 
 // The light at the shading point, as the shading mode needs it for its range (the distance to
 // its centre), with a window of 1 where it can light the point and 0 where it cannot: a point
@@ -25,7 +25,7 @@ fn capsule_light_sample(px: ShadingPoint, light: Light, half_axis: vec3<f32>, ra
     let along = clamp(-dot(to_light, half_axis) / max(hh, 1e-30), -1.0, 1.0);
     let q = to_light + half_axis * along;
     let outside = dot(q, q) > radius * radius * 1.002;
-    let top = dot(px.n, to_light) + abs(dot(px.n, half_axis)) + radius;
+    let top = sample_height(px, s, to_light) + abs(dot(px.n, half_axis)) + radius;
     s.window = select(0.0, 1.0, outside && top > 0.0);
     return s;
 }

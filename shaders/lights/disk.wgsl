@@ -4,7 +4,7 @@
 // shade_disk_area). CPU twin: crates/ltc-render/src/lights/disk.rs.
 //
 // Its shape entry: a.xyz and b.xyz two orthogonal radii (its local +X and +Y times its radius);
-// a x b points along its local +Z, away from the side it lights.
+// a x b points along its local +Z, away from the side it lights; a.w is |a x b|^2.
 #define_import_path ltc_render::lights::disk
 
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}

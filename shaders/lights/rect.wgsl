@@ -4,7 +4,7 @@
 // shading.wgsl's shade_rect_area). CPU twin: crates/ltc-render/src/lights/rect.rs.
 //
 // Its shape entry: a.xyz its half axis along the width (local +X), b.xyz along the height
-// (local +Y); a x b points along its local +Z, away from the side it lights.
+// (local +Y); a x b points along its local +Z, away from the side it lights; a.w is |a x b|^2.
 #define_import_path ltc_render::lights::rect
 
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}

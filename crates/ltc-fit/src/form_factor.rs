@@ -122,9 +122,25 @@ pub fn ellipse_vector_form_factor(c: DVec3, a: DVec3, b: DVec3) -> DVec3 {
     // P = a aᵀ + b bᵀ − c cᵀ, symmetric: diagonal (xx, yy, zz), off-diagonal (xy, xz, yz).
     let outer = |v: DVec3| (v * v, DVec3::new(v.x * v.y, v.x * v.z, v.y * v.z));
     let ((da, oa), (db, ob), (dc, oc)) = (outer(a), outer(b), outer(c));
-    let (d, o) = (da + db - dc, oa + ob - oc);
+    dual_conic_vector_form_factor(da + db - dc, oa + ob - oc, c, a.dot(b.cross(c)))
+}
+
+/// Returns the vector form factor of the elliptical cone whose dual conic P has the diagonal `d`
+/// and the off-diagonal `o` = (xy, xz, yz), for a centre `c` inside it and `det_m` =
+/// a·(b × c), the determinant of its half axes and centre ((det_m)² = −det P): the part of
+/// [`ellipse_vector_form_factor`] after P, for callers that write P directly (a sphere's cone,
+/// `ltc_sphere_axis` in `ltc.wgsl`). Entries of P of order 1 (a centre of unit length).
+///
+/// ```
+/// use glam::DVec3;
+/// use ltc_fit::form_factor::{dual_conic_vector_form_factor, ellipse_vector_form_factor};
+/// // A disk of radius 1/2 facing the origin at unit distance: P = diag(1/4, 1/4, -1).
+/// let f = dual_conic_vector_form_factor(DVec3::new(0.25, 0.25, -1.0), DVec3::ZERO, DVec3::Z, 0.25);
+/// let g = ellipse_vector_form_factor(DVec3::Z, DVec3::X * 0.5, DVec3::Y * 0.5);
+/// assert!((f - g).length() < 1e-12);
+/// ```
+pub fn dual_conic_vector_form_factor(d: DVec3, o: DVec3, c: DVec3, det_m: f64) -> DVec3 {
     let mu = smallest_symmetric_eigenvalue(d, o);
-    let det_m = a.dot(b.cross(c));
     if det_m == 0.0 || mu >= 0.0 {
         return DVec3::ZERO;
     }

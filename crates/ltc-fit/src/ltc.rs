@@ -145,8 +145,15 @@ impl Ltc {
         vertices: &[DVec3],
         table: &crate::form_factor::FormFactorTable,
     ) -> f64 {
+        table.horizon_clipped(self.polygon_form_factor(vertices))
+    }
+
+    /// Returns the vector form factor of a polygon transformed by M⁻¹ (`ltc_quad_form_factor`
+    /// in `ltc.wgsl`): what [`Ltc::integrate_polygon_clipless`] clips to the horizon, and what a
+    /// shape made of parts adds up before it clips (a tube light's cylinder and caps).
+    pub fn polygon_form_factor(&self, vertices: &[DVec3]) -> DVec3 {
         let transformed: Vec<DVec3> = vertices.iter().map(|&v| self.transform_inverse(v)).collect();
-        table.horizon_clipped(crate::form_factor::polygon_vector_form_factor(&transformed))
+        crate::form_factor::polygon_vector_form_factor(&transformed)
     }
 
     /// Integrates the lobe over an ellipse as the shaders do (`ltc_disk_integral`,
@@ -171,9 +178,15 @@ impl Ltc {
         b: DVec3,
         table: &crate::form_factor::FormFactorTable,
     ) -> f64 {
+        table.horizon_clipped(self.ellipse_form_factor(centre, a, b))
+    }
+
+    /// Returns the vector form factor of an ellipse transformed by M⁻¹ (`ltc_disk_form_factor` in
+    /// `ltc.wgsl`): what [`Ltc::integrate_ellipse_clipless`] clips to the horizon.
+    pub fn ellipse_form_factor(&self, centre: DVec3, a: DVec3, b: DVec3) -> DVec3 {
         let (c, a, b) =
             (self.transform_inverse(centre), self.transform_inverse(a), self.transform_inverse(b));
-        table.horizon_clipped(crate::form_factor::ellipse_vector_form_factor(c, a, b))
+        crate::form_factor::ellipse_vector_form_factor(c, a, b)
     }
 
     /// Finds the max of `eval` over directions in the plane of incidence (y = 0), by a grid and a

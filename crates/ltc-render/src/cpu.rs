@@ -484,35 +484,44 @@ pub fn shade_capsule_ltc(
     resolve_sums(s, capsule_ltc_sums(s, k, specular, diffuse), specular, diffuse)
 }
 
-/// Integrates the specular and the diffuse LTC lobe over the sphere of centre `c` (relative to
-/// the point, in its local frame) and radius `r`, seen from outside it (the twin of
-/// `ltc_sphere_integrals`): the specular lobe over the disk facing the point that subtends the
-/// same cone, scaled to a unit distance; the diffuse lobe by [`cone_integral`].
-fn sphere_integrals(
-    spec: &ltc_fit::Ltc,
-    diff: &ltc_fit::Ltc,
-    c: DVec3,
-    r: f64,
-    table: &FormFactorTable,
-) -> [f64; 2] {
-    let d2 = c.length_squared();
+/// Returns the vector form factors of the specular and the diffuse LTC lobe over the sphere of
+/// centre `c` (relative to the point, in its local frame) and radius `r`, seen from outside it
+/// (the twin of `ltc_sphere_form_factors`): the specular lobe's over its cone by
+/// [`sphere_cone_form_factor`], the diffuse lobe's by [`cone_form_factor`].
+fn sphere_form_factors(spec: &ltc_fit::Ltc, diff: &ltc_fit::Ltc, c: DVec3, r: f64) -> [DVec3; 2] {
+    let d2 = c.length_squared().max(1e-300);
     let w = c / d2.sqrt();
-    let tan_s = r / (d2 - r * r).max(1e-30 * d2).sqrt();
-    let a = orthonormal(w) * tan_s;
     let x = (r * r / d2).min(1.0);
+    let t2 = x / (1.0 - x).max(1e-30);
     let k = x / (1.0 + (1.0 - x).sqrt());
-    [spec.integrate_ellipse_clipless(w, a, w.cross(a), table), cone_integral(diff, w, k, table)]
+    [sphere_cone_form_factor(spec, w, t2), cone_form_factor(diff, w, k)]
 }
 
-/// Integrates a broad LTC lobe over the circular cone about the unit `w` with 1 − cos(half angle)
-/// = `k`, as the circular cone about M⁻¹w of the solid angle the map's Jacobian at the axis,
-/// |M⁻¹| / |M⁻¹w|³, gives it (the twin of `ltc_cone_integral`; `docs/method.md` §10).
-fn cone_integral(ltc: &ltc_fit::Ltc, w: DVec3, k: f64, table: &FormFactorTable) -> f64 {
+/// Returns the vector form factor of an LTC lobe over the circular cone about the unit `w` with
+/// tan²(half angle) = `t2`, from its dual conic transformed by M⁻¹, t2 M⁻¹M⁻ᵀ − (1 + t2)(M⁻¹w)(M⁻¹w)ᵀ,
+/// and the determinant |M⁻¹| t2 (the twin of `ltc_sphere_axis`; the same as
+/// [`ltc_fit::Ltc::ellipse_form_factor`] of the disk of radius tan(half angle) facing the point
+/// at unit distance, tested).
+fn sphere_cone_form_factor(ltc: &ltc_fit::Ltc, w: DVec3, t2: f64) -> DVec3 {
+    let tc = ltc.transform_inverse(w);
+    let (m00, m02, m20, m22) = (ltc.m00, ltc.m02, ltc.m20, ltc.m22);
+    let k = 1.0 + t2;
+    let d = DVec3::new(m00 * m00 + m02 * m02, 1.0, m20 * m20 + m22 * m22) * t2 - tc * tc * k;
+    let o = DVec3::new(0.0, t2 * (m00 * m20 + m02 * m22), 0.0)
+        - DVec3::new(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z) * k;
+    ltc_fit::form_factor::dual_conic_vector_form_factor(d, o, tc, (m00 * m22 - m02 * m20) * t2)
+}
+
+/// Returns the vector form factor of a broad LTC lobe over the circular cone about the unit `w`
+/// with 1 − cos(half angle) = `k`, as the circular cone about M⁻¹w of the solid angle the map's
+/// Jacobian at the axis, |M⁻¹| / |M⁻¹w|³, gives it (the twin of `ltc_cone_axis`;
+/// `docs/method.md` §10).
+fn cone_form_factor(ltc: &ltc_fit::Ltc, w: DVec3, k: f64) -> DVec3 {
     let u = ltc.transform_inverse(w);
     let len = u.length();
     let det = ltc.m00 * ltc.m22 - ltc.m02 * ltc.m20;
     let k2 = (k * det / (len * len * len)).min(1.0);
-    table.horizon_clipped(u / len * (k2 * (2.0 - k2)))
+    u / len * (k2 * (2.0 - k2))
 }
 
 /// The two sums of a sphere or tube light by LTC, before the resolve's factors (the twin of
@@ -532,24 +541,25 @@ fn capsule_ltc_sums(
     let local = |v: DVec3| DVec3::new(t1.dot(v), t2.dot(v), n.dot(v));
     let (c, h, r) = (local(k.centre - s.position), local(k.half_axis), k.radius);
     let (ls, ld) = (specular.lookup(m.roughness, nv), diffuse.lookup(m.roughness, nv));
-    let table = FormFactorTable::renderer();
-    let sphere = |c: DVec3| sphere_integrals(&ls.ltc, &ld.ltc, c, r, table);
+    let sphere = |c: DVec3| sphere_form_factors(&ls.ltc, &ld.ltc, c, r);
     let [spec, diff] = if h == DVec3::ZERO {
         sphere(c)
     } else {
         // The cylinder's rectangle facing the point, its half width r d / sqrt(d² - r²) for the
-        // point's distance d to the axis (at least r √2), and half of each cap's sphere.
+        // point's distance d to the axis (at least r √2), and half of each cap's sphere: their
+        // form factors added, clipped once.
         let across = c.cross(h);
         let q = across.length_squared();
         let y = across * (r / (q - r * r * h.length_squared()).max(0.5 * q).max(1e-300).sqrt());
         let quad = [c + h + y, c - h + y, c - h - y, c + h - y];
         let (ends, starts) = (sphere(c + h), sphere(c - h));
         [
-            ls.ltc.integrate_polygon_clipless(&quad, table) + 0.5 * (ends[0] + starts[0]),
-            ld.ltc.integrate_polygon_clipless(&quad, table) + 0.5 * (ends[1] + starts[1]),
+            ls.ltc.polygon_form_factor(&quad) + 0.5 * (ends[0] + starts[0]),
+            ld.ltc.polygon_form_factor(&quad) + 0.5 * (ends[1] + starts[1]),
         ]
     };
-    (k.luminance * spec, k.luminance * diff)
+    let table = FormFactorTable::renderer();
+    (k.luminance * table.horizon_clipped(spec), k.luminance * table.horizon_clipped(diff))
 }
 
 /// Computes the specular and diffuse radiance of a sphere or tube light at a surface point by the
@@ -638,7 +648,7 @@ mod tests {
     use super::*;
     use ltc_fit::{embedded_table, Lobe};
 
-    /// The sphere's diffuse lobe by [`cone_integral`] against the disk integral it stands for, per
+    /// The sphere's diffuse lobe by [`cone_form_factor`] against the disk integral it stands for, per
     /// roughness, over views and spheres of every size all over the hemisphere (docs/method.md
     /// §10): within relL1 0.01; and the same cone for the specular lobe would not be.
     #[test]
@@ -659,7 +669,11 @@ mod tests {
                         let w = DVec3::new(r * phi.cos(), r * phi.sin(), z);
                         let a = orthonormal(w) * (sin_s / (1.0 - sin_s * sin_s).sqrt());
                         let exact = ltc.integrate_ellipse_clipless(w, a, w.cross(a), table);
-                        let cone = cone_integral(&ltc, w, 1.0 - (1.0 - sin_s * sin_s).sqrt(), table);
+                        let cone = table.horizon_clipped(cone_form_factor(
+                            &ltc,
+                            w,
+                            1.0 - (1.0 - sin_s * sin_s).sqrt(),
+                        ));
                         num += (cone - exact).abs();
                         den += exact.abs();
                     }
@@ -672,5 +686,35 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The sphere's specular form factor from its dual conic written directly equals the one
+    /// of the disk facing the point that it stands for, over lobes, directions and sizes.
+    #[test]
+    fn the_sphere_dual_conic_is_the_facing_disk() {
+        let t = embedded_table(Lobe::Specular);
+        let mut worst: f64 = 0.0;
+        for roughness in [0.0, 0.1, 0.4, 1.0] {
+            for nv in [0.99, 0.6, 0.1] {
+                let ltc = t.lookup(roughness, nv).ltc;
+                for k in 0..200 {
+                    let sin_s: f64 = [0.001, 0.05, 0.3, 0.9][k % 4];
+                    let (u1, u2) = ((k as f64 * 0.618_034).fract(), (k as f64 * 0.754_877_7).fract());
+                    let z = u1 * 1.2 - 0.2;
+                    let r = (1.0 - z * z).max(0.0).sqrt();
+                    let phi = std::f64::consts::TAU * u2;
+                    let w = DVec3::new(r * phi.cos(), r * phi.sin(), z);
+                    let tan_s = sin_s / (1.0 - sin_s * sin_s).sqrt();
+                    let a = orthonormal(w) * tan_s;
+                    let disk = ltc.ellipse_form_factor(w, a, w.cross(a));
+                    let conic = sphere_cone_form_factor(&ltc, w, tan_s * tan_s);
+                    worst = worst.max((conic - disk).length() / disk.length().max(1e-300));
+                }
+            }
+        }
+        // Alike to f64's rounding where the eigenvalue is well conditioned; where a lobe of
+        // roughness 0 lies inside a large cone (|F| near 1), the two ways of writing P round
+        // apart by up to ~2.5e-5 of |F| (the eigenvalue solver's own conditioning there).
+        assert!(worst < 1e-4, "relative difference {worst}");
     }
 }

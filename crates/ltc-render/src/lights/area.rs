@@ -2,7 +2,13 @@
 //! [`QuadLight`] (a rectangle's corners) and [`DiskLight`] (a disk's centre and radii), with the
 //! one-sided test the shaders apply (`shaders/lights/area.wgsl`) and the quadrature's points.
 
-use glam::DVec3;
+use glam::{DVec3, Vec3};
+
+/// Returns the GPU shape entry of a planar light of orthogonal half axes x, y (`area.wgsl`): x and
+/// |x × y|², then y.
+pub(super) fn planar_shape((x, y): (Vec3, Vec3)) -> [[f32; 4]; 2] {
+    [[x.x, x.y, x.z, x.cross(y).length_squared()], [y.x, y.y, y.z, 0.0]]
+}
 
 /// A rectangle light as the area-light functions take it: its corners in
 /// world space, counter-clockwise about its own +Z (it emits along −Z, as `EXT_lights_area`

@@ -5,7 +5,7 @@
 //! M⁻¹ makes of it (`docs/method.md`, §9); BRDF mode integrates the exact BRDF over it by the
 //! same quadrature as a rectangle's, its cells on the disk by the concentric map.
 
-use super::area::DiskLight;
+use super::area::{self, DiskLight};
 use super::{rect, Light, LightKind, LightTypeInfo};
 use glam::Vec3;
 
@@ -54,10 +54,9 @@ pub(super) fn radii(direction: Vec3, radius: f32) -> (Vec3, Vec3) {
     rect::half_axes(direction, x_axis, 2.0 * radius, 2.0 * radius)
 }
 
-/// The GPU shape entry of a disk light: two orthogonal radii (`disk.wgsl`).
+/// The GPU shape entry of a disk light: two orthogonal radii and |x × y|² (`disk.wgsl`).
 pub(super) fn gpu_shape(direction: Vec3, radius: f32) -> [[f32; 4]; 2] {
-    let (x, y) = radii(direction, radius);
-    [[x.x, x.y, x.z, 0.0], [y.x, y.y, y.z, 0.0]]
+    area::planar_shape(radii(direction, radius))
 }
 
 /// The light as the CPU's area-light functions take it.

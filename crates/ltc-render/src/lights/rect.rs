@@ -5,7 +5,7 @@
 //! (`docs/method.md`, §9); BRDF mode integrates the exact BRDF over its area by the midpoint rule
 //! on n × n cells ([`DEFAULT_AREA_SAMPLES`]), the reference.
 
-use super::area::QuadLight;
+use super::area::{self, QuadLight};
 use super::{range_window, InvalidLight, Light, LightKind, LightTypeInfo};
 use glam::{DVec3, Vec3};
 
@@ -90,10 +90,9 @@ pub(super) fn half_axes(direction: Vec3, x_axis: Vec3, width: f32, height: f32) 
     (x_axis * (0.5 * width), z.cross(x_axis) * (0.5 * height))
 }
 
-/// The GPU shape entry of a rectangle light: its two half axes (`rect.wgsl`).
+/// The GPU shape entry of a rectangle light: its two half axes and |x × y|² (`rect.wgsl`).
 pub(super) fn gpu_shape(direction: Vec3, x_axis: Vec3, width: f32, height: f32) -> [[f32; 4]; 2] {
-    let (x, y) = half_axes(direction, x_axis, width, height);
-    [[x.x, x.y, x.z, 0.0], [y.x, y.y, y.z, 0.0]]
+    area::planar_shape(half_axes(direction, x_axis, width, height))
 }
 
 /// The light as the CPU's area-light functions take it.
