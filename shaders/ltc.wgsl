@@ -435,7 +435,9 @@ fn ltc_disk_axis(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> LtcA
     let d = ta * ta + tb * tb - tc * tc;
     let o = vec3<f32>(ta.x * ta.y, ta.x * ta.z, ta.y * ta.z) + vec3<f32>(tb.x * tb.y, tb.x * tb.z, tb.y * tb.z)
         - vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
-    return ltc_conic_axis(d, o, tc, dot(ta, cross(tb, tc)));
+    // a'.(b' x c') = |M^-1| a.(b x c): the triple product of the untransformed vectors is the
+    // same for both lobes (computed once where both are inlined).
+    return ltc_conic_axis(d, o, tc, (m.x * m.w - m.y * m.z) * dot(a, cross(b, c)));
 }
 
 // The integral of one LTC lobe over an ellipse (ltc_disk_form_factor's arguments): its vector
@@ -597,9 +599,11 @@ fn ltc_tube_weights(px: LtcPixel, centre: vec3<f32>, half_axis: vec3<f32>, radiu
     let across = cross(c, h);
     let q = dot(across, across);
     let y = across * (radius * inverseSqrt(max(q - radius * radius * dot(h, h), max(0.5 * q, 1e-30))));
+    let body_spec = ltc_quad_form_factor(px.spec, c, h, y);
+    let body_diff = ltc_quad_form_factor(px.diff, c, h, y);
     let ends = ltc_sphere_form_factors(px, c + h, radius);
     let starts = ltc_sphere_form_factors(px, c - h, radius);
-    let spec = ltc_quad_form_factor(px.spec, c, h, y) + 0.5 * (ltc_axis_vector(ends.spec) + ltc_axis_vector(starts.spec));
-    let diff = ltc_quad_form_factor(px.diff, c, h, y) + 0.5 * (ltc_axis_vector(ends.diff) + ltc_axis_vector(starts.diff));
-    return vec2<f32>(ltc_horizon_clipped(spec), ltc_horizon_clipped(diff)) * px.area_scale;
+    let spec = ltc_horizon_clipped(body_spec + 0.5 * (ltc_axis_vector(ends.spec) + ltc_axis_vector(starts.spec)));
+    let diff = ltc_horizon_clipped(body_diff + 0.5 * (ltc_axis_vector(ends.diff) + ltc_axis_vector(starts.diff)));
+    return vec2<f32>(spec, diff) * px.area_scale;
 }

@@ -30,6 +30,7 @@
 //! | `ltc_quad_integral(m, c, half_x, half_y) -> f32` | one lobe's integral over a rectangle in the local frame |
 //! | `ltc_disk_weights(px, centre, radius_x, radius_y) -> vec2<f32>` | a disk light's (specular, diffuse) weights, for a point in front of it |
 //! | `ltc_disk_integral(m, c, a, b) -> f32` | one lobe's integral over an ellipse (conjugate half axes a, b) in the local frame |
+//! | `ltc_quad_form_factor(m, c, half_x, half_y)`, `ltc_disk_form_factor(m, c, a, b) -> vec3<f32>` | the same shapes' vector form factors before the horizon: a shape made of parts adds them, then clips once |
 //! | `ltc_horizon_clipped(f) -> f32` | the clamped cosine's integral above the horizon of a shape of vector form factor `f` |
 //! | `ltc_specular`, `ltc_diffuse`, `ltc_det` | the table lookup (α-factored bilinear) and |M⁻¹| |
 //!
