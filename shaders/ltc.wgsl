@@ -561,13 +561,15 @@ fn ltc_sphere_axis(m: vec4<f32>, w: vec3<f32>, t2: f32) -> LtcAxis {
 // x / (1 - x)), the diffuse lobe's ltc_cone_axis's (1 - cos(s) = x / (1 + sqrt(1 - x)),
 // without cancellation for a small sphere). CPU twin: ltc_render::cpu::sphere_form_factors.
 fn ltc_sphere_form_factors(px: LtcPixel, local: vec3<f32>, r: f32) -> LtcFormFactors {
-    let d2 = max(dot(local, local), 1e-30);
-    let inv_d = inverseSqrt(d2);
+    let inv_d = inverseSqrt(max(dot(local, local), 1e-30));
     let w = local * inv_d;
-    let x = min(r * r / d2, 1.0);
-    let y = 1.0 - x;
-    let t2 = x / max(y, 1e-30);
-    let k = x / (1.0 + sqrt(y));
+    let x = min(r * r * (inv_d * inv_d), 1.0);
+    let y = max(1.0 - x, 1e-30);
+    // x / y and x / (1 + sqrt(y)) from one reciprocal.
+    let e = 1.0 + sqrt(y);
+    let q = x / (y * e);
+    let t2 = q * e;
+    let k = q * y;
     return LtcFormFactors(ltc_sphere_axis(px.spec, w, t2), ltc_cone_axis(px.diff, w, k));
 }
 

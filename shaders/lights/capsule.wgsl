@@ -16,13 +16,13 @@
 // inside it or on it (within 1e-3 of its radius: the light's own drawn surface, whose position
 // carries the G-buffer's rounding; an outward emitter lights nothing inside), or one whose
 // tangent plane has the whole light below it: its highest point along n is n.(c - p) + |n.h| + r.
-fn capsule_light_sample(px: ShadingPoint, light: Light, half_axis: vec3<f32>, radius: f32) -> LightSample {
+// `inv_hh` is 1 / |h|^2 (0 for a sphere).
+fn capsule_light_sample(px: ShadingPoint, light: Light, half_axis: vec3<f32>, inv_hh: f32, radius: f32) -> LightSample {
     let c = light.position_range.xyz;
     var s = position_sample(px, c);
     let to_light = c - px.position;
     // The nearest point of the segment, relative to the shading point.
-    let hh = dot(half_axis, half_axis);
-    let along = clamp(-dot(to_light, half_axis) / max(hh, 1e-30), -1.0, 1.0);
+    let along = clamp(-dot(to_light, half_axis) * inv_hh, -1.0, 1.0);
     let q = to_light + half_axis * along;
     let outside = dot(q, q) > radius * radius * 1.002;
     let top = sample_height(px, s, to_light) + abs(dot(px.n, half_axis)) + radius;

@@ -12,7 +12,7 @@
 
 // The light at the shading point (capsule_light_sample, of length 0).
 fn sphere_light_sample(px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
-    return capsule_light_sample(px, light, vec3<f32>(0.0), shape.a.w);
+    return capsule_light_sample(px, light, vec3<f32>(0.0), 0.0, shape.a.w);
 }
 
 // The term of a light that reaches the point, with its window.

@@ -3,7 +3,8 @@
 // shares with the sphere is lights/capsule.wgsl. Its sample and its term (the shading mode's
 // integral over it: shading.wgsl's shade_tube_area). CPU twin: crates/ltc-render/src/lights/tube.rs.
 //
-// Its shape entry: a.xyz its half axis (unit axis times l / 2), a.w its radius.
+// Its shape entry: a.xyz its half axis (unit axis times l / 2), a.w its radius, b.w 1 / |a.xyz|^2
+// (0 for a tube of length 0).
 #define_import_path ltc_render::lights::tube
 
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}
@@ -12,7 +13,7 @@
 
 // The light at the shading point (capsule_light_sample).
 fn tube_light_sample(px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
-    return capsule_light_sample(px, light, shape.a.xyz, shape.a.w);
+    return capsule_light_sample(px, light, shape.a.xyz, shape.b.w, shape.a.w);
 }
 
 // The term of a light that reaches the point, with its window.

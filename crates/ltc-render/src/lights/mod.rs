@@ -825,7 +825,9 @@ pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
         LightKind::Sphere { radius } => [[0.0, 0.0, 0.0, radius], [0.0; 4]],
         LightKind::Tube { length, radius } => {
             let h = tube::half_axis(l.direction, length);
-            [[h.x, h.y, h.z, radius], [0.0; 4]]
+            let hh = h.length_squared();
+            let inv_hh = if hh > 0.0 { 1.0 / hh } else { 0.0 };
+            [[h.x, h.y, h.z, radius], [0.0, 0.0, 0.0, inv_hh]]
         }
         LightKind::Directional => [directional::gpu_cone(l.direction), [0.0; 4]],
     }
