@@ -26,7 +26,8 @@ struct LtcTables {
 
 const LTC_PI: f32 = 3.14159265358979;
 
-// The horizon-clipped sphere's nodes per axis (ltc_fit::form_factor::FORM_FACTOR_TABLE_SIZE).
+// The horizon-clipped sphere's nodes per axis (ltc_fit::form_factor::FORM_FACTOR_TABLE_SIZE, the
+// table the renderer uploads; tested in ltc_render::tables).
 const LTC_HORIZON_NODES: u32 = 32u;
 
 // The least height above the tangent plane at which a light is shaded: n.L in metres for a

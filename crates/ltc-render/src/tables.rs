@@ -209,3 +209,17 @@ fn bind(
         entries: &[wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }],
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `ltc.wgsl` addresses the horizon-clipped sphere's table by a constant of its own
+    /// (`LTC_HORIZON_NODES`): it must be the size of the table the renderer uploads.
+    #[test]
+    fn the_shaders_horizon_table_size_is_the_uploaded_tables() {
+        let source = include_str!("../shaders/ltc.wgsl");
+        let constant = format!("const LTC_HORIZON_NODES: u32 = {}u;", FormFactorTable::renderer().size());
+        assert!(source.contains(&constant), "ltc.wgsl lacks `{constant}`");
+    }
+}
