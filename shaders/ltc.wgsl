@@ -411,7 +411,8 @@ fn ltc_adjugate(d: vec3<f32>, o: vec3<f32>, t: vec3<f32>) -> vec3<f32> {
 // The vector form factor of an ellipse transformed by one LTC lobe's M^-1 (as LtcPixel holds
 // it), seen from the shading point: its centre c relative to the point and two conjugate half
 // axes a, b (a disk's orthogonal radii), in the pixel's local frame, for a point in front of it
-// (the caller's test), scaled so that |c| is about 1 (ltc_disk_weights does: P's entries are fourth powers of lengths).
+// (the caller's test), scaled so that |c| is about 1 (ltc_disk_weights does: P's entries are
+// fourth powers of lengths).
 // M^-1 maps the ellipse to another; the cone from the origin over it is elliptical, and its
 // vector form factor lies along the cone's axis with length L1 L2 / sqrt((1 + L1^2)(1 + L2^2)),
 // L1, L2 the tangents of its half angles (Heitz and Hill 2017), both from the eigen-decomposition
@@ -530,7 +531,7 @@ struct LtcFormFactors {
 // cone about M^-1 w of the solid angle the cone's is mapped to at its axis: the map's Jacobian
 // there is det / |M^-1 w|^3, and a cone of solid angle 2 pi k' has |F| = sin^2 = k' (2 - k'). Exact
 // for a small cone; for the diffuse lobe, which M^-1 distorts little, within 1 % (relL1 over
-// roughness, view and placement; docs/method.md, §10), at a quarter of ltc_sphere_axis's
+// roughness, view and placement; docs/method.md, §10), at a small part of ltc_sphere_axis's
 // cost; as an LtcAxis. CPU twin: ltc_render::cpu::cone_form_factor.
 fn ltc_cone_axis(m: vec4<f32>, w: vec3<f32>, k: f32) -> LtcAxis {
     let u = ltc_transform(m, w);
@@ -602,6 +603,9 @@ fn ltc_tube_weights(px: LtcPixel, centre: vec3<f32>, half_axis: vec3<f32>, radiu
     let across = cross(c, h);
     let q = dot(across, across);
     let y = across * (radius * inverseSqrt(max(q - radius * radius * dot(h, h), max(0.5 * q, 1e-30))));
+    // The rectangle's form factors before the caps': in the other order the compiler keeps more
+    // of the caps' work live, and the kernel with every area type needs more registers (navi31
+    // clustered 84 -> 96 VGPRs, vega10 84 -> 128; docs/measurements.md, 2026-12-22).
     let body_spec = ltc_quad_form_factor(px.spec, c, h, y);
     let body_diff = ltc_quad_form_factor(px.diff, c, h, y);
     let ends = ltc_sphere_form_factors(px, c + h, radius);
