@@ -260,7 +260,9 @@ fn report() {
         }
         rows.push(row);
     }
-    let adapter = s.gpu.adapter_name();
+    // The backend too: without a Vulkan driver wgpu falls back to OpenGL on the same llvmpipe,
+    // whose figures are not Vulkan's.
+    let adapter = format!("{} on {:?}", s.gpu.adapter_name(), s.gpu.adapter.get_info().backend);
     let date = std::process::Command::new("date")
         .args(["-u", "+%Y-%m-%d"])
         .output()

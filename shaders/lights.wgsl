@@ -1,6 +1,6 @@
 // What every light type shares (docs/method.md, §4): the record as the shaders see it, a light
 // as one shading point sees it, the two sums and the range window. Each type's own geometry is
-// its module in lights/ (point, spot, rect, disk, directional). No bindings. CPU twin:
+// its module in lights/ (point, spot, rect, disk, sphere, tube, directional). No bindings. CPU twin:
 // crates/ltc-render/src/lights/mod.rs.
 //
 // A light's type is not stored: a light set keeps its lights in type order (the LIGHT_* codes)
@@ -18,8 +18,9 @@ struct Light {
 }
 
 // The shape array's entry of a light, two vec4, is its type's own (lights/spot.wgsl: its cone;
-// lights/directional.wgsl: its direction; lights/rect.wgsl: its half axes); a point light has
-// none.
+// lights/directional.wgsl: its direction; lights/rect.wgsl and disk.wgsl: its half axes or radii,
+// lights/area.wgsl; lights/sphere.wgsl and tube.wgsl: its half axis, radius and 1 / |h|^2,
+// lights/capsule.wgsl); a point light has none.
 struct LightShape {
     a: vec4<f32>,
     b: vec4<f32>,

@@ -249,7 +249,7 @@ fn brdf_rect_light(px: BrdfPixel, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>, lu
 // uniform between cos(s) and 1, sin(s) = r / d), and GGX's half vectors whose reflected rays fall
 // in the cone (a ray from the point meets the sphere exactly then), combined by the balance
 // heuristic; diffuse from the cone's cells. Above the surface's horizon only. CPU twin:
-// ltc_render::cpu::shade_sphere_brdf.
+// ltc_render::cpu::shade_capsule_brdf.
 fn brdf_sphere_light(px: BrdfPixel, c: vec3<f32>, r: f32, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
     let to_centre = c - px.position;
     let d2 = dot(to_centre, to_centre);
@@ -300,7 +300,7 @@ fn brdf_sphere_light(px: BrdfPixel, c: vec3<f32>, r: f32, luminance: vec3<f32>, 
 // visible ones; solid-angle density d^2 / (A cos(theta'))), and GGX's half vectors whose
 // reflected rays meet the capsule (ray_enters_capsule), combined by the balance heuristic;
 // diffuse from the surface cells. Above the surface's horizon only. CPU twin:
-// ltc_render::cpu::shade_tube_brdf.
+// ltc_render::cpu::shade_capsule_brdf.
 fn brdf_tube_light(px: BrdfPixel, c: vec3<f32>, h: vec3<f32>, r: f32, luminance: vec3<f32>, n: u32, acc: ptr<function, Sums>) {
     if r <= 0.0 {
         return;
@@ -469,7 +469,7 @@ fn shade_disk_area(px: ShadingPoint, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>, l
 // A sphere light's term (centre c, radius r; luminance with its window) in the mode: LTC, both
 // lobes' integrals over its silhouette (ltc_sphere_weights); BRDF, the exact BRDF over its cone
 // (brdf_sphere_light); the floor, its point-light equivalent at its centre, of L pi r^2 candela in
-// every direction. CPU twins: ltc_render::cpu::{shade_sphere_ltc, shade_sphere_brdf} and
+// every direction. CPU twins: ltc_render::cpu::{shade_capsule_ltc, shade_capsule_brdf} and
 // Light::incidence.
 fn shade_sphere_area(px: ShadingPoint, c: vec3<f32>, r: f32, luminance: vec3<f32>, acc: ptr<function, Sums>) {
     switch SHADING_MODE {
@@ -491,7 +491,7 @@ fn shade_sphere_area(px: ShadingPoint, c: vec3<f32>, r: f32, luminance: vec3<f32
 // LTC, both lobes' integrals over its silhouette (ltc_tube_weights); BRDF, the exact BRDF over
 // its visible surface (brdf_tube_light); the floor, its point-light equivalent at its centre,
 // of L times its area projected along L: 4 r |h| sin(theta) + pi r^2 candela, theta the angle
-// between L and the axis. CPU twins: ltc_render::cpu::{shade_tube_ltc, shade_tube_brdf} and
+// between L and the axis. CPU twins: ltc_render::cpu::{shade_capsule_ltc, shade_capsule_brdf} and
 // Light::incidence.
 fn shade_tube_area(px: ShadingPoint, c: vec3<f32>, h: vec3<f32>, r: f32, luminance: vec3<f32>, acc: ptr<function, Sums>) {
     switch SHADING_MODE {

@@ -50,7 +50,8 @@ fn gpu_disk(m: Vec4, c: Vec3, a: Vec3, b: Vec3) -> Vec3 {
         a01 * t.x + a11 * t.y + a12 * t.z,
         a02 * t.x + a12 * t.y + a22 * t.z,
     );
-    let det_m = ta.dot(tb.cross(tc));
+    // a'.(b' x c') as the shader forms it: |M^-1| a.(b x c) from the untransformed vectors.
+    let det_m = (m.x * m.w - m.y * m.z) * a.dot(b.cross(c));
     let p = p2 * inv_p;
     let w = q - p * y;
     let pm_a = w * w - 3.0 * p * p * (1.0 - y * y);
@@ -61,7 +62,8 @@ fn gpu_disk(m: Vec4, c: Vec3, a: Vec3, b: Vec3) -> Vec3 {
     let sm = 2.0 * q - 2.0 * p * y;
     let den = (pm - mu2 * sm + mu2 * mu2).max(1e-37);
     let f2 = if mu2 < 0.0 { (pm / den).clamp(0.0, 1.0) } else { 0.0 };
-    v * (f2 / (f2 * v.dot(v)).max(1e-37).sqrt())
+    // F as ltc_axis_vector forms it from the LtcAxis (v, 1 / |v|, |F|).
+    v * ((1.0 / v.dot(v).max(1e-37).sqrt()) * f2.sqrt())
 }
 /// `ltc_orthonormal`.
 fn orth(w: DVec3) -> DVec3 {

@@ -160,7 +160,6 @@ fn zero_lights_give_black_and_many_lights_render_in_batches() {
 #[test]
 fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
     let gpu = gpu();
-    let max = ltc_render::LightSet::max_lights(&gpu.device);
     // Build a renderer on a device whose buffers are limited to 1 MiB (32,768 lights).
     let limits = wgpu::Limits { max_buffer_size: 1 << 20, ..wgpu::Limits::default() };
     let (device, queue) = pollster::block_on(gpu.adapter.request_device(&wgpu::DeviceDescriptor {
@@ -168,7 +167,7 @@ fn a_light_list_beyond_the_device_limit_is_refused_clearly() {
         ..Default::default()
     }))
     .expect("small device");
-    assert!(max >= 32_768);
+    assert_eq!(ltc_render::LightSet::max_lights(&device), 32_768);
     let mut r =
         Renderer::new(&device, &queue, (32, 32), wgpu::TextureFormat::Rgba8UnormSrgb).expect("renderer");
     let lights = vec![Light::point(Vec3::Y, Vec3::ONE, 1.0); 40_000];

@@ -811,9 +811,10 @@ impl From<&Light> for GpuLight {
 
 /// The shape entry of a light, beside its [`GpuLight`] (two vec4, the same index; `LightShape`
 /// in `lights.wgsl`): the type's own ([`spot`]: the scaled axis and the cone offset, then zero;
-/// [`directional`]: the unit direction, then zero; [`rect`]: its two half axes; [`disk`]: two
-/// orthogonal radii; [`sphere`] and [`tube`]: the half axis, zero for a sphere, and the radius,
-/// then zero); zero for a point light.
+/// [`directional`]: the unit direction, then zero; [`rect`]: its two half axes, |a × b|² in the
+/// first's w; [`disk`]: two orthogonal radii, the same; [`sphere`]: zero and the radius, then
+/// zero; [`tube`]: the half axis h and the radius, then zero and 1/|h|² (0 for a tube too short for
+/// f32 to hold |h|², which is then its sphere)); zero for a point light.
 pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
     match l.kind {
         LightKind::Point => [[0.0; 4]; 2],
@@ -826,7 +827,8 @@ pub(crate) fn gpu_shape(l: &Light) -> [[f32; 4]; 2] {
         LightKind::Tube { length, radius } => {
             let h = tube::half_axis(l.direction, length);
             let hh = h.length_squared();
-            let inv_hh = if hh > 0.0 { 1.0 / hh } else { 0.0 };
+            // 1/|h|² overflows for |h|² below f32's normal range: such a tube is its sphere.
+            let inv_hh = if hh >= f32::MIN_POSITIVE { 1.0 / hh } else { 0.0 };
             [[h.x, h.y, h.z, radius], [0.0, 0.0, 0.0, inv_hh]]
         }
         LightKind::Directional => [directional::gpu_cone(l.direction), [0.0; 4]],

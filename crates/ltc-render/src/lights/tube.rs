@@ -73,7 +73,7 @@ mod tests {
     fn a_tube_light_is_dim_along_its_axis_and_validated() {
         let l = Light::tube(Vec3::ZERO, Vec3::X, 1.0, 0.05, Vec3::ONE, 3.0);
         assert!(l.validate().is_ok());
-        // Along its axis it shows its caps only, π r²; across it 2 r ℓ + π r² more.
+        // Along its axis it shows its caps only, π r²; across it 2 r ℓ + π r² in all.
         let (along, across) =
             (l.irradiance_at(Vec3::new(10.0, 0.0, 0.0)), l.irradiance_at(Vec3::new(0.0, 10.0, 0.0)));
         let cap = std::f32::consts::PI * 0.0025;
