@@ -17,7 +17,7 @@ struct LtcTables {
     // alpha_min of the specular table, 0, 0, 0
     params: vec4<f32>,
     // the horizon-clipped sphere's table (area lights, ltc_horizon_clipped): its first vec4,
-    // its nodes per axis, 0, 0
+    // its nodes per axis (for other readers: the shader takes LTC_HORIZON_NODES), 0, 0
     form_factor: vec4<u32>,
     nodes: array<vec4<f32>>,
 }
@@ -253,8 +253,8 @@ fn ltc_axis_clipped(f: LtcAxis) -> f32 {
 
 // Where a table of n nodes per axis ends in node units: just short of node n - 1 (by 2^-20 of
 // the table, below f32's rounding of what is interpolated), so that a coordinate clamped to it
-// lies in a cell, the last one at most, and the cell and its fraction are u32(u) and fract(u),
-// two instructions without a clamp.
+// lies in a cell, the last one at most, and the cell and its fraction are floor(u) and
+// u - floor(u), without a clamp.
 fn ltc_last_cell_end(n: u32) -> f32 {
     return f32(n - 1u) * 0.99999905;
 }
@@ -591,18 +591,24 @@ fn ltc_sphere_weights(px: LtcPixel, centre: vec3<f32>, radius: f32) -> vec2<f32>
 // point cut that plane at that distance from the axis), exact between the caps; each cap is half
 // of its sphere's cone (the plane through the point and the rectangle's end cuts the cone along
 // its axis), taken as half of the sphere's vector form factor. Form factors add: each lobe's is
-// the rectangle's plus half of each sphere's, horizon-clipped once, as one shape. A tube of
-// length 0 is its sphere; a thin one tends to a line light of width 2r facing the point (Heitz
-// and Hill 2017). Where the point is near the axis' line beyond an end, d is taken as at least
-// r sqrt(2), so that the rectangle, seen edge-on there, stays no wider than its sphere's
-// silhouette. CPU twin: ltc_render::cpu::capsule_ltc_sums.
+// the rectangle's plus half of each sphere's, horizon-clipped once, as one shape. Within the
+// cylinder's extension beyond an end (d < r) the point sees the near cap's sphere whole, the
+// cylinder and the far cap behind it: there the rectangle has no width and the near sphere counts
+// whole, and around that region the weights go over to those of the side view
+// (ltc_tube_end_on). A tube of length 0 is its sphere; a thin one tends to a line light of width
+// 2r facing the point (Heitz and Hill 2017). Where the point is near the axis' line beyond an end,
+// d is taken as at least r sqrt(2) in the rectangle's width, so that it stays no wider than its
+// sphere's silhouette. CPU twin: ltc_render::cpu::capsule_ltc_sums.
 fn ltc_tube_weights(px: LtcPixel, centre: vec3<f32>, half_axis: vec3<f32>, radius: f32) -> vec2<f32> {
     let c = ltc_light_local(px, centre);
     let h = ltc_direction_local(px, half_axis);
     // c x h is |h| d long, across the axis in the plane facing the point.
     let across = cross(c, h);
     let q = dot(across, across);
-    let y = across * (radius * inverseSqrt(max(q - radius * radius * dot(h, h), max(0.5 * q, 1e-30))));
+    let hh = dot(h, h);
+    let rr = radius * radius * hh;
+    let w = ltc_tube_end_on(q, hh, rr, dot(c, h));
+    let y = across * (w.x * radius * inverseSqrt(max(q - rr, max(0.5 * q, 1e-30))));
     // The rectangle's form factors before the caps': in the other order the compiler keeps more
     // of the caps' work live, and the kernel with every area type needs more registers (navi31
     // clustered 84 -> 96 VGPRs, vega10 84 -> 128; docs/measurements.md, 2026-12-22).
@@ -610,7 +616,27 @@ fn ltc_tube_weights(px: LtcPixel, centre: vec3<f32>, half_axis: vec3<f32>, radiu
     let body_diff = ltc_quad_form_factor(px.diff, c, h, y);
     let ends = ltc_sphere_form_factors(px, c + h, radius);
     let starts = ltc_sphere_form_factors(px, c - h, radius);
-    let spec = ltc_horizon_clipped(body_spec + 0.5 * (ltc_axis_vector(ends.spec) + ltc_axis_vector(starts.spec)));
-    let diff = ltc_horizon_clipped(body_diff + 0.5 * (ltc_axis_vector(ends.diff) + ltc_axis_vector(starts.diff)));
+    let end_share = 0.5 + w.y;
+    let start_share = 0.5 - w.y;
+    let spec = ltc_horizon_clipped(body_spec + end_share * ltc_axis_vector(ends.spec) + start_share * ltc_axis_vector(starts.spec));
+    let diff = ltc_horizon_clipped(body_diff + end_share * ltc_axis_vector(ends.diff) + start_share * ltc_axis_vector(starts.diff));
     return vec2<f32>(spec, diff) * px.area_scale;
+}
+
+// How a tube's point sees its ends, for a point at |c x h|^2 = q (hh = |h|^2, rr = r^2 hh,
+// ch = c.h): the factor on its rectangle's width, and what the near cap's share of its sphere
+// gains over 1/2 and the far one's loses (+ for the end at c + h, - for the start at c - h).
+// Beyond an end, within the cylinder's extension (the point's distance to the axis d <= r), the
+// point sees the near cap whole, the cylinder and the far cap behind it: (0, 1/2); where it sees
+// the cylinder's side, (1, 0). Between, the end-on part is the product of two ramps, one linear
+// in d^2 from d = r to r sqrt(3), one linear in the distance a beyond the end from 0 to r, so that
+// nothing jumps at the end's plane, where the cylinder's side comes into view. (1, 0) for a tube of length 0. CPU twin:
+// ltc_render::cpu::tube_end_on.
+fn ltc_tube_end_on(q: f32, hh: f32, rr: f32, ch: f32) -> vec2<f32> {
+    // 1 / (r |h|) once: (d^2 - r^2) / (2 r^2) = (q - rr) / (2 rr), a / r = (|c.h| - hh) / (r |h|).
+    let k = inverseSqrt(max(rr, 1e-30));
+    let across = saturate((q - rr) * (0.5 * k * k));
+    let beyond = saturate((abs(ch) - hh) * k);
+    let end_on = beyond * (1.0 - across);
+    return vec2<f32>(1.0 - end_on, select(-0.5, 0.5, ch < 0.0) * end_on);
 }

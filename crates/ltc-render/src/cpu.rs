@@ -455,7 +455,8 @@ fn area_brdf_sums(s: &SurfacePoint, light: &Planar, luminance: DVec3, n: u32) ->
 /// Computes the specular and diffuse radiance of a sphere or tube light at a surface point by LTC
 /// (`docs/method.md` §10): each lobe's integral over its silhouette (a sphere's: the disk facing
 /// the point that subtends its cone; a tube's: the rectangle its cylinder subtends and half of
-/// each cap's sphere), with the magnitudes and Fresnel factors of the point lights; nothing where
+/// each cap's sphere, or the near cap's whole sphere from within the cylinder's extension beyond
+/// an end), with the magnitudes and Fresnel factors of the point lights; nothing where
 /// the light cannot light the point ([`CapsuleLight::can_light`]).
 ///
 /// ```
@@ -547,19 +548,40 @@ fn capsule_ltc_sums(
     } else {
         // The cylinder's rectangle facing the point, its half width r d / sqrt(d² - r²) for the
         // point's distance d to the axis (at least r √2), and half of each cap's sphere: their
-        // form factors added, clipped once.
+        // form factors added, clipped once. Within the cylinder's extension beyond an end
+        // (d < r) the point sees the near cap whole and nothing else; around that region the one
+        // turns into the other ([`tube_end_on`]).
         let across = c.cross(h);
         let q = across.length_squared();
-        let y = across * (r / (q - r * r * h.length_squared()).max(0.5 * q).max(1e-300).sqrt());
+        let hh = h.length_squared();
+        let rr = r * r * hh;
+        let (side, near) = tube_end_on(q, hh, rr, c.dot(h));
+        let y = across * (side * r / (q - rr).max(0.5 * q).max(1e-300).sqrt());
         let quad = [c + h + y, c - h + y, c - h - y, c + h - y];
         let (ends, starts) = (sphere(c + h), sphere(c - h));
+        let (end_share, start_share) = (0.5 + near, 0.5 - near);
         [
-            ls.ltc.polygon_form_factor(&quad) + 0.5 * (ends[0] + starts[0]),
-            ld.ltc.polygon_form_factor(&quad) + 0.5 * (ends[1] + starts[1]),
+            ls.ltc.polygon_form_factor(&quad) + end_share * ends[0] + start_share * starts[0],
+            ld.ltc.polygon_form_factor(&quad) + end_share * ends[1] + start_share * starts[1],
         ]
     };
     let table = FormFactorTable::renderer();
     (k.luminance * table.horizon_clipped(spec), k.luminance * table.horizon_clipped(diff))
+}
+
+/// Returns how a tube's point sees its ends, for a point at |c × h|² = `q` (`hh` = |h|², `rr` =
+/// r² hh, `ch` = c·h): the factor on its rectangle's width, and what the near cap's share of its
+/// sphere gains over ½ and the far one's loses (+ for the end at c + h, − for the start). Beyond
+/// an end, within the cylinder's extension (the point's distance to the axis d ≤ r), the point
+/// sees the near cap whole, the cylinder and the far cap behind it: (0, ½); where it sees the
+/// cylinder's side, (1, 0). Between, the end-on part is the product of two ramps, one linear in d²
+/// from d = r to r √3, one linear in the distance a beyond the end from 0 to r, so that nothing
+/// jumps at the end's plane (the twin of `ltc_tube_end_on`).
+fn tube_end_on(q: f64, hh: f64, rr: f64, ch: f64) -> (f64, f64) {
+    let across = ((q - rr) / (2.0 * rr).max(1e-300)).clamp(0.0, 1.0);
+    let beyond = ((ch.abs() - hh) / rr.max(1e-300).sqrt()).clamp(0.0, 1.0);
+    let end_on = beyond * (1.0 - across);
+    (1.0 - end_on, if ch < 0.0 { 0.5 } else { -0.5 } * end_on)
 }
 
 /// Computes the specular and diffuse radiance of a sphere or tube light at a surface point by the
@@ -650,11 +672,12 @@ mod tests {
 
     /// The sphere's diffuse lobe by [`cone_form_factor`] against the disk integral it stands for, per
     /// roughness, over views and spheres of every size all over the hemisphere (docs/method.md
-    /// §10): within relL1 0.01; and the same cone for the specular lobe would not be.
+    /// §10): within relL1 0.01; and the same cone for the specular lobe would not be (more than
+    /// 0.1 off below roughness 0.6; above it the lobe is broad enough for either).
     #[test]
     fn the_jacobian_cone_holds_the_diffuse_lobe_of_a_sphere() {
         let table = FormFactorTable::renderer();
-        for (lobe, bound) in [(Lobe::Diffuse, 0.01), (Lobe::Specular, f64::INFINITY)] {
+        for lobe in [Lobe::Diffuse, Lobe::Specular] {
             let t = embedded_table(lobe);
             for roughness in [0.0, 0.05, 0.2, 0.5, 1.0] {
                 let (mut num, mut den) = (0.0, 0.0);
@@ -680,8 +703,10 @@ mod tests {
                 }
                 let e = num / den;
                 println!("{lobe:?}, roughness {roughness}: relL1 {e:.4}");
-                assert!(e <= bound, "{lobe:?}, roughness {roughness}: relL1 {e}");
-                if lobe == Lobe::Specular && roughness < 0.6 {
+                assert!(e.is_finite(), "{lobe:?}, roughness {roughness}: relL1 {e}");
+                if lobe == Lobe::Diffuse {
+                    assert!(e <= 0.01, "the diffuse lobe's cone is {e} off at roughness {roughness}");
+                } else if roughness < 0.6 {
                     assert!(e > 0.1, "the specular lobe's cone is {e} off: it could replace the disk");
                 }
             }
@@ -716,5 +741,67 @@ mod tests {
         // roughness 0 lies inside a large cone (|F| near 1), the two ways of writing P round
         // apart by up to ~2.5e-5 of |F| (the eigenvalue solver's own conditioning there).
         assert!(worst < 1e-4, "relative difference {worst}");
+    }
+
+    /// Below a hanging tube, on its axis and around it out to 8 radii: LTC within 3 % of the exact
+    /// BRDF, on a rough and on a glossy floor, for a short and a long tube; and beside a tube
+    /// lying just above the floor, where the point sees the cylinder's side, within 4 %. Within the cylinder's
+    /// extension the point sees the near cap whole and the rest hidden behind it; with half of
+    /// each cap, as from the side, it was 28 % dark 0.8 m below a tube of 0.4 m (45 % below one of
+    /// 2 m).
+    #[test]
+    fn a_point_beyond_a_tube_end_sees_its_near_cap_whole() {
+        let (spec, diff) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
+        for (length, radius) in [(0.4, 0.05), (2.0, 0.05)] {
+            let tube = CapsuleLight {
+                centre: DVec3::new(0.0, 0.0, 0.8 + radius + 0.5 * length),
+                half_axis: DVec3::new(0.0, 0.0, 0.5 * length),
+                radius,
+                luminance: DVec3::ONE,
+            };
+            for roughness in [0.8, 0.3] {
+                for offset in [0.0, 0.02, 0.05, 0.07, 0.1, 0.2, 0.4] {
+                    let s = SurfacePoint {
+                        position: DVec3::new(offset, 0.0, 0.0),
+                        normal: DVec3::Z,
+                        view: DVec3::new(0.6, 0.0, 0.8),
+                        material: Material { base_color: DVec3::splat(0.8), metallic: 0.0, roughness },
+                        emissive: DVec3::ZERO,
+                    };
+                    let total = |(a, b): (DVec3, DVec3)| (a + b).x;
+                    let ltc = total(shade_capsule_ltc(&s, &tube, &spec, &diff));
+                    let exact = total(shade_capsule_brdf(&s, &tube, 96));
+                    let e = (ltc - exact).abs() / exact;
+                    println!("length {length}, roughness {roughness}, {offset} m off the axis: {ltc:.5} vs {exact:.5} ({e:.4})");
+                    assert!(
+                        e <= 0.03,
+                        "length {length}, roughness {roughness}, {offset} m off: {ltc} vs {exact}"
+                    );
+                }
+            }
+        }
+        // Beside a tube lying close above the floor (the axis 1.3 r above the point, where the
+        // point sees the cylinder's side, not an end), along it and near an end.
+        let tube = CapsuleLight {
+            centre: DVec3::new(0.0, 0.0, 0.065),
+            half_axis: DVec3::new(0.2, 0.0, 0.0),
+            radius: 0.05,
+            luminance: DVec3::ONE,
+        };
+        for x in [0.0, 0.15, 0.19] {
+            let s = SurfacePoint {
+                position: DVec3::new(x, 0.0, 0.0),
+                normal: DVec3::Z,
+                view: DVec3::new(0.6, 0.0, 0.8),
+                material: Material { base_color: DVec3::splat(0.8), metallic: 0.0, roughness: 0.8 },
+                emissive: DVec3::ZERO,
+            };
+            let total = |(a, b): (DVec3, DVec3)| (a + b).x;
+            let ltc = total(shade_capsule_ltc(&s, &tube, &spec, &diff));
+            let exact = total(shade_capsule_brdf(&s, &tube, 96));
+            let e = (ltc - exact).abs() / exact;
+            println!("beside, x = {x}: {ltc:.5} vs {exact:.5} ({e:.4})");
+            assert!(e <= 0.04, "beside the tube at x = {x}: {ltc} vs {exact}");
+        }
     }
 }
