@@ -4,27 +4,36 @@
 // naga_oil as `ltc_render::ltc` (ltc_render::composable). CPU twins: LtcTable::lookup in
 // ltc-fit/src/table.rs and ltc_render::cpu.
 //
-// The tables: one storage buffer, a header and both tables of N_R x N_T nodes, each node two
-// vec4 in interpolation form (m00, m02, m20', m22'), (magnitude, fresnel, 0, 0), flat index
-// a + N_R * t; row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored form);
-// then the horizon-clipped sphere of area lights, one vec4 per cell (ltc_horizon_clipped).
-// Its group and binding are the caller's: the shader defs LTC_TABLES_GROUP, LTC_TABLES_BINDING.
+// The tables: a storage buffer, a header and the horizon-clipped sphere of area lights, one vec4
+// per cell (ltc_horizon_clipped); and a texture array of both tables' N_R x N_T nodes in
+// interpolation form, the node of roughness a and angle t at texel (a, t), four layers: the
+// specular (m00, m02, m20', m22'), its (magnitude, fresnel, 0, 0), the diffuse table's two (from
+// LTC_DIFFUSE_LAYER); row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored
+// form). f32 texels, loaded without a sampler (a texel load is what a CPU adapter vectorizes; a
+// storage buffer's per-lane loads took lavapipe's one-light LTC pass from 9 to 16 ms). Their
+// group and bindings are the caller's: the shader defs LTC_TABLES_GROUP, LTC_TABLES_BINDING and
+// LTC_NODES_BINDING (ltc_render::TableSlot: the binding after the tables').
 #define_import_path ltc_render::ltc
 
 struct LtcTables {
-    // n_roughness, n_theta, specular_alpha_factored (1 or 0), diffuse offset in vec4s
+    // n_roughness, n_theta, specular_alpha_factored (1 or 0), the diffuse table's first layer
     dims: vec4<u32>,
     // alpha_min of the specular table, 0, 0, 0
     params: vec4<f32>,
-    // the horizon-clipped sphere's table (area lights, ltc_horizon_clipped): its first vec4,
+    // the horizon-clipped sphere's table (area lights, ltc_horizon_clipped): its first cell,
     // its nodes per axis (for other readers: the shader takes LTC_HORIZON_NODES), 0, 0
     form_factor: vec4<u32>,
-    nodes: array<vec4<f32>>,
+    cells: array<vec4<f32>>,
 }
 
 @group(#{LTC_TABLES_GROUP}) @binding(#{LTC_TABLES_BINDING}) var<storage, read> ltc_tables: LtcTables;
+@group(#{LTC_TABLES_GROUP}) @binding(#{LTC_NODES_BINDING}) var ltc_nodes: texture_2d_array<f32>;
 
 const LTC_PI: f32 = 3.14159265358979;
+
+// The first layer of the diffuse table's nodes in ltc_nodes (the header's dims.w; tested in
+// ltc_render::tables).
+const LTC_DIFFUSE_LAYER: u32 = 2u;
 
 // The horizon-clipped sphere's nodes per axis (ltc_fit::form_factor::FORM_FACTOR_TABLE_SIZE, the
 // table the renderer uploads; tested in ltc_render::tables).
@@ -43,10 +52,13 @@ struct LtcSample {
     fresnel: f32,
 }
 
-// Bilinear lookup of one table (base: its first vec4), at roughness r and view cosine c.
-fn ltc_lookup(base: u32, roughness: f32, cos_theta: f32, alpha_factored: bool) -> LtcSample {
-    let nr = ltc_tables.dims.x;
-    let nt = ltc_tables.dims.y;
+// Bilinear lookup of one table (layer: the layer of its M^-1 nodes, its magnitudes and Fresnel
+// terms the next), at roughness r and view cosine c. Its size is the texture's (the header's dims
+// say the same to other readers).
+fn ltc_lookup(layer: u32, roughness: f32, cos_theta: f32, alpha_factored: bool) -> LtcSample {
+    let size = textureDimensions(ltc_nodes);
+    let nr = size.x;
+    let nt = size.y;
     let r = clamp(roughness, 0.0, 1.0);
     let c = clamp(cos_theta, 0.0, 1.0);
     let u = clamp(r * f32(nr - 1u), 0.0, f32(nr - 1u));
@@ -55,14 +67,14 @@ fn ltc_lookup(base: u32, roughness: f32, cos_theta: f32, alpha_factored: bool) -
     let t0 = min(u32(floor(v)), nt - 2u);
     let fa = u - f32(a0);
     let ft = v - f32(t0);
-    let i00 = base + 2u * (a0 + nr * t0);
-    let i10 = i00 + 2u;
-    let i01 = i00 + 2u * nr;
-    let i11 = i01 + 2u;
-    let m_lo = mix(ltc_tables.nodes[i00], ltc_tables.nodes[i10], fa);
-    let m_hi = mix(ltc_tables.nodes[i01], ltc_tables.nodes[i11], fa);
-    let k_lo = mix(ltc_tables.nodes[i00 + 1u], ltc_tables.nodes[i10 + 1u], fa);
-    let k_hi = mix(ltc_tables.nodes[i01 + 1u], ltc_tables.nodes[i11 + 1u], fa);
+    let p00 = vec2<u32>(a0, t0);
+    let p10 = vec2<u32>(a0 + 1u, t0);
+    let p01 = vec2<u32>(a0, t0 + 1u);
+    let p11 = vec2<u32>(a0 + 1u, t0 + 1u);
+    let m_lo = mix(textureLoad(ltc_nodes, p00, layer, 0), textureLoad(ltc_nodes, p10, layer, 0), fa);
+    let m_hi = mix(textureLoad(ltc_nodes, p01, layer, 0), textureLoad(ltc_nodes, p11, layer, 0), fa);
+    let k_lo = mix(textureLoad(ltc_nodes, p00, layer + 1u, 0), textureLoad(ltc_nodes, p10, layer + 1u, 0), fa);
+    let k_hi = mix(textureLoad(ltc_nodes, p01, layer + 1u, 0), textureLoad(ltc_nodes, p11, layer + 1u, 0), fa);
     var m = mix(m_lo, m_hi, ft);
     let k = mix(k_lo, k_hi, ft);
     if alpha_factored {
@@ -79,7 +91,7 @@ fn ltc_specular(roughness: f32, cos_theta: f32) -> LtcSample {
 
 // The diffuse (Burley) LTC at perceptual roughness r.
 fn ltc_diffuse(roughness: f32, cos_theta: f32) -> LtcSample {
-    return ltc_lookup(ltc_tables.dims.w, roughness, cos_theta, false);
+    return ltc_lookup(LTC_DIFFUSE_LAYER, roughness, cos_theta, false);
 }
 
 // |M^-1| of an interpolated LTC.
@@ -227,7 +239,7 @@ fn ltc_horizon_clipped_polar(length: f32, cos_theta: f32) -> f32 {
     // The cell's index from the floors in f32 (exact below 2^24), one conversion.
     let iu = floor(u);
     let iv = floor(v);
-    let c = ltc_tables.nodes[ltc_tables.form_factor.x + u32(fma(iv, f32(n - 1u), iu))];
+    let c = ltc_tables.cells[ltc_tables.form_factor.x + u32(fma(iv, f32(n - 1u), iu))];
     let fu = u - iu;
     return len * mix(mix(c.x, c.y, fu), mix(c.z, c.w, fu), v - iv);
 }

@@ -30,7 +30,7 @@ fn a_coarse_fit_from_ltc_fit_renders_and_matches_the_cpu_twin() {
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
     let embedded = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
 
-    r.set_tables(&gpu.device, &spec, &diff).expect("tables of one size");
+    r.set_tables(&gpu.device, &gpu.queue, &spec, &diff).expect("tables of one size");
     r.render(&gpu.device, &gpu.queue, &gs, &scene.camera, &settings).expect("render");
     let coarse = r.read(&gpu.device, &gpu.queue, ltc_render::frame::RadianceTarget).expect("radiance");
     assert_ne!(embedded, coarse, "the fitted tables were not used");

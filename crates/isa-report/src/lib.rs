@@ -57,7 +57,7 @@ fn child_main() -> Result<(), String> {
         return Err(format!("the child got the adapter `{name}`, not RADV"));
     }
     let inputs = ltc_render::frame::FrameInputs::new(&gpu.device);
-    let tables = ltc_render::LtcGpuTables::embedded(&gpu.device);
+    let tables = ltc_render::LtcGpuTables::embedded(&gpu.device, &gpu.queue);
     eprintln!("{BEGIN}");
     let pass = ltc_render::LightingPass::new(&gpu.device, &inputs, &tables).map_err(|e| e.to_string())?;
     pass.prepare_all();

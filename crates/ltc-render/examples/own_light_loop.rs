@@ -2,7 +2,7 @@
 //! its own vertex and fragment shader, its own light buffer and its own loop over it, which
 //! imports the WGSL module `ltc_render::ltc` through naga_oil and shades the sphere grid.
 //!
-//! The tables sit where this renderer wants them (group 2, binding 5: its groups 0 and 1 are
+//! The tables sit where this renderer wants them (group 2, bindings 5 and 6: its groups 0 and 1 are
 //! its own camera, lights and per-draw data).
 //!
 //! Run with `cargo run --release -p ltc-render --example own_light_loop [-- out.png]`.
@@ -83,7 +83,7 @@ pub struct ForwardLtc {
 
 impl ForwardLtc {
     /// Composes the shader with the LTC module and builds the pipeline on `device`.
-    pub fn new(device: &wgpu::Device) -> anyhow::Result<Self> {
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> anyhow::Result<Self> {
         // 1. The LTC module and this renderer's shader, composed by naga_oil.
         let mut composer = Composer::default();
         composable::add_to(&mut composer, TABLES)
@@ -99,11 +99,17 @@ impl ForwardLtc {
             label: Some("own light loop"),
             source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module)),
         });
-        // 2. The tables, uploaded at the slot's binding; their layout goes at the slot's group.
+        // 2. The tables, uploaded at the slot's bindings; their layout goes at the slot's group.
         let spec = ltc_fit::embedded_table(ltc_fit::Lobe::Specular);
         let diff = ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse);
-        let tables =
-            LtcGpuTables::with_binding(device, &spec, &diff, TABLES.binding, wgpu::ShaderStages::FRAGMENT)?;
+        let tables = LtcGpuTables::with_binding(
+            device,
+            queue,
+            &spec,
+            &diff,
+            TABLES.binding,
+            wgpu::ShaderStages::FRAGMENT,
+        )?;
 
         let buffer = |binding, visibility, ty, has_dynamic_offset| wgpu::BindGroupLayoutEntry {
             binding,
@@ -309,7 +315,7 @@ fn main() -> anyhow::Result<()> {
     let scene = Scene::sphere_grid();
     let lights = scene.random_lights(7, 200);
     let size = (320, 240);
-    let renderer = ForwardLtc::new(&gpu.device)?;
+    let renderer = ForwardLtc::new(&gpu.device, &gpu.queue)?;
     let radiance = renderer.render(&gpu.device, &gpu.queue, &scene, &scene.camera, &lights, size)?;
     gpu.check()?;
     // A plain exposure and sRGB encoding, enough to look at.

@@ -16,8 +16,9 @@
 //! | `ltc_render::tonemap` | the display tone maps |
 //!
 //! Most renderers need `ltc_render::ltc` alone, with their own light loop. It is
-//! `shaders/ltc.wgsl` and declares one binding, the tables' storage buffer
-//! ([`crate::LtcGpuTables`]), at the [`TableSlot`] the caller picks, and these functions:
+//! `shaders/ltc.wgsl` and declares two bindings, the tables' storage buffer and their nodes'
+//! texture ([`crate::LtcGpuTables`]), at the [`TableSlot`] the caller picks (its binding and the
+//! one after it), and these functions:
 //!
 //! | function | what it is |
 //! |---|---|
@@ -191,8 +192,12 @@ fn fs(@builtin(position) frag: vec4<f32>, @location(0) p: vec3<f32>, @location(1
         ] {
             let bindings = compose_at(slot);
             assert_eq!(tables_binding(&bindings), (slot.group, slot.binding), "{bindings:?}");
-            // The module adds one binding and moves none of the host's.
-            assert_eq!(bindings.len(), 5, "{bindings:?}");
+            // The module adds two bindings, the nodes' after the tables', and moves none of the
+            // host's.
+            assert_eq!(bindings.len(), 6, "{bindings:?}");
+            let nodes =
+                bindings.iter().find(|(n, _, _)| n.starts_with("ltc_nodes")).map(|(_, g, b)| (*g, *b));
+            assert_eq!(nodes, Some((slot.group, slot.binding + 1)), "{bindings:?}");
             for (name, group, binding) in
                 [("view_position", 0, 0), ("lights", 0, 1), ("albedo", 0, 2), ("roughness", 1, 0)]
             {

@@ -123,7 +123,7 @@ impl Renderer {
         display_format: wgpu::TextureFormat,
         fetch: LightFetch,
     ) -> Result<Self, RenderError> {
-        let tables = LtcGpuTables::embedded(device);
+        let tables = LtcGpuTables::embedded(device, queue);
         let inputs = FrameInputs::new(device);
         let gbuffer_pass = GBufferPass::new(device)?;
         let assign_pass = LightAssignPass::new(device, &inputs)?;
@@ -242,15 +242,16 @@ impl Renderer {
         self.lighting_pass.area_light_samples()
     }
 
-    /// Shades with other tables than the embedded ones (e.g. a fit of another resolution);
-    /// pipelines are kept. Both tables must have one size.
+    /// Shades with other tables than the embedded ones (e.g. a fit of another resolution),
+    /// uploaded through `queue`; pipelines are kept. Both tables must have one size.
     pub fn set_tables(
         &mut self,
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         specular: &ltc_fit::LtcTable,
         diffuse: &ltc_fit::LtcTable,
     ) -> Result<(), RenderError> {
-        Ok(self.tables.replace(device, specular, diffuse)?)
+        Ok(self.tables.replace(device, queue, specular, diffuse)?)
     }
 
     fn frame(&self) -> Frame<'_> {

@@ -329,7 +329,7 @@ mod tests {
         mirrors!(GridUniform, Lighting, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
         mirrors!(GridUniform, LightAssign, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
         mirrors!(ClusterStatsRaw, LightAssign, "ClusterStats", [total, max_count, overflow, capacity]);
-        // The tables' header, then the nodes (a runtime-sized array) right after it.
+        // The tables' header, then the horizon table's cells (a runtime-sized array) right after it.
         let (_, members) = wgsl_struct(Lighting, "LtcTables");
         let header = std::mem::size_of::<crate::tables::LtcTablesHeader>() as u32;
         assert_eq!(
@@ -341,7 +341,7 @@ mod tests {
                     "form_factor".to_string(),
                     std::mem::offset_of!(crate::tables::LtcTablesHeader, form_factor) as u32
                 ),
-                ("nodes".to_string(), header),
+                ("cells".to_string(), header),
             ]
         );
         mirrors!(ResolveUniform, Resolve, "Resolve", [flags, params]);

@@ -1,7 +1,12 @@
-//! The LTC tables on the GPU: one storage buffer holding a header, both tables in
-//! interpolation form and the horizon-clipped sphere's table of area lights
-//! ([`ltc_fit::form_factor::FormFactorTable`]) (`LtcTables` in `shaders/ltc.wgsl`), bound at a
-//! [`TableSlot`] of the caller's choosing.
+//! The LTC tables on the GPU, bound at a [`TableSlot`] of the caller's choosing: a storage buffer
+//! holding a header and the horizon-clipped sphere's table of area lights
+//! ([`ltc_fit::form_factor::FormFactorTable`]) (`LtcTables` in `shaders/ltc.wgsl`) at the slot's
+//! binding, and both tables' nodes in interpolation form as a texture array (`ltc_nodes`) at the
+//! binding after it. The nodes are texels, not storage-buffer entries, because a texel load is
+//! what a CPU adapter vectorizes: on lavapipe the brute-force LTC pass with one light took
+//! 15.6–16.2 ms with them in the buffer and 9.0–9.3 ms as texels (`docs/measurements.md`,
+//! 2026-12-22); on a GPU they cost about alike (the ISA report's set-up per pixel: navi31 227 →
+//! 223 VALU-cycles, vega10 235 → 253).
 
 use ltc_fit::form_factor::FormFactorTable;
 use ltc_fit::{Interpolation, LtcTable};
@@ -13,18 +18,19 @@ use wgpu::util::DeviceExt;
 pub(crate) struct LtcTablesHeader {
     pub(crate) dims: [u32; 4],
     pub(crate) params: [f32; 4],
-    /// The horizon-clipped sphere's table (area lights): its first vec4 among the nodes, its
+    /// The horizon-clipped sphere's table (area lights): its first vec4 among the cells (0), its
     /// nodes per axis, 0, 0.
     pub(crate) form_factor: [u32; 4],
 }
 
 /// Where a shader finds the LTC tables: the group and binding of `ltc_tables` in the WGSL module
 /// `ltc_render::ltc` (`shaders/ltc.wgsl`), given to it as the shader defs `LTC_TABLES_GROUP` and
-/// `LTC_TABLES_BINDING`.
+/// `LTC_TABLES_BINDING`; the tables' nodes (`ltc_nodes`) take the binding after it,
+/// `LTC_NODES_BINDING`, so a slot uses two bindings of its group.
 ///
 /// ```
 /// let slot = ltc_render::TableSlot { group: 2, binding: 5 };
-/// assert_eq!(slot.shader_defs(), [("LTC_TABLES_GROUP", 2), ("LTC_TABLES_BINDING", 5)]);
+/// assert_eq!(slot.shader_defs(), [("LTC_TABLES_GROUP", 2), ("LTC_TABLES_BINDING", 5), ("LTC_NODES_BINDING", 6)]);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct TableSlot {
@@ -38,35 +44,42 @@ impl TableSlot {
     /// The slot of the crate's own lighting and resolve passes.
     pub const RENDERER: TableSlot = TableSlot { group: 1, binding: 0 };
 
-    /// Returns the shader defs that place the module's binding here, by name.
-    pub fn shader_defs(self) -> [(&'static str, u32); 2] {
-        [("LTC_TABLES_GROUP", self.group), ("LTC_TABLES_BINDING", self.binding)]
+    /// Returns the shader defs that place the module's two bindings here, by name.
+    pub fn shader_defs(self) -> [(&'static str, u32); 3] {
+        [
+            ("LTC_TABLES_GROUP", self.group),
+            ("LTC_TABLES_BINDING", self.binding),
+            ("LTC_NODES_BINDING", self.binding + 1),
+        ]
     }
 }
 
-/// Both LTC tables uploaded once into one storage buffer, with a bind group layout and bind
-/// group that hold it alone at one binding.
+/// Both LTC tables uploaded once, a storage buffer (header, horizon table) and a texture array
+/// (the nodes), with a bind group layout and bind group that hold them alone at a binding and
+/// the one after it.
 ///
-/// To add the tables to a bind group of your own instead, put
-/// [`LtcGpuTables::layout_entry`] in its layout and [`LtcGpuTables::buffer`] in the group.
+/// To add the tables to a bind group of your own instead, put [`LtcGpuTables::layout_entries`]
+/// in its layout and [`LtcGpuTables::buffer`] and [`LtcGpuTables::nodes`] in the group.
 ///
 /// ```no_run
 /// # let gpu = ltc_render::GpuContext::new()?;
 /// # let device = &gpu.device;
-/// // The tables at binding 5 of their own group, read by fragment shaders.
+/// // The tables at bindings 5 and 6 of their own group, read by fragment shaders.
 /// let spec = ltc_fit::embedded_table(ltc_fit::Lobe::Specular);
 /// let diff = ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse);
-/// let tables = ltc_render::LtcGpuTables::with_binding(device, &spec, &diff, 5, wgpu::ShaderStages::FRAGMENT)?;
+/// let tables =
+///     ltc_render::LtcGpuTables::with_binding(device, &gpu.queue, &spec, &diff, 5, wgpu::ShaderStages::FRAGMENT)?;
 /// // ... create the pipeline layout with &tables.layout at the group of your TableSlot, then
 /// // pass.set_bind_group(slot.group, &tables.bind_group, &[]);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub struct LtcGpuTables {
-    /// The layout of a group holding the tables alone at their binding.
+    /// The layout of a group holding the tables alone at their two bindings.
     pub layout: wgpu::BindGroupLayout,
     /// That group.
     pub bind_group: wgpu::BindGroup,
     buffer: wgpu::Buffer,
+    nodes: wgpu::TextureView,
     binding: u32,
 }
 
@@ -86,27 +99,30 @@ pub struct TableSizeMismatch {
 impl LtcGpuTables {
     /// Uploads the tables the crate embeds ([`ltc_fit::embedded_table`]) at the renderer's own
     /// slot ([`TableSlot::RENDERER`]), for compute and fragment shaders.
-    pub fn embedded(device: &wgpu::Device) -> Self {
+    pub fn embedded(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
         let spec = ltc_fit::embedded_table(ltc_fit::Lobe::Specular);
         let diff = ltc_fit::embedded_table(ltc_fit::Lobe::Diffuse);
         // One fit wrote both embedded tables; the crate's tests check their sizes.
-        Self::new(device, &spec, &diff).expect("the embedded tables have one size")
+        Self::new(device, queue, &spec, &diff).expect("the embedded tables have one size")
     }
 
     /// Uploads a specular and a diffuse table of the same size at the renderer's own slot.
     pub fn new(
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         specular: &LtcTable,
         diffuse: &LtcTable,
     ) -> Result<Self, TableSizeMismatch> {
         let vis = wgpu::ShaderStages::COMPUTE | wgpu::ShaderStages::FRAGMENT;
-        Self::with_binding(device, specular, diffuse, TableSlot::RENDERER.binding, vis)
+        Self::with_binding(device, queue, specular, diffuse, TableSlot::RENDERER.binding, vis)
     }
 
     /// Uploads a specular and a diffuse table of the same size, for shaders that import the
-    /// module with `binding` as their slot's binding, in the stages `visibility`.
+    /// module with `binding` as their slot's binding (the nodes at `binding + 1`), in the stages
+    /// `visibility`.
     pub fn with_binding(
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         specular: &LtcTable,
         diffuse: &LtcTable,
         binding: u32,
@@ -114,49 +130,75 @@ impl LtcGpuTables {
     ) -> Result<Self, TableSizeMismatch> {
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ltc tables"),
-            entries: &[Self::layout_entry(binding, visibility)],
+            entries: &Self::layout_entries(binding, visibility),
         });
         let buffer = upload(device, specular, diffuse)?;
-        let bind_group = bind(device, &layout, &buffer, binding);
-        Ok(Self { layout, bind_group, buffer, binding })
+        let nodes = upload_nodes(device, queue, specular, diffuse);
+        let bind_group = bind(device, &layout, &buffer, &nodes, binding);
+        Ok(Self { layout, bind_group, buffer, nodes, binding })
     }
 
-    /// Returns the layout entry of the tables at `binding`, for a bind group layout of your own.
+    /// Returns the layout entries of the tables at `binding` and of their nodes at `binding + 1`,
+    /// for a bind group layout of your own.
     ///
     /// ```
-    /// let e = ltc_render::LtcGpuTables::layout_entry(3, wgpu::ShaderStages::FRAGMENT);
-    /// assert_eq!(e.binding, 3);
+    /// let [buffer, nodes] = ltc_render::LtcGpuTables::layout_entries(3, wgpu::ShaderStages::FRAGMENT);
+    /// assert_eq!((buffer.binding, nodes.binding), (3, 4));
     /// ```
-    pub fn layout_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    pub fn layout_entries(binding: u32, visibility: wgpu::ShaderStages) -> [wgpu::BindGroupLayoutEntry; 2] {
+        [Self::buffer_layout_entry(binding, visibility), Self::nodes_layout_entry(binding + 1, visibility)]
+    }
+
+    fn buffer_layout_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
         wgpu::BindGroupLayoutEntry {
             binding,
             visibility,
             ty: wgpu::BindingType::Buffer {
                 ty: wgpu::BufferBindingType::Storage { read_only: true },
                 has_dynamic_offset: false,
-                // The header and at least one node.
-                min_binding_size: wgpu::BufferSize::new(
-                    (std::mem::size_of::<LtcTablesHeader>() + 4 * ltc_fit::table::GPU_NODE_FLOATS) as u64,
-                ),
+                // The header and at least one cell.
+                min_binding_size: wgpu::BufferSize::new((std::mem::size_of::<LtcTablesHeader>() + 16) as u64),
             },
             count: None,
         }
     }
 
-    /// Returns the storage buffer holding the tables, for a bind group of your own.
+    fn nodes_layout_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+        wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                view_dimension: wgpu::TextureViewDimension::D2Array,
+                multisampled: false,
+            },
+            count: None,
+        }
+    }
+
+    /// Returns the storage buffer holding the tables' header and horizon table, for a bind
+    /// group of your own (at the slot's binding).
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
+    }
+
+    /// Returns the view of the tables' nodes, for a bind group of your own (at the slot's
+    /// binding + 1).
+    pub fn nodes(&self) -> &wgpu::TextureView {
+        &self.nodes
     }
 
     /// Replaces the tables (any size the fitter writes), keeping the layout the pipelines use.
     pub fn replace(
         &mut self,
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         specular: &LtcTable,
         diffuse: &LtcTable,
     ) -> Result<(), TableSizeMismatch> {
         self.buffer = upload(device, specular, diffuse)?;
-        self.bind_group = bind(device, &self.layout, &self.buffer, self.binding);
+        self.nodes = upload_nodes(device, queue, specular, diffuse);
+        self.bind_group = bind(device, &self.layout, &self.buffer, &self.nodes, self.binding);
         Ok(())
     }
 }
@@ -171,24 +213,18 @@ fn upload(
     if spec != diff {
         return Err(TableSizeMismatch { spec, diff });
     }
-    let spec_nodes = specular.interpolation_form();
-    let diff_nodes = diffuse.interpolation_form();
-    let diffuse_offset = (spec_nodes.len() * ltc_fit::table::GPU_NODE_FLOATS / 4) as u32;
-    let form_factor_offset = diffuse_offset + (diff_nodes.len() * ltc_fit::table::GPU_NODE_FLOATS / 4) as u32;
     let form_factor = FormFactorTable::renderer();
     let header = LtcTablesHeader {
         dims: [
             specular.n_roughness() as u32,
             specular.n_theta() as u32,
             u32::from(specular.interpolation() == Interpolation::AlphaFactored),
-            diffuse_offset,
+            DIFFUSE_LAYER,
         ],
         params: [specular.alpha_min() as f32, 0.0, 0.0, 0.0],
-        form_factor: [form_factor_offset, form_factor.size() as u32, 0, 0],
+        form_factor: [0, form_factor.size() as u32, 0, 0],
     };
     let mut contents: Vec<f32> = bytemuck::cast_slice(bytemuck::bytes_of(&header)).to_vec();
-    contents.extend(spec_nodes.iter().flatten());
-    contents.extend(diff_nodes.iter().flatten());
     contents.extend(form_factor.cells().iter().flatten());
     Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("ltc tables"),
@@ -201,12 +237,63 @@ fn bind(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     buffer: &wgpu::Buffer,
+    nodes: &wgpu::TextureView,
     binding: u32,
 ) -> wgpu::BindGroup {
     device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("ltc tables"),
         layout,
-        entries: &[wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }],
+        entries: &[
+            wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() },
+            wgpu::BindGroupEntry {
+                binding: binding + 1,
+                resource: wgpu::BindingResource::TextureView(nodes),
+            },
+        ],
+    })
+}
+
+/// The first layer of the diffuse table's nodes (`LTC_DIFFUSE_LAYER` in `ltc.wgsl`).
+const DIFFUSE_LAYER: u32 = 2;
+
+/// The nodes of both tables as a texture array of N_R × N_T texels (the texel of roughness node a
+/// and angle node t at (a, t)), four layers: the specular table's M⁻¹ entries (m00, m02, m20′,
+/// m22′), its magnitude and Fresnel (n_D, f_D, 0, 0), then the diffuse table's two. f32 texels,
+/// read without a sampler: the shader interpolates, as the CPU twin does.
+fn upload_nodes(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    specular: &LtcTable,
+    diffuse: &LtcTable,
+) -> wgpu::TextureView {
+    let (nr, nt) = (specular.n_roughness() as u32, specular.n_theta() as u32);
+    let mut texels: Vec<f32> = Vec::new();
+    for table in [specular, diffuse] {
+        let nodes = table.interpolation_form();
+        for half in 0..2 {
+            for n in &nodes {
+                texels.extend_from_slice(&n[4 * half..4 * half + 4]);
+            }
+        }
+    }
+    let texture = device.create_texture_with_data(
+        queue,
+        &wgpu::TextureDescriptor {
+            label: Some("ltc table nodes"),
+            size: wgpu::Extent3d { width: nr, height: nt, depth_or_array_layers: 4 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba32Float,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        bytemuck::cast_slice(&texels),
+    );
+    texture.create_view(&wgpu::TextureViewDescriptor {
+        dimension: Some(wgpu::TextureViewDimension::D2Array),
+        ..Default::default()
     })
 }
 
@@ -214,12 +301,17 @@ fn bind(
 mod tests {
     use super::*;
 
-    /// `ltc.wgsl` addresses the horizon-clipped sphere's table by a constant of its own
-    /// (`LTC_HORIZON_NODES`): it must be the size of the table the renderer uploads.
+    /// `ltc.wgsl` addresses the horizon-clipped sphere's table and the diffuse table's layers by
+    /// constants of its own (`LTC_HORIZON_NODES`, `LTC_DIFFUSE_LAYER`): they must be what the
+    /// renderer uploads.
     #[test]
-    fn the_shaders_horizon_table_size_is_the_uploaded_tables() {
+    fn the_shaders_table_constants_are_the_uploaded_tables() {
         let source = include_str!("../shaders/ltc.wgsl");
-        let constant = format!("const LTC_HORIZON_NODES: u32 = {}u;", FormFactorTable::renderer().size());
-        assert!(source.contains(&constant), "ltc.wgsl lacks `{constant}`");
+        for constant in [
+            format!("const LTC_HORIZON_NODES: u32 = {}u;", FormFactorTable::renderer().size()),
+            format!("const LTC_DIFFUSE_LAYER: u32 = {DIFFUSE_LAYER}u;"),
+        ] {
+            assert!(source.contains(&constant), "ltc.wgsl lacks `{constant}`");
+        }
     }
 }

@@ -23,7 +23,7 @@ fn a_forward_renderer_with_the_module_matches_the_deferred_ltc_pass() {
     let scene = Scene::sphere_grid();
     let lights = scene.random_lights(11, 96);
 
-    let forward = own_light_loop::ForwardLtc::new(&gpu.device).expect("the module composes");
+    let forward = own_light_loop::ForwardLtc::new(&gpu.device, &gpu.queue).expect("the module composes");
     let actual =
         forward.render(&gpu.device, &gpu.queue, &scene, &scene.camera, &lights, SIZE).expect("forward frame");
 

@@ -78,11 +78,19 @@ fn dispatch(gpu: &GpuContext, source: &str, cases: &[u8], count: usize, per_case
         ],
     });
     let tables = (source.contains("ltc_pixel") || source.contains("ltc_quad_integral")).then(|| {
-        let g = ltc_render::LtcGpuTables::embedded(&gpu.device);
+        let g = ltc_render::LtcGpuTables::embedded(&gpu.device, &gpu.queue);
+        // The derived layout holds the nodes (binding 1) only where the shader looks the LTCs up.
+        let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: g.buffer().as_entire_binding() }];
+        if source.contains("ltc_pixel") {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(g.nodes()),
+            });
+        }
         gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("tables"),
             layout: &pipeline.get_bind_group_layout(1),
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: g.buffer().as_entire_binding() }],
+            entries: &entries,
         })
     });
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
