@@ -744,14 +744,29 @@ mod tests {
     }
 
     /// Below a hanging tube, on its axis and around it out to 8 radii: LTC within 3 % of the exact
-    /// BRDF, on a rough and on a glossy floor, for a short and a long tube; and beside a tube
-    /// lying just above the floor, where the point sees the cylinder's side, within 4 %. Within the cylinder's
-    /// extension the point sees the near cap whole and the rest hidden behind it; with half of
-    /// each cap, as from the side, it was 28 % dark 0.8 m below a tube of 0.4 m (45 % below one of
-    /// 2 m).
+    /// BRDF, on a rough and on a glossy floor, for a short and a long tube; and within 4 % beside a
+    /// tube lying just above the floor, where the point sees the cylinder's side. Within the
+    /// cylinder's extension the point sees the near cap whole and the rest hidden behind it; with
+    /// half of each cap, as from the side, it was 28 % dark 0.8 m below a tube of 0.4 m (45 %
+    /// below one of 2 m).
     #[test]
     fn a_point_beyond_a_tube_end_sees_its_near_cap_whole() {
         let (spec, diff) = (embedded_table(Lobe::Specular), embedded_table(Lobe::Diffuse));
+        // The red radiance by LTC and by the exact BRDF (96² cells) at a point of an upward-facing
+        // floor of `roughness`, and their relative difference.
+        let against_brdf = |tube: &CapsuleLight, position: DVec3, roughness: f64| {
+            let s = SurfacePoint {
+                position,
+                normal: DVec3::Z,
+                view: DVec3::new(0.6, 0.0, 0.8),
+                material: Material { base_color: DVec3::splat(0.8), metallic: 0.0, roughness },
+                emissive: DVec3::ZERO,
+            };
+            let total = |(a, b): (DVec3, DVec3)| (a + b).x;
+            let ltc = total(shade_capsule_ltc(&s, tube, &spec, &diff));
+            let exact = total(shade_capsule_brdf(&s, tube, 96));
+            (ltc, exact, (ltc - exact).abs() / exact)
+        };
         for (length, radius) in [(0.4, 0.05), (2.0, 0.05)] {
             let tube = CapsuleLight {
                 centre: DVec3::new(0.0, 0.0, 0.8 + radius + 0.5 * length),
@@ -761,17 +776,7 @@ mod tests {
             };
             for roughness in [0.8, 0.3] {
                 for offset in [0.0, 0.02, 0.05, 0.07, 0.1, 0.2, 0.4] {
-                    let s = SurfacePoint {
-                        position: DVec3::new(offset, 0.0, 0.0),
-                        normal: DVec3::Z,
-                        view: DVec3::new(0.6, 0.0, 0.8),
-                        material: Material { base_color: DVec3::splat(0.8), metallic: 0.0, roughness },
-                        emissive: DVec3::ZERO,
-                    };
-                    let total = |(a, b): (DVec3, DVec3)| (a + b).x;
-                    let ltc = total(shade_capsule_ltc(&s, &tube, &spec, &diff));
-                    let exact = total(shade_capsule_brdf(&s, &tube, 96));
-                    let e = (ltc - exact).abs() / exact;
+                    let (ltc, exact, e) = against_brdf(&tube, DVec3::new(offset, 0.0, 0.0), roughness);
                     println!("length {length}, roughness {roughness}, {offset} m off the axis: {ltc:.5} vs {exact:.5} ({e:.4})");
                     assert!(
                         e <= 0.03,
@@ -789,17 +794,7 @@ mod tests {
             luminance: DVec3::ONE,
         };
         for x in [0.0, 0.15, 0.19] {
-            let s = SurfacePoint {
-                position: DVec3::new(x, 0.0, 0.0),
-                normal: DVec3::Z,
-                view: DVec3::new(0.6, 0.0, 0.8),
-                material: Material { base_color: DVec3::splat(0.8), metallic: 0.0, roughness: 0.8 },
-                emissive: DVec3::ZERO,
-            };
-            let total = |(a, b): (DVec3, DVec3)| (a + b).x;
-            let ltc = total(shade_capsule_ltc(&s, &tube, &spec, &diff));
-            let exact = total(shade_capsule_brdf(&s, &tube, 96));
-            let e = (ltc - exact).abs() / exact;
+            let (ltc, exact, e) = against_brdf(&tube, DVec3::new(x, 0.0, 0.0), 0.8);
             println!("beside, x = {x}: {ltc:.5} vs {exact:.5} ({e:.4})");
             assert!(e <= 0.04, "beside the tube at x = {x}: {ltc} vs {exact}");
         }
