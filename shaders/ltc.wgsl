@@ -10,7 +10,7 @@
 // specular (m00, m02, m20', m22'), its (magnitude, fresnel, 0, 0), the diffuse table's two (from
 // LTC_DIFFUSE_LAYER); row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored
 // form). f32 texels, loaded without a sampler (a texel load is what a CPU adapter vectorizes; a
-// storage buffer's per-lane loads took lavapipe's one-light LTC pass from 9 to 16 ms). Their
+// storage buffer's per-lane loads took lavapipe's one-light LTC pass from 7-8 to 14-16 ms). Their
 // group and bindings are the caller's: the shader defs LTC_TABLES_GROUP, LTC_TABLES_BINDING and
 // LTC_NODES_BINDING (ltc_render::TableSlot: the binding after the tables').
 #define_import_path ltc_render::ltc

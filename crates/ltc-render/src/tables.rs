@@ -4,7 +4,7 @@
 //! binding, and both tables' nodes in interpolation form as a texture array (`ltc_nodes`) at the
 //! binding after it. The nodes are texels, not storage-buffer entries, because a texel load is
 //! what a CPU adapter vectorizes: on lavapipe the brute-force LTC pass with one light took
-//! 15.6–16.2 ms with them in the buffer and 9.0–9.3 ms as texels (`docs/measurements.md`,
+//! 13.8–16.0 ms with them in the buffer and 7.1–8.0 ms as texels (`docs/measurements.md`,
 //! 2026-12-22); on a GPU they cost about alike (the ISA report's set-up per pixel: navi31 227 →
 //! 223 VALU-cycles, vega10 235 → 253).
 
