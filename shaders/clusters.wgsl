@@ -3,6 +3,8 @@
 // light's volume. Pure functions; no bindings.
 #define_import_path ltc_render::clusters
 
+#import ltc_render::constants::{CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z}
+
 struct ClusterGrid {
     // nx, ny, nz, number of clustered lights (those of the clustered types, first in the list)
     dims: vec4<u32>,
@@ -44,13 +46,19 @@ fn depth_slice(g: ClusterGrid, depth: f32) -> u32 {
     return min(u32(max(s, 0.0)), g.dims.z - 1u);
 }
 
-// The cluster of pixel p at view depth `depth`: the tile of the pixel's centre, as
-// light_cluster_box maps NDC to tiles.
-fn pixel_cluster(g: ClusterGrid, p: vec2<u32>, depth: f32) -> u32 {
-    let tile = (vec2<f32>(p) + 0.5) * g.slicing.xy;
-    let x = min(u32(tile.x), g.dims.x - 1u);
-    let y = min(u32(tile.y), g.dims.y - 1u);
-    return cluster_index(g, x, y, depth_slice(g, depth));
+// The cluster of pixel p at view depth `depth` in the grid of CLUSTERS_X x CLUSTERS_Y x
+// CLUSTERS_Z clusters whose pixel-to-cluster map is `map` (ClusterGrid.slicing, which the frame
+// uniform has too): the tile of the pixel's centre, as light_cluster_box maps NDC to tiles, and
+// the slice of depth_slice (a depth below the near plane is in slice 0). The lighting pass reads
+// the map from its frame uniform rather than the grid's storage buffer: on a CPU adapter each of
+// a storage buffer's values costs a load per lane (docs/measurements.md, 2026-12-22).
+fn pixel_cluster(map: vec4<f32>, p: vec2<u32>, depth: f32) -> u32 {
+    let tile = (vec2<f32>(p) + 0.5) * map.xy;
+    let x = min(u32(tile.x), CLUSTERS_X - 1u);
+    let y = min(u32(tile.y), CLUSTERS_Y - 1u);
+    let s = log2(max(depth, 1e-30)) * map.z - map.w;
+    let z = min(u32(max(s, 0.0)), CLUSTERS_Z - 1u);
+    return x + CLUSTERS_X * (y + CLUSTERS_Y * z);
 }
 
 // A conservative box of clusters around a light's sphere: min in xyz, max in the second vec;

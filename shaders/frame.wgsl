@@ -13,6 +13,9 @@ struct Frame {
     up: vec4<f32>,
     // width, height, orthographic (1) or perspective (0), 0
     size: vec4<u32>,
+    // The cluster grid's pixel-to-cluster map (ClusterGrid.slicing in clusters.wgsl), for the
+    // clustered loop's pixel_cluster.
+    cluster_map: vec4<f32>,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

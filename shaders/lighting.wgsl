@@ -94,7 +94,7 @@ fn pixel_lights(p: vec2<u32>, s: Surface) -> PixelLights {
     var lights: PixelLights;
     if LIGHT_LOOP == LOOP_CLUSTERED {
         let depth = dot(s.position - frame.camera_pos.xyz, frame.forward.xyz);
-        let c = lanes_cluster(pixel_cluster(grid, p, depth));
+        let c = lanes_cluster(pixel_cluster(frame.cluster_map, p, depth));
         let slots = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
         let cap = grid.limits.x;
         var first = cluster_offsets[cluster_slot(c, 0u, slots)];
@@ -224,6 +224,13 @@ fn shade_punctual_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: p
         if !lane_shades {
             return;
         }
+        // Each covered lane walks its own range, one light at a time: a CPU adapter runs every
+        // part of a loop's body at least once, whether or not a lane takes it, so the walk has
+        // one light's loads and term, not the grouped loop's five.
+        for (var i = lights.first; i < lights.end; i++) {
+            add_punctual_light(px, get_punctual_light(px, i, kind), kind, acc);
+        }
+        return;
     }
 #endif
     let first = lights.first;
@@ -492,10 +499,20 @@ fn light_pixel(p: vec2<u32>) {
         return;
     }
 #endif
-    // Brute force adds one batch per dispatch; the clustered loop adds once into cleared sums,
-    // with the number of lights it went through for the light-count view.
+    // The frame's first dispatch (the first batch, or the clustered list, with the first window of
+    // the area lights) writes the sums; the later ones add to them (brute force: one batch each),
+    // so that a frame of one dispatch never reads them (on a CPU adapter a storage-buffer load is
+    // one per lane). The clustered loop adds the number of lights it went through for the
+    // light-count view.
     let o = pixel_index(p);
     let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED && punctual);
-    sums[o] += vec4<f32>(acc.spec, 0.0);
-    sums[o + 1u] += vec4<f32>(acc.diff, tested);
+    let spec = vec4<f32>(acc.spec, 0.0);
+    let diff = vec4<f32>(acc.diff, tested);
+    if batch.first == 0u && batch.area_window.x == 0u {
+        sums[o] = spec;
+        sums[o + 1u] = diff;
+    } else {
+        sums[o] += spec;
+        sums[o + 1u] += diff;
+    }
 }

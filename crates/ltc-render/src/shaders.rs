@@ -150,6 +150,9 @@ pub fn constants() -> String {
     let mut add = |name: &str, value: u32| s.push_str(&format!("const {name}: u32 = {value}u;\n"));
     add("BATCH_SIZE", crate::frame::BATCH_SIZE);
     add("LANE_COUNT", LANE_COUNT);
+    add("CLUSTERS_X", crate::frame::CLUSTERS_X);
+    add("CLUSTERS_Y", crate::frame::CLUSTERS_Y);
+    add("CLUSTERS_Z", crate::frame::CLUSTERS_Z);
     add("LIGHT_TYPE_COUNT", LightType::COUNT as u32);
     add("LIGHT_CLUSTERED_TYPES", LightType::clustered_count() as u32);
     for (name, value) in crate::lights::wgsl_constants() {
@@ -323,7 +326,7 @@ mod tests {
         use crate::frame::{BatchUniform, ClusterStatsRaw, FrameUniform, GridUniform, ResolveUniform};
         use crate::passes::CameraUniform;
         use Entry::{GBuffer, LightAssign, Lighting, Resolve};
-        mirrors!(FrameUniform, Lighting, "Frame", [camera_pos, forward, right, up, size]);
+        mirrors!(FrameUniform, Lighting, "Frame", [camera_pos, forward, right, up, size, cluster_map]);
         mirrors!(crate::lights::GpuLight, Lighting, "Light", [position_range, intensity]);
         mirrors!(BatchUniform, Lighting, "Batch", [first, count, area_window, type_begin]);
         mirrors!(GridUniform, Lighting, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);

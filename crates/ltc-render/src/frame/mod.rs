@@ -29,8 +29,8 @@ pub use targets::{
     FrameTargets, GBuffer, PixelSums, BASE_METALLIC_FORMAT, DEPTH_FORMAT, DISTANCE_FORMAT, EMISSIVE_FORMAT,
     NORMAL_ROUGHNESS_FORMAT, RADIANCE_FORMAT, RADIANCE_FORMAT_FALLBACK, SUM_BYTES_PER_PIXEL,
 };
+pub(crate) use uniforms::{cluster_map, slicing_near, ResolveUniform, Uploads};
 pub use uniforms::{FrameInputs, FrameUniform};
-pub(crate) use uniforms::{ResolveUniform, Uploads};
 
 /// What one frame's passes read and write.
 #[derive(Clone, Copy)]

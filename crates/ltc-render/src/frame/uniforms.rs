@@ -2,7 +2,7 @@
 //! how every per-frame uniform reaches the GPU *inside the command encoder*, so that frames
 //! recorded one after another into one encoder each see their own camera and settings.
 
-use super::{storage_entry, texture_entry, uniform_entry, GBuffer};
+use super::{storage_entry, texture_entry, uniform_entry, GBuffer, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
 use crate::Camera;
 use glam::Vec3;
 use wgpu::util::DeviceExt;
@@ -19,8 +19,11 @@ pub struct FrameUniform {
     pub right: [f32; 4],
     /// Up vector scaled by tan(fov/2).
     pub up: [f32; 4],
-    /// Width, height, 0, 0.
+    /// Width, height, orthographic (1) or perspective (0), 0.
     pub size: [u32; 4],
+    /// The cluster grid's pixel-to-cluster map: tiles per pixel in x and y, and the depth slice
+    /// as log2(depth) z − w (z, w), as the light assignment's grid has it.
+    pub cluster_map: [f32; 4],
 }
 
 impl FrameUniform {
@@ -39,8 +42,32 @@ impl FrameUniform {
             right: v4(b[1]),
             up: v4(b[2]),
             size: [width, height, u32::from(camera.is_orthographic()), 0],
+            cluster_map: cluster_map(camera, (width, height)),
         }
     }
+}
+
+/// The near plane of the cluster grid's exponential slices: the camera's, or for an orthographic
+/// camera whose near plane is at 0 a small positive one.
+pub(crate) fn slicing_near(camera: &Camera) -> f32 {
+    match camera.projection {
+        crate::Projection::Perspective => camera.near,
+        crate::Projection::Orthographic { .. } => camera.near.max(camera.far * 1e-4),
+    }
+}
+
+/// Returns the cluster grid's pixel-to-cluster map for a camera and frame size (`ClusterGrid.slicing`
+/// and `Frame.cluster_map`; `pixel_cluster` and `depth_slice` in `clusters.wgsl`): tiles per pixel
+/// in x and y, and the depth slice as log2(depth) z − w.
+pub(crate) fn cluster_map(camera: &Camera, size: (u32, u32)) -> [f32; 4] {
+    let near = slicing_near(camera);
+    let slices_per_log2 = CLUSTERS_Z as f32 / (camera.far / near).log2();
+    [
+        CLUSTERS_X as f32 / size.0 as f32,
+        CLUSTERS_Y as f32 / size.1 as f32,
+        slices_per_log2,
+        near.log2() * slices_per_log2,
+    ]
 }
 
 /// What every frame binds, made once per renderer: the bind group layouts of the frame's

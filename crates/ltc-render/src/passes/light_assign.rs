@@ -1,5 +1,8 @@
 use super::compute_pipeline;
-use crate::frame::{FrameInputs, GridUniform, LightSet, Uploads, CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
+use crate::frame::{
+    cluster_map, slicing_near, FrameInputs, GridUniform, LightSet, Uploads, CLUSTERS_X, CLUSTERS_Y,
+    CLUSTERS_Z,
+};
 use crate::shaders::Entry;
 use crate::{Camera, RenderError};
 
@@ -45,21 +48,14 @@ impl LightAssignPass {
         lights: &'a LightSet,
     ) {
         let aspect = size.0 as f32 / size.1 as f32;
-        // NDC = P00 x / depth (perspective) or P00 x (orthographic), and likewise for y; an
-        // orthographic near plane at 0 gets a small positive one for the exponential slices.
-        let (t, ortho, near) = match camera.projection {
-            crate::Projection::Perspective => ((0.5 * camera.fov_y).tan(), 0, camera.near),
-            crate::Projection::Orthographic { ymag, .. } => (ymag, 1, camera.near.max(camera.far * 1e-4)),
+        // NDC = P00 x / depth (perspective) or P00 x (orthographic), and likewise for y.
+        let (t, ortho) = match camera.projection {
+            crate::Projection::Perspective => ((0.5 * camera.fov_y).tan(), 0),
+            crate::Projection::Orthographic { ymag, .. } => (ymag, 1),
         };
+        let near = slicing_near(camera);
         let capacity = lights.cluster_capacity();
-        // The pixel-to-cluster map's factors (clusters.wgsl, pixel_cluster and depth_slice).
-        let slices_per_log2 = CLUSTERS_Z as f32 / (camera.far / near).log2();
-        let slicing = [
-            CLUSTERS_X as f32 / size.0 as f32,
-            CLUSTERS_Y as f32 / size.1 as f32,
-            slices_per_log2,
-            near.log2() * slices_per_log2,
-        ];
+        let slicing = cluster_map(camera, size);
         let grid = GridUniform {
             dims: [CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z, lights.clustered_len()],
             view: glam::Mat4::look_at_rh(camera.position, camera.target, glam::Vec3::Y).to_cols_array_2d(),
