@@ -82,6 +82,21 @@ struct PixelLights {
     ranges: array<IndexRange, LIGHT_TYPE_COUNT>,
 }
 
+// The range of cluster c's list that holds its lights of clustered type `kind` (a constant at
+// each call), as pixel_lights gives it.
+fn cluster_range(c: u32, kind: u32) -> IndexRange {
+    let slots = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
+    let cap = grid.limits.x;
+    let base = cluster_offsets[cluster_slot(c, 0u, slots)];
+    var first = base;
+    var end = base;
+    for (var k = 0u; k <= kind; k++) {
+        first = select(min(end, cap), base, k == 0u);
+        end += cluster_counts[cluster_slot(c, k, slots)];
+    }
+    return IndexRange(first, min(end, cap));
+}
+
 // Entry k of a type_begin table (Batch, ClusterGrid).
 fn type_begin_at(table: array<vec4<u32>, 2>, k: u32) -> u32 {
     return table[k / 4u][k % 4u];
@@ -211,24 +226,31 @@ const LIGHT_GROUP: u32 = 4u;
 fn shade_punctual_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: ptr<function, Sums>) {
 #ifdef LIGHT_LANES
     if lanes_fetch() {
-        // Every lane has the same range: brute force's batch, and in the clustered loop an
-        // unclustered type's lights or, where the covered pixels share a cluster, its list.
-        // The subgroup walks it once; otherwise each covered lane walks its own below.
-        let together = LIGHT_LOOP == LOOP_BRUTE_FORCE || kind >= LIGHT_CLUSTERED_TYPES || lanes_together;
-        if together {
+        // Brute force's batch and an unclustered type's lights are the same range in every lane:
+        // the subgroup walks it once.
+        if LIGHT_LOOP == LOOP_BRUTE_FORCE || kind >= LIGHT_CLUSTERED_TYPES {
             for (var i = lights.first; i < lights.end; i += LANE_COUNT) {
-                shade_lane_group(px, i, lights.end, kind, acc);
+                shade_lane_group(px, i, lights.end, kind, lane_shades, acc);
             }
             return;
         }
-        if !lane_shades {
-            return;
-        }
-        // Each covered lane walks its own range, one light at a time: a CPU adapter runs every
-        // part of a loop's body at least once, whether or not a lane takes it, so the walk has
-        // one light's loads and term, not the grouped loop's five.
-        for (var i = lights.first; i < lights.end; i++) {
-            add_punctual_light(px, get_punctual_light(px, i, kind), kind, acc);
+        // A clustered type: the subgroup walks each cluster of its covered lanes in turn, the
+        // least first, and the lanes of that cluster add its lights (Drobot 2017's wave-uniform
+        // walk, cluster by cluster): one walk where the pixels share a cluster, as most
+        // neighbours do. Walking a lane's own list instead costs a load per light and lane, and
+        // llvmpipe runs a loop as long as its longest lane.
+        var todo = lane_shades;
+        loop {
+            let c = subgroupMin(select(0xffffffffu, lane_cluster, todo));
+            if c == 0xffffffffu {
+                break;
+            }
+            let r = cluster_range(c, kind);
+            let mine = todo && lane_cluster == c;
+            for (var i = r.first; i < r.end; i += LANE_COUNT) {
+                shade_lane_group(px, i, r.end, kind, mine, acc);
+            }
+            todo = todo && lane_cluster != c;
         }
         return;
     }
@@ -300,10 +322,10 @@ fn shade_area_lights(px: ShadingPoint, lights: IndexRange, area_first: u32, kind
 // all the same, and one that each reads at its own index costs a gather per lane. There the
 // brute-force loop loads LANE_COUNT lights at once, light i + k in lane k, and hands each to
 // every lane with subgroupBroadcast: one load per light for the subgroup; so does the clustered
-// loop over a range that every covered lane of the subgroup has (their pixels share a cluster,
-// as most neighbours do; Drobot 2017's wave-uniform walk of a shared cluster). Every lane takes
-// part, also one whose pixel is not covered (it fetches, it adds nothing), so the broadcasts
-// run in uniform control flow.
+// loop, over each cluster of the subgroup's covered pixels in turn (most subgroups have one;
+// Drobot 2017's wave-uniform walk). Every lane takes part, also one whose pixel is not covered or
+// not in the cluster walked (it fetches, it adds nothing), so the broadcasts run in uniform
+// control flow.
 #ifdef LIGHT_LANES
 // This invocation's lane, whether its pixel is shaded, and whether the lane fetch is on (a
 // subgroup of LANE_COUNT lanes).
@@ -329,22 +351,22 @@ fn lanes_all(b: bool) -> bool {
     return subgroupAll(b);
 }
 
-// Whether the covered lanes' pixels share one cluster (the clustered loop). Some lane is
-// covered: a subgroup with none has returned (lanes_wanted).
-var<private> lanes_together: bool;
+// This lane's own cluster (the clustered loop), which shade_punctual_lights walks with the others'.
+var<private> lane_cluster: u32;
 
-// The cluster lane `lane_index` takes its lights from, cluster `c` its pixel's: where every
-// covered lane's pixel is in one cluster, that cluster for every lane (an uncovered one included,
-// so that all have its ranges); otherwise its own.
+// The cluster whose ranges lane `lane_index` takes (pixel_lights: the area lights' loops and the
+// light count), cluster `c` its pixel's: where every covered lane's pixel is in one cluster, that
+// cluster for every lane (an uncovered one included); otherwise its own. Some lane is covered: a
+// subgroup with none has returned (lanes_wanted).
 fn lanes_cluster(c: u32) -> u32 {
     if !lanes_fetch() {
         return c;
     }
+    lane_cluster = c;
     let none = 0xffffffffu;
     let lo = subgroupMin(select(none, c, lane_shades));
     let hi = subgroupMax(select(0u, c, lane_shades));
-    lanes_together = lo == hi;
-    return select(c, lo, lanes_together);
+    return select(c, lo, lo == hi);
 }
 
 // The light-list index lane `lane_index` loads for lights i .. i + LANE_COUNT of a range ending
@@ -359,40 +381,40 @@ fn lane_light_index(i: u32, end: u32, kind: u32) -> u32 {
 // A light handed to every lane by lane `k`: added where it reaches the point (subgroupBroadcast
 // takes a constant lane, so the eight calls are written out). The lane fetch serves the
 // punctual types, whose shape is its first vec4 (area lights take their own loop).
-fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32, acc: ptr<function, Sums>) {
+fn add_lane_light(px: ShadingPoint, light: Light, cone: vec4<f32>, kind: u32, shades: bool, acc: ptr<function, Sums>) {
     var l = test_punctual_light(px, light, LightShape(cone, vec4<f32>(0.0)), kind);
-    l.reaches = l.reaches && lane_shades;
+    l.reaches = l.reaches && shades;
     add_punctual_light(px, l, kind, acc);
 }
 
 // Lights i .. min(i + LANE_COUNT, end) of a range ending at `end` (i < end), one loaded per
 // lane, each broadcast. The range is the subgroup's, so the tests of the lights past its end
 // are uniform branches: a group that holds one light computes one.
-fn shade_lane_group(px: ShadingPoint, i: u32, end: u32, kind: u32, acc: ptr<function, Sums>) {
+fn shade_lane_group(px: ShadingPoint, i: u32, end: u32, kind: u32, shades: bool, acc: ptr<function, Sums>) {
     let index = lane_light_index(i, end, kind);
     let m = light_record(index);
     let c = light_shape(index, kind).a;
-    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), kind, acc);
+    add_lane_light(px, Light(subgroupBroadcast(m.position_range, 0u), subgroupBroadcast(m.intensity, 0u)), subgroupBroadcast(c, 0u), kind, shades, acc);
     if i + 1u < end {
-        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), kind, acc);
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 1u), subgroupBroadcast(m.intensity, 1u)), subgroupBroadcast(c, 1u), kind, shades, acc);
     }
     if i + 2u < end {
-        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), kind, acc);
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 2u), subgroupBroadcast(m.intensity, 2u)), subgroupBroadcast(c, 2u), kind, shades, acc);
     }
     if i + 3u < end {
-        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 3u), subgroupBroadcast(m.intensity, 3u)), subgroupBroadcast(c, 3u), kind, acc);
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 3u), subgroupBroadcast(m.intensity, 3u)), subgroupBroadcast(c, 3u), kind, shades, acc);
     }
     if i + 4u < end {
-        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 4u), subgroupBroadcast(m.intensity, 4u)), subgroupBroadcast(c, 4u), kind, acc);
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 4u), subgroupBroadcast(m.intensity, 4u)), subgroupBroadcast(c, 4u), kind, shades, acc);
     }
     if i + 5u < end {
-        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 5u), subgroupBroadcast(m.intensity, 5u)), subgroupBroadcast(c, 5u), kind, acc);
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 5u), subgroupBroadcast(m.intensity, 5u)), subgroupBroadcast(c, 5u), kind, shades, acc);
     }
     if i + 6u < end {
-        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 6u), subgroupBroadcast(m.intensity, 6u)), subgroupBroadcast(c, 6u), kind, acc);
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 6u), subgroupBroadcast(m.intensity, 6u)), subgroupBroadcast(c, 6u), kind, shades, acc);
     }
     if i + 7u < end {
-        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 7u), subgroupBroadcast(m.intensity, 7u)), subgroupBroadcast(c, 7u), kind, acc);
+        add_lane_light(px, Light(subgroupBroadcast(m.position_range, 7u), subgroupBroadcast(m.intensity, 7u)), subgroupBroadcast(c, 7u), kind, shades, acc);
     }
 }
 
@@ -407,7 +429,6 @@ fn lighting(
 ) {
     lane_index = lane;
     lanes_on = lanes == LANE_COUNT;
-    lanes_together = false;
     light_pixel(group.xy * 8u + vec2<u32>(local % 8u, local / 8u));
 }
 #else
