@@ -82,21 +82,6 @@ struct PixelLights {
     ranges: array<IndexRange, LIGHT_TYPE_COUNT>,
 }
 
-// The range of cluster c's list that holds its lights of clustered type `kind` (a constant at
-// each call), as pixel_lights gives it.
-fn cluster_range(c: u32, kind: u32) -> IndexRange {
-    let slots = select(1u, LIGHT_CLUSTERED_TYPES, OTHER_LIGHT_TYPES);
-    let cap = grid.limits.x;
-    let base = cluster_offsets[cluster_slot(c, 0u, slots)];
-    var first = base;
-    var end = base;
-    for (var k = 0u; k <= kind; k++) {
-        first = select(min(end, cap), base, k == 0u);
-        end += cluster_counts[cluster_slot(c, k, slots)];
-    }
-    return IndexRange(first, min(end, cap));
-}
-
 // Entry k of a type_begin table (Batch, ClusterGrid).
 fn type_begin_at(table: array<vec4<u32>, 2>, k: u32) -> u32 {
     return table[k / 4u][k % 4u];
@@ -245,8 +230,11 @@ fn shade_punctual_lights(px: ShadingPoint, lights: IndexRange, kind: u32, acc: p
             if c == 0xffffffffu {
                 break;
             }
-            let r = cluster_range(c, kind);
+            // The cluster's range of the type, from a lane of that cluster, whose own range
+            // pixel_lights loaded (lanes_cluster): no load of the cluster's count and offset again.
             let mine = todo && lane_cluster == c;
+            let holder = subgroupMin(select(LANE_COUNT, lane_index, mine));
+            let r = IndexRange(subgroupShuffle(lights.first, holder), subgroupShuffle(lights.end, holder));
             for (var i = r.first; i < r.end; i += LANE_COUNT) {
                 shade_lane_group(px, i, r.end, kind, mine, acc);
             }
