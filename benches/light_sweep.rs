@@ -583,6 +583,8 @@ fn plot(path: &std::path::Path, rows: &[Vec<PassTimes>], counts: &[usize], adapt
 criterion_group!(benches, sweep);
 
 fn main() {
+    // As the viewer and the CLI: on a CPU adapter the frame's memory stays in the process.
+    ltc_render::heap::keep_freed_memory();
     benches();
     // `cargo bench` passes --bench; under `cargo test` criterion runs in test mode and the
     // report (which needs real timings) is skipped.

@@ -49,6 +49,7 @@ mod error;
 pub mod frame;
 pub mod gltf;
 mod gpu;
+pub mod heap;
 pub mod lights;
 pub mod output;
 pub mod passes;

@@ -102,6 +102,8 @@ fn settings(a: &Args) -> Result<ViewSettings> {
 }
 
 fn main() -> Result<()> {
+    // Lavapipe frees and retakes its per-frame memory: keep it in the process (ltc_render::heap).
+    ltc_render::heap::keep_freed_memory();
     let args = Args::parse();
     let settings = settings(&args)?;
     let (w, h) = args

@@ -54,6 +54,7 @@ struct Args {
 }
 
 fn main() {
+    ltc_render::heap::keep_freed_memory();
     if let Err(e) = run(Args::parse()) {
         eprintln!("error: {e:#}");
         std::process::exit(1);
