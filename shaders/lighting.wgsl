@@ -342,8 +342,9 @@ fn lanes_all(b: bool) -> bool {
 // This lane's own cluster (the clustered loop), which shade_punctual_lights walks with the others'.
 var<private> lane_cluster: u32;
 
-// The cluster whose ranges lane `lane_index` takes (pixel_lights: the area lights' loops and the
-// light count), cluster `c` its pixel's: where every covered lane's pixel is in one cluster, that
+// The cluster whose ranges lane `lane_index` takes (pixel_lights: the area lights' loops, the
+// light count and the punctual types' walk, which takes each cluster's ranges from its lanes),
+// cluster `c` its pixel's: where every covered lane's pixel is in one cluster, that
 // cluster for every lane (an uncovered one included); otherwise its own. Some lane is covered: a
 // subgroup with none has returned (lanes_wanted).
 fn lanes_cluster(c: u32) -> u32 {

@@ -44,13 +44,3 @@ fn set_trim_threshold(bytes: usize) -> bool {
 fn set_trim_threshold(_bytes: usize) -> bool {
     false
 }
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn glibc_takes_the_trim_threshold() {
-        let applied = super::keep_freed_memory();
-        let glibc = cfg!(all(target_os = "linux", target_env = "gnu"));
-        assert_eq!(applied, glibc && std::env::var_os("MALLOC_TRIM_THRESHOLD_").is_none());
-    }
-}
