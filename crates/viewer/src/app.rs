@@ -305,6 +305,17 @@ impl ViewerApp {
             core.renderer.cluster_stats().filter(|_| culled || s.display == DisplayMode::LightCount)
         {
             ui.label(format!("clusters: {} light refs, at most {} in one", st.total, st.max_per_cluster));
+            let share = cluster_share(st.total, core.renderer.lights().len());
+            if culled && share >= CROWDED_CLUSTERS {
+                ui.colored_label(
+                    egui::Color32::from_rgb(255, 190, 90),
+                    format!(
+                        "a cluster holds {:.0} % of the lights on average: culling saves little here \
+                         (give the lights a range)",
+                        100.0 * share
+                    ),
+                );
+            }
         }
         time_plot(ui, &self.frame_times, &self.gpu_times);
         ui.horizontal(|ui| {
@@ -468,6 +479,24 @@ impl ViewerApp {
 
 /// Frames the time plot shows.
 const PLOT_FRAMES: usize = 240;
+
+/// The share of the lights an average cluster holds from which the panel says that culling saves
+/// little. With the ranges derived for the built-in scene's lights it is 98 % for 100 lights and
+/// 47 % for 1000, and the viewer's clustered frame took 2.1–8.4× brute force's on lavapipe
+/// (docs/measurements.md, 2026-12-22); with ranges of 0.35 m it is below 0.1 %.
+const CROWDED_CLUSTERS: f64 = 0.25;
+
+/// The share of `lights` lights that an average cluster of the grid holds, for `refs` light
+/// references in all (0 without lights).
+fn cluster_share(refs: u32, lights: usize) -> f64 {
+    let clusters = f64::from(
+        ltc_render::frame::CLUSTERS_X * ltc_render::frame::CLUSTERS_Y * ltc_render::frame::CLUSTERS_Z,
+    );
+    if lights == 0 {
+        return 0.0;
+    }
+    f64::from(refs) / (clusters * lights as f64)
+}
 
 /// Frame time and GPU time per pass over the last frames, in milliseconds: axes with units, a
 /// rolling window (the newest frame at 0), automatic scale, values on hover.

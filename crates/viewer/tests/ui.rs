@@ -45,6 +45,23 @@ fn switching_the_mode_changes_what_the_renderer_draws() {
 }
 
 #[test]
+fn the_panel_says_when_the_clusters_hold_most_lights() {
+    // Without ranges the clustered loop derives them, and the built-in scene's reach most clusters.
+    let clustered = ViewSettings { light_loop: ltc_render::LightLoop::Clustered, ..still() };
+    let mut h = harness(clustered.clone());
+    h.run_steps(3);
+    assert!(h.state().fatal.is_none(), "{:?}", h.state().fatal);
+    assert!(h.query_by_label_contains("culling saves little here").is_some(), "no hint for derived ranges");
+    let mut h = harness(ViewSettings { light_range: 0.35, ..clustered });
+    h.run_steps(3);
+    assert!(h.query_by_label_contains("light refs").is_some(), "no cluster statistics");
+    assert!(
+        h.query_by_label_contains("culling saves little here").is_none(),
+        "a hint for lights of range 0.35 m"
+    );
+}
+
+#[test]
 fn the_light_count_presets_change_the_light_buffer() {
     let mut h = harness(still());
     h.run_steps(2);
