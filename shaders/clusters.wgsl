@@ -40,25 +40,30 @@ fn cluster_slot(cluster: u32, kind: u32, slots: u32) -> u32 {
 }
 
 // Depth slice of a view depth (distance along the view axis), clamped to the grid: slices are
-// spaced exponentially, slice s starting at near (far / near)^(s / nz).
+// spaced exponentially, slice s starting at near (far / near)^(s / nz); a depth below the near
+// plane is in slice 0.
 fn depth_slice(g: ClusterGrid, depth: f32) -> u32 {
-    let s = log2(max(depth, g.proj.z)) * g.slicing.z - g.slicing.w;
-    return min(u32(max(s, 0.0)), g.dims.z - 1u);
+    return map_depth_slice(g.slicing, depth);
+}
+
+// depth_slice for the pixel-to-cluster map `map` (ClusterGrid.slicing) of the grid of CLUSTERS_Z
+// slices.
+fn map_depth_slice(map: vec4<f32>, depth: f32) -> u32 {
+    let s = log2(max(depth, 1e-30)) * map.z - map.w;
+    return min(u32(max(s, 0.0)), CLUSTERS_Z - 1u);
 }
 
 // The cluster of pixel p at view depth `depth` in the grid of CLUSTERS_X x CLUSTERS_Y x
 // CLUSTERS_Z clusters whose pixel-to-cluster map is `map` (ClusterGrid.slicing, which the frame
 // uniform has too): the tile of the pixel's centre, as light_cluster_box maps NDC to tiles, and
-// the slice of depth_slice (a depth below the near plane is in slice 0). The lighting pass reads
-// the map from its frame uniform rather than the grid's storage buffer: on a CPU adapter each of
-// a storage buffer's values costs a load per lane (docs/measurements.md, 2026-12-22).
+// the slice of depth_slice. The lighting pass reads the map from its frame uniform rather than
+// the grid's storage buffer: on a CPU adapter each of a storage buffer's values costs a load per
+// lane (docs/measurements.md, 2026-12-22).
 fn pixel_cluster(map: vec4<f32>, p: vec2<u32>, depth: f32) -> u32 {
     let tile = (vec2<f32>(p) + 0.5) * map.xy;
     let x = min(u32(tile.x), CLUSTERS_X - 1u);
     let y = min(u32(tile.y), CLUSTERS_Y - 1u);
-    let s = log2(max(depth, 1e-30)) * map.z - map.w;
-    let z = min(u32(max(s, 0.0)), CLUSTERS_Z - 1u);
-    return x + CLUSTERS_X * (y + CLUSTERS_Y * z);
+    return x + CLUSTERS_X * (y + CLUSTERS_Y * map_depth_slice(map, depth));
 }
 
 // A conservative box of clusters around a light's sphere: min in xyz, max in the second vec;
