@@ -11,7 +11,8 @@
 //! - Area lights by shape: a table per shape (rectangle, disk, sphere, tube) at 10, 100 and 1000
 //!   lights, brute force, LTC and the floor (BRDF mode up to 100), against as many point lights.
 //! - Clustered area lights: 2000 and 20,000 lights of derived range, the four area shapes alike
-//!   against as many point lights, LTC; each pass, and how each grows with the count.
+//!   against as many point lights, LTC; each pass, how each grows with the count, and how many
+//!   lights reach so much of the view that every pixel shades them (`ClusterStats::wide_lights`).
 //!
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
 //! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken), `LTC_SWEEP_SCENE=file.glb`
@@ -483,7 +484,7 @@ fn area_clustered(s: &mut Setup, frames: usize, timestamps: &mut bool, csv: &mut
     };
     let mut md = String::from(
         "\n## Clustered area lights: the four shapes alike, of derived range, LTC\n\n\
-         | lights | frame (ms) | G-buffer (ms) | assignment (ms) | lighting (ms) | resolve (ms) | light refs in clusters | most lights in a cluster |\n|---|---|---|---|---|---|---|---|\n",
+         | lights | frame (ms) | G-buffer (ms) | assignment (ms) | lighting (ms) | resolve (ms) | light refs in clusters | most lights in a cluster | lights at every pixel |\n|---|---|---|---|---|---|---|---|---|\n",
     );
     // (count, name, times) per set, in the order point, shapes at 2000, then at 20,000.
     let mut rows: Vec<(usize, &str, PassTimes)> = vec![];
@@ -498,14 +499,15 @@ fn area_clustered(s: &mut Setup, frames: usize, timestamps: &mut bool, csv: &mut
             let refs = s.renderer.cluster_stats().unwrap_or_default();
             csv.push_str(&csv_row(&format!("area-clustered-{}", name.replace(" + ", "-")), n, case.name, &t));
             md.push_str(&format!(
-                "| {n} {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} |\n",
+                "| {n} {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} | {} |\n",
                 t.total() * 1e3,
                 t.gbuffer * 1e3,
                 t.assign * 1e3,
                 t.lighting * 1e3,
                 t.resolve * 1e3,
                 refs.total,
-                refs.max_per_cluster
+                refs.max_per_cluster,
+                refs.wide_lights
             ));
             rows.push((n, name, t));
         }

@@ -1,6 +1,6 @@
 // The light-assignment pass: three dispatches that build exact per-cluster light lists of the
-// lights of the clustered types (lights/types.wgsl; directional lights are not clustered), each
-// cluster's list its lights of each type in type order (cluster_slot).
+// lights of the clustered types (lights/types.wgsl; directional lights are not clustered) but the
+// frame's wide lights, each cluster's list its lights of each type in type order (cluster_slot).
 //   1. cluster_count (one invocation per light): +1 on every cluster of the light's box;
 //   2. cluster_scan (one workgroup): exclusive prefix sum of the counts -> offsets, and the
 //      total, the largest count and a copy of the offsets as fill cursors;
@@ -22,7 +22,15 @@ struct ClusterStats {
 
 // Read as storage, as in lighting.wgsl (loop bounds from uniforms make lavapipe re-specialise
 // the shader at every dispatch).
-@group(0) @binding(0) var<storage, read> grid: ClusterGrid;
+// The grid, followed by one bit per clustered light, set for the frame's wide lights: those whose
+// box of clusters covers most of the grid, which the lighting pass shades at every pixel instead
+// of through the lists (frame/wide_lights.rs).
+struct AssignGrid {
+    grid: ClusterGrid,
+    wide: array<u32>,
+}
+
+@group(0) @binding(0) var<storage, read> assign_grid: AssignGrid;
 @group(0) @binding(1) var<storage, read> all_lights: array<Light>;
 @group(0) @binding(2) var<storage, read_write> counts: array<atomic<u32>>;
 @group(0) @binding(3) var<storage, read_write> offsets: array<u32>;
@@ -58,8 +66,8 @@ fn clustered_type_of(g: ClusterGrid, i: u32) -> u32 {
 // (a spot light's cone), that the shape touches (lights/types.wgsl).
 fn assign_light(i: u32, fill: bool) {
     // One copy of the grid for the whole visit (read from storage once, not per froxel).
-    let g = grid;
-    if i >= g.dims.w {
+    let g = assign_grid.grid;
+    if i >= g.dims.w || (assign_grid.wide[i / 32u] & (1u << (i % 32u))) != 0u {
         return;
     }
     let kind = clustered_type_of(g, i);
@@ -114,7 +122,7 @@ var<workgroup> partial: array<u32, SCAN_THREADS>;
 @compute @workgroup_size(256, 1, 1)
 fn cluster_scan(@builtin(local_invocation_id) lid: vec3<u32>) {
     // Whole clusters per thread (every slot), so `largest` is a cluster's total.
-    let clusters = grid_cluster_count(grid);
+    let clusters = grid_cluster_count(assign_grid.grid);
     let per = (clusters + SCAN_THREADS - 1u) / SCAN_THREADS;
     let slots = slots_per_cluster();
     let start = slots * lid.x * per;

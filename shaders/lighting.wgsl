@@ -50,6 +50,12 @@ struct Batch {
     // Where each type's lights begin within the batch (its lights are in type order), by type
     // code, followed by where they end (type_begin_at).
     type_begin: array<vec4<u32>, 2>,
+    // 1 for the frame's first dispatch (the first batch, or the clustered list, with the first
+    // window of the area lights), which writes the sums; 0 for the later ones, which add to them.
+    writes: u32,
+    // 1 where the dispatch adds the lights it went through to the light-count view's figure: the
+    // clustered loop's dispatches and the batches of its wide lights (every pixel shades those).
+    counts: u32,
 }
 
 @group(3) @binding(0) var<uniform> batch_lights: array<Light, BATCH_SIZE>;
@@ -509,16 +515,15 @@ fn light_pixel(p: vec2<u32>) {
         return;
     }
 #endif
-    // The frame's first dispatch (the first batch, or the clustered list, with the first window of
-    // the area lights) writes the sums; the later ones add to them (brute force: one batch each),
-    // so that a frame of one dispatch never reads them (on a CPU adapter a storage-buffer load is
-    // one per lane). The clustered loop adds the number of lights it went through for the
-    // light-count view.
+    // The frame's first dispatch writes the sums; the later ones add to them (brute force: one
+    // batch each; the clustered loop: its wide lights' batches), so that a frame of one dispatch
+    // never reads them (on a CPU adapter a storage-buffer load is one per lane). The clustered
+    // loop adds the number of lights it went through for the light-count view.
     let o = pixel_index(p);
-    let tested = select(0.0, f32(looped), LIGHT_LOOP == LOOP_CLUSTERED && punctual);
+    let tested = select(0.0, f32(looped), batch.counts != 0u && punctual);
     let spec = vec4<f32>(acc.spec, 0.0);
     let diff = vec4<f32>(acc.diff, tested);
-    if batch.first == 0u && batch.area_window.x == 0u {
+    if batch.writes != 0u {
         sums[o] = spec;
         sums[o + 1u] = diff;
     } else {

@@ -62,9 +62,63 @@ fn clustered_equals_brute_force_with_the_same_window() {
         let mut r = common::renderer(&gpu, (160, 96));
         r.set_lights(&gpu.device, &lights).expect("lights");
         for &mode in ShadingMode::ALL {
-            assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, name);
+            let stats = assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, name);
+            // The light that covers everything, at least, is shaded at every pixel; the small ones
+            // are listed.
+            assert!(stats.wide_lights >= 1 && stats.total > 0, "{name} {mode:?}: {stats:?}");
+            assert!((stats.wide_lights as usize) < lights.len() / 2, "{name} {mode:?}: {stats:?}");
         }
     }
+    gpu.check().expect("no validation error");
+}
+
+/// Lights of every type whose reach covers most of the view (ranges derived from their
+/// intensity, and none at all) are shaded at every pixel outside the cluster lists, in every mode
+/// (BRDF mode's windows of area lights included): the image equals brute force, and the
+/// light-count view counts them at every covered pixel.
+#[test]
+fn lights_that_reach_most_of_the_view_are_shaded_at_every_pixel_as_brute_force_shades_them() {
+    use ltc_render::{LightMix, LightType};
+    let gpu = gpu();
+    let scene = Scene::sphere_grid();
+    let gs = GpuScene::new(&gpu.device, &gpu.queue, &scene);
+    let mut r = common::renderer(&gpu, (96, 64));
+    let mix = LightMix::of(LightType::Point, 30)
+        .with(LightType::Spot, 10)
+        .with(LightType::Rect, 4)
+        .with(LightType::Disk, 4)
+        .with(LightType::Sphere, 4)
+        .with(LightType::Tube, 4)
+        .with(LightType::Directional, 1);
+    let mut lights: Vec<Light> = scene
+        .random_lights(21, mix)
+        .into_iter()
+        .map(|l| l.with_derived_range(DEFAULT_IRRADIANCE_CUTOFF))
+        .collect();
+    lights.push(Light::point(Vec3::new(0.0, 1.5, 0.0), Vec3::ONE, 0.5));
+    // And small ones, which stay in the lists.
+    lights.extend(scene.random_lights(22, 40).into_iter().map(|l| l.with_intensity(0.3).with_range(0.4)));
+    r.set_lights(&gpu.device, &lights).expect("lights");
+    let clustered = lights.iter().filter(|l| !l.is_directional()).count() as u32;
+    for &mode in ShadingMode::ALL {
+        let stats = assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, "wide");
+        assert!(stats.wide_lights > 10 && stats.wide_lights < clustered, "{mode:?}: {stats:?}");
+        assert_eq!(stats.wide_lights, r.light_set().wide_light_count());
+    }
+    let sums = r.read(&gpu.device, &gpu.queue, ltc_render::frame::SumsBuffer).expect("sums");
+    let g = r.read(&gpu.device, &gpu.queue, ltc_render::frame::GBufferTargets).expect("g-buffer");
+    let wide = r.light_set().wide_light_count();
+    let mut covered = 0;
+    for y in 0..g.height {
+        for x in 0..g.width {
+            if g.surface(x, y, &scene.camera).is_some() {
+                covered += 1;
+                let tested = sums[(x + y * g.width) as usize].lights_tested;
+                assert!(tested > wide, "pixel ({x}, {y}) tested {tested}, {wide} wide lights and a sun");
+            }
+        }
+    }
+    assert!(covered > 1000, "{covered} pixels covered");
     gpu.check().expect("no validation error");
 }
 

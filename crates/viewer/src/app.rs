@@ -305,13 +305,25 @@ impl ViewerApp {
             core.renderer.cluster_stats().filter(|_| culled || s.display == DisplayMode::LightCount)
         {
             ui.label(format!("clusters: {} light refs, at most {} in one", st.total, st.max_per_cluster));
-            let share = cluster_share(st.total, core.renderer.lights().len());
+            let warn = egui::Color32::from_rgb(255, 190, 90);
+            let lights = core.renderer.lights().len();
+            if culled && st.wide_lights > 0 {
+                ui.colored_label(
+                    warn,
+                    format!(
+                        "{} of {lights} lights reach most of the view: every pixel shades them, as \
+                         without culling (give the lights a range)",
+                        st.wide_lights
+                    ),
+                );
+            }
+            let share = cluster_share(st.total, lights.saturating_sub(st.wide_lights as usize));
             if culled && share >= CROWDED_CLUSTERS {
                 ui.colored_label(
-                    egui::Color32::from_rgb(255, 190, 90),
+                    warn,
                     format!(
-                        "a cluster holds {:.0} % of the lights on average: culling saves little here \
-                         (give the lights a range)",
+                        "a cluster holds {:.0} % of the listed lights on average: culling saves \
+                         little here (give the lights a range)",
                         100.0 * share
                     ),
                 );
@@ -480,10 +492,11 @@ impl ViewerApp {
 /// Frames the time plot shows.
 const PLOT_FRAMES: usize = 240;
 
-/// The share of the lights an average cluster holds from which the panel says that culling saves
-/// little. With the ranges derived for the built-in scene's lights it is 98 % for 100 lights and
-/// 47 % for 1000, and the viewer's clustered frame took 2.1–8.4× brute force's on lavapipe
-/// (docs/measurements.md, 2026-12-22); with ranges of 0.35 m it is below 0.1 %.
+/// The share of the listed lights (those in the cluster lists, not shaded at every pixel) an
+/// average cluster holds from which the panel says that culling saves little. With ranges of
+/// 0.35 m it is below 0.1 % in the built-in scene; the lights whose derived ranges reach most of
+/// the view are shaded at every pixel instead ([`ltc_render::ClusterStats::wide_lights`]), which
+/// the panel says too.
 const CROWDED_CLUSTERS: f64 = 0.25;
 
 /// The share of `lights` lights that an average cluster of the grid holds, for `refs` light

@@ -45,16 +45,18 @@ fn switching_the_mode_changes_what_the_renderer_draws() {
 }
 
 #[test]
-fn the_panel_says_when_the_clusters_hold_most_lights() {
-    // Without ranges the clustered loop derives them, and the built-in scene's reach most clusters.
+fn the_panel_says_when_lights_reach_most_of_the_view() {
+    // Without ranges the clustered loop derives them, and the built-in scene's reach most of it.
     let clustered = ViewSettings { light_loop: ltc_render::LightLoop::Clustered, ..still() };
     let mut h = harness(clustered.clone());
     h.run_steps(3);
     assert!(h.state().fatal.is_none(), "{:?}", h.state().fatal);
-    assert!(h.query_by_label_contains("culling saves little here").is_some(), "no hint for derived ranges");
+    let hint = "lights reach most of the view: every pixel shades them";
+    assert!(h.query_by_label_contains(hint).is_some(), "no hint for derived ranges");
     let mut h = harness(ViewSettings { light_range: 0.35, ..clustered });
     h.run_steps(3);
     assert!(h.query_by_label_contains("light refs").is_some(), "no cluster statistics");
+    assert!(h.query_by_label_contains(hint).is_none(), "a hint for lights of range 0.35 m");
     assert!(
         h.query_by_label_contains("culling saves little here").is_none(),
         "a hint for lights of range 0.35 m"

@@ -52,14 +52,89 @@ pub(crate) struct BatchUniform {
     /// where x is 0 ([`AreaWindows`]).
     pub(crate) area_window: [u32; 2],
     pub(crate) type_begin: [u32; TYPE_BEGIN_LEN],
+    /// 1 where the dispatch writes the sums (the frame's first), 0 where it adds to them.
+    pub(crate) writes: u32,
+    /// 1 where the dispatch adds its lights to the light-count view's figure (the clustered
+    /// loop's dispatches and its wide lights' batches), 0 for brute force.
+    pub(crate) counts: u32,
+    pub(crate) _pad: [u32; 2],
 }
 
 impl BatchUniform {
     /// The record with another window of the area lights.
     fn with_window(mut self, area_window: [u32; 2]) -> Self {
         self.area_window = area_window;
+        self.writes = u32::from(self.writes != 0 && area_window[0] == 0);
         self
     }
+}
+
+/// Which loop a light list's batch records serve.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Batches {
+    /// The brute-force loop over the whole list: its first dispatch writes the sums.
+    BruteForce,
+    /// The clustered loop's wide lights ([`super::wide_lights`]): after the clustered dispatch,
+    /// they add to the sums and to the light count.
+    Wide,
+}
+
+/// The batch records of `len` lights in type order (`begin` where each type begins): per batch,
+/// the whole batch, followed by a record per window of its area lights where it has more than one
+/// window; and per batch where its records begin and how many windows follow (0: none).
+fn batch_records(
+    begin: [u32; TYPE_BEGIN_LEN],
+    len: u32,
+    windows: AreaWindows,
+    role: Batches,
+) -> (Vec<BatchUniform>, Vec<(u32, u32)>) {
+    let area_of = |first: u32, count: u32| {
+        let [a, b] = [LightType::Rect as usize, LightType::Tube as usize + 1]
+            .map(|t| begin[t].saturating_sub(first).min(count));
+        b - a
+    };
+    let nbatches = len.div_ceil(BATCH_SIZE).max(1);
+    let mut records = Vec::new();
+    let mut starts = Vec::with_capacity(nbatches as usize);
+    for b in 0..nbatches {
+        let first = b * BATCH_SIZE;
+        let count = len.saturating_sub(first).min(BATCH_SIZE);
+        let record = BatchUniform {
+            first,
+            count,
+            area_window: [0, u32::MAX],
+            type_begin: begin.map(|at| at.saturating_sub(first).min(count)),
+            writes: u32::from(role == Batches::BruteForce && first == 0),
+            counts: u32::from(role == Batches::Wide),
+            _pad: [0; 2],
+        };
+        let n = windows.count_for(area_of(first, count));
+        starts.push((records.len() as u32, if n > 1 { n } else { 0 }));
+        records.push(record);
+        if n > 1 {
+            records.extend((0..n).map(|k| record.with_window(windows.window(k, n))));
+        }
+    }
+    (records, starts)
+}
+
+/// Records laid out `stride` bytes apart, as their dynamic offsets bind them.
+fn record_bytes(records: &[BatchUniform], stride: u64) -> Vec<u8> {
+    let size = std::mem::size_of::<BatchUniform>();
+    let mut bytes = vec![0u8; records.len() * stride as usize];
+    for (i, r) in records.iter().enumerate() {
+        let o = i * stride as usize;
+        bytes[o..o + size].copy_from_slice(bytemuck::bytes_of(r));
+    }
+    bytes
+}
+
+/// The records (byte offsets, `stride` apart) of batch `b`'s dispatches: the whole batch, or one
+/// per window of its area lights where `windowed` and it has several.
+fn dispatches_of(starts: &[(u32, u32)], b: usize, windowed: bool, stride: u64) -> impl Iterator<Item = u32> {
+    let (whole, n) = starts[b];
+    let (first, n) = if windowed && n > 1 { (whole + 1, n) } else { (whole, 1) };
+    (first..first + n).map(move |r| (u64::from(r) * stride) as u32)
 }
 
 /// How many of a pixel's area lights one lighting dispatch shades. On a GPU every dispatch
@@ -149,6 +224,33 @@ pub(crate) struct GridUniform {
     pub(crate) type_begin: [u32; TYPE_BEGIN_LEN],
 }
 
+impl GridUniform {
+    /// The grid of a frame: the camera's view and projection, the frame size, the clustered
+    /// lights' count and where each type begins, and the index list's capacity.
+    pub(crate) fn new(
+        camera: &crate::Camera,
+        size: (u32, u32),
+        clustered: u32,
+        type_begin: [u32; TYPE_BEGIN_LEN],
+        capacity: u32,
+    ) -> Self {
+        let aspect = size.0 as f32 / size.1 as f32;
+        // NDC = P00 x / depth (perspective) or P00 x (orthographic), and likewise for y.
+        let (t, ortho) = match camera.projection {
+            crate::Projection::Perspective => ((0.5 * camera.fov_y).tan(), 0),
+            crate::Projection::Orthographic { ymag, .. } => (ymag, 1),
+        };
+        Self {
+            dims: [CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z, clustered],
+            view: glam::Mat4::look_at_rh(camera.position, camera.target, glam::Vec3::Y).to_cols_array_2d(),
+            proj: [1.0 / (t * aspect), 1.0 / t, super::slicing_near(camera), camera.far],
+            limits: [capacity, size.0, size.1, ortho],
+            slicing: super::cluster_map(camera, size),
+            type_begin,
+        }
+    }
+}
+
 /// The assignment's statistics (`ClusterStats` in `light_assign.wgsl`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
@@ -170,11 +272,22 @@ pub struct ClusterStats {
     pub overflowed: bool,
     /// The index list's capacity when the frame was assigned.
     pub capacity: u32,
+    /// The lights that reached so much of the view that every pixel shaded them, outside the
+    /// cluster lists ([`LightSet::wide_light_count`]).
+    pub wide_lights: u32,
+}
+
+/// Bytes of the bits of `clustered` lights after the grid: whole 16-byte rows, as WGSL sizes a
+/// struct that ends in a runtime-sized array (at least one row).
+pub(crate) fn wide_bits_bytes(clustered: u32) -> u64 {
+    16 * u64::from(clustered.div_ceil(128).max(1))
 }
 
 /// The buffers of the clustered loop: the grid, the per-cluster counts, offsets and fill
 /// cursors (one slot per cluster and clustered light type), the statistics and the index list.
 pub(crate) struct ClusterLists {
+    /// The grid ([`GridUniform`]), followed by a bit per clustered light, set for the frame's wide
+    /// lights (`AssignGrid` in `light_assign.wgsl`).
     pub(crate) grid: wgpu::Buffer,
     pub(crate) counts: wgpu::Buffer,
     pub(crate) offsets: wgpu::Buffer,
@@ -196,7 +309,8 @@ impl ClusterLists {
         }
     }
 
-    fn new(device: &wgpu::Device, capacity: u32) -> Self {
+    /// The buffers for `capacity` light references and `clustered` lights of the clustered types.
+    fn new(device: &wgpu::Device, capacity: u32, clustered: u32) -> Self {
         let buf = |label, size: u64, usage| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -211,7 +325,7 @@ impl ClusterLists {
         Self {
             grid: buf(
                 "cluster grid",
-                std::mem::size_of::<GridUniform>() as u64,
+                std::mem::size_of::<GridUniform>() as u64 + wide_bits_bytes(clustered),
                 wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             ),
             counts: buf("cluster counts", slots * 4, rw),
@@ -247,7 +361,7 @@ pub struct LightSet {
     batch_stride: u64,
     /// The windows the records were made for, and the records: per batch, where its records
     /// begin (the whole batch first, then its windows where it has more than one); then the
-    /// clustered loop's windows.
+    /// clustered loop's whole list and where its windows begin, and how many.
     windows: AreaWindows,
     batch_records: Vec<(u32, u32)>,
     clustered_windows: (u32, u32),
@@ -256,10 +370,58 @@ pub struct LightSet {
     /// cover this many.
     area_per_pixel: std::sync::atomic::AtomicU32,
     pub(crate) clusters: ClusterLists,
+    /// The lights of the clustered types in the light buffer's order (they come first in it).
+    clustered_lights: Vec<Light>,
+    /// The wide lights' buffers, and the last frame's pick of them.
+    wide: WideBuffers,
+    wide_shares: super::wide_lights::WideLightShares,
+    wide_plan: std::sync::Mutex<WidePlan>,
     /// Group 3 of the lighting pass.
     pub(crate) lighting_group: wgpu::BindGroup,
+    /// Group 3 of the lighting pass over the wide lights' batches.
+    pub(crate) wide_group: wgpu::BindGroup,
     /// Group 0 of the light-assignment pass.
     pub(crate) assign_group: wgpu::BindGroup,
+}
+
+/// The buffers of the clustered loop's wide lights ([`super::wide_lights`]), as large as the
+/// set's clustered lights could need: the wide lights' records, shapes and batch records, which
+/// the brute-force kernel reads. Rewritten every clustered frame. (The light assignment's bit per
+/// clustered light follows the grid in its buffer, [`ClusterLists::grid`].)
+pub(crate) struct WideBuffers {
+    lights: wgpu::Buffer,
+    shapes: wgpu::Buffer,
+    batches: wgpu::Buffer,
+}
+
+impl WideBuffers {
+    fn new(device: &wgpu::Device, clustered: u32, windows: AreaWindows, stride: u64) -> Self {
+        let nbatches = u64::from(clustered.div_ceil(BATCH_SIZE).max(1));
+        // A batch's records: the whole batch and at most one per window of BATCH_SIZE area lights.
+        let per_batch = 1 + u64::from(windows.count_for(BATCH_SIZE));
+        let buf = |label, size: u64, usage| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage: usage | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let storage = wgpu::BufferUsages::STORAGE;
+        Self {
+            lights: buf("wide lights", nbatches * BATCH_BYTES, wgpu::BufferUsages::UNIFORM | storage),
+            shapes: buf("wide light shapes", 32 * u64::from(clustered.max(1)), storage),
+            batches: buf("wide light batches", nbatches * per_batch * stride, wgpu::BufferUsages::UNIFORM),
+        }
+    }
+}
+
+/// What the last clustered frame shades as wide lights: their count, and per batch of them where
+/// its records begin and how many windows follow (as [`LightSet`]'s own batches).
+#[derive(Clone, Debug, Default)]
+struct WidePlan {
+    count: u32,
+    batch_records: Vec<(u32, u32)>,
 }
 
 impl LightSet {
@@ -331,52 +493,37 @@ impl LightSet {
         let batch_stride =
             u64::from(device.limits().min_uniform_buffer_offset_alignment).max(batch_size as u64);
         let begin = type_begin(&type_counts);
-        let area_of = |first: u32, count: u32| {
-            let [a, b] = [LightType::Rect as usize, LightType::Tube as usize + 1]
-                .map(|t| begin[t].saturating_sub(first).min(count));
-            b - a
-        };
-        let mut records: Vec<BatchUniform> = Vec::new();
-        let mut batch_records = Vec::with_capacity(nbatches);
-        for b in 0..nbatches {
-            let first = (b * batch) as u32;
-            let count = (lights.len() as u32).saturating_sub(first).min(BATCH_SIZE);
-            let record = BatchUniform {
-                first,
-                count,
-                area_window: [0, u32::MAX],
-                type_begin: begin.map(|at| at.saturating_sub(first).min(count)),
-            };
-            let n = windows.count_for(area_of(first, count));
-            batch_records.push((records.len() as u32, if n > 1 { n } else { 0 }));
-            records.push(record);
-            if n > 1 {
-                records.extend((0..n).map(|k| record.with_window(windows.window(k, n))));
-            }
-        }
-        // The clustered loop reads only the window of its records.
-        let area_total = area_of(0, lights.len() as u32);
+        let (mut records, batch_records) =
+            batch_records(begin, lights.len() as u32, windows, Batches::BruteForce);
+        // The clustered loop reads only the window of its records, and counts its lights.
+        let area_total = begin[LightType::Tube as usize + 1] - begin[LightType::Rect as usize];
         let n = windows.clustered().count_for(area_total);
+        let whole = BatchUniform { writes: 1, counts: 1, ..records[0] };
+        records.push(whole);
         let clustered_windows = (records.len() as u32, n);
-        let whole = records[0];
         records.extend((0..n).map(|k| whole.with_window(windows.clustered().window(k, n))));
-        let mut batch_bytes = vec![0u8; records.len() * batch_stride as usize];
-        for (i, r) in records.iter().enumerate() {
-            let o = i * batch_stride as usize;
-            batch_bytes[o..o + batch_size].copy_from_slice(bytemuck::bytes_of(r));
-        }
         let batches = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("light batches"),
-            contents: &batch_bytes,
+            contents: &record_bytes(&records, batch_stride),
             usage: wgpu::BufferUsages::UNIFORM,
         });
+        let clustered_lights: Vec<Light> = LightType::ALL
+            .into_iter()
+            .filter(|t| t.is_clustered())
+            .flat_map(|t| lights.iter().filter(move |l| l.kind.light_type() == t))
+            .copied()
+            .collect();
+        let wide = WideBuffers::new(device, clustered_lights.len() as u32, windows, batch_stride);
         let capacity = cluster_capacity.clamp(1, Self::max_cluster_refs(device));
-        let clusters = ClusterLists::new(device, capacity);
-        let (lighting_group, assign_group) = bind(device, inputs, &buffer, &shapes, &batches, &clusters);
+        let clusters = ClusterLists::new(device, capacity, clustered_lights.len() as u32);
+        let (lighting_group, assign_group, wide_group) =
+            bind(device, inputs, &buffer, &shapes, &batches, &clusters, &wide);
         Ok(Self {
             lighting_group,
             assign_group,
+            wide_group,
             lights: lights.to_vec(),
+            clustered_lights,
             type_counts,
             buffer,
             shapes,
@@ -389,6 +536,11 @@ impl LightSet {
             clustered_windows,
             area_per_pixel: area_total.into(),
             clusters,
+            wide,
+            wide_shares: super::wide_lights::WideLightShares::for_device_type(
+                device.adapter_info().device_type,
+            ),
+            wide_plan: std::sync::Mutex::new(WidePlan::default()),
         })
     }
 
@@ -400,9 +552,7 @@ impl LightSet {
     /// Returns the batch records (offsets into the records' buffer, in bytes) of batch `b`'s
     /// dispatches: the whole batch, or one per window of its area lights where `windowed`.
     pub(crate) fn batch_dispatches(&self, b: u32, windowed: bool) -> impl Iterator<Item = u32> + '_ {
-        let (whole, n) = self.batch_records[b as usize];
-        let (first, n) = if windowed && n > 1 { (whole + 1, n) } else { (whole, 1) };
-        (first..first + n).map(|r| (u64::from(r) * self.batch_stride) as u32)
+        dispatches_of(&self.batch_records, b as usize, windowed, self.batch_stride)
     }
 
     /// Returns the records (byte offsets) of the clustered loop's dispatches: the whole list, or
@@ -412,13 +562,55 @@ impl LightSet {
     pub(crate) fn clustered_dispatches(&self, windowed: bool) -> impl Iterator<Item = u32> + '_ {
         let (windows, all) = self.clustered_windows;
         let area_per_pixel = self.area_per_pixel.load(std::sync::atomic::Ordering::Relaxed);
-        // The whole list is the first batch's whole record (the loop reads only its window).
+        // The whole list's record precedes its windows' (the loop reads only its window).
         let (first, n) = if windowed {
             (windows, self.windows.clustered().count_for(area_per_pixel).min(all))
         } else {
-            (0, 1)
+            (windows - 1, 1)
         };
         (first..first + n).map(|r| (u64::from(r) * self.batch_stride) as u32)
+    }
+
+    /// Queues the clustered loop's grid for a frame, followed by the bits of the frame's wide
+    /// lights ([`super::wide_lights`]) for the light assignment, and their batches for the
+    /// lighting pass.
+    pub(crate) fn upload_grid<'a>(&'a self, uploads: &mut super::Uploads<'a>, grid: &GridUniform) {
+        let pick = super::wide_lights::pick(grid, &self.clustered_lights, self.wide_shares);
+        let grid_and_bits = [bytemuck::bytes_of(grid), bytemuck::cast_slice(&pick.mask)].concat();
+        uploads.write(&self.clusters.grid, &grid_and_bits);
+        let count = pick.lights.len() as u32;
+        let mut plan = WidePlan { count, batch_records: Vec::new() };
+        if count > 0 {
+            let lights: Vec<Light> = pick.lights.into_iter().copied().collect();
+            let (raw, raw_shapes) = gpu_lights(&lights);
+            uploads.write(&self.wide.lights, bytemuck::cast_slice(&raw));
+            uploads.write(&self.wide.shapes, bytemuck::cast_slice(&raw_shapes));
+            let (records, starts) =
+                batch_records(type_begin(&count_types(&lights)), count, self.windows, Batches::Wide);
+            uploads.write(&self.wide.batches, &record_bytes(&records, self.batch_stride));
+            plan.batch_records = starts;
+        }
+        *self.wide_plan.lock().unwrap_or_else(std::sync::PoisonError::into_inner) = plan;
+    }
+
+    /// Returns the dispatches of the last clustered frame's wide lights, after its clustered
+    /// dispatches: per batch of them, the light window's offset and the record's (bytes), the
+    /// whole batch or, where `windowed`, one per window of its area lights.
+    pub(crate) fn wide_dispatches(&self, windowed: bool) -> Vec<(u32, u32)> {
+        let plan = self.wide_plan.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        (0..plan.batch_records.len())
+            .flat_map(|b| {
+                let lights = (b as u64 * BATCH_BYTES) as u32;
+                dispatches_of(&plan.batch_records, b, windowed, self.batch_stride).map(move |r| (lights, r))
+            })
+            .collect()
+    }
+
+    /// Counts the lights the last clustered frame shaded at every pixel rather than in the
+    /// cluster lists: those whose box of clusters covers their type's share of the grid or more
+    /// ([`super::wide_lights::WideLightShares`]).
+    pub fn wide_light_count(&self) -> u32 {
+        self.wide_plan.lock().unwrap_or_else(std::sync::PoisonError::into_inner).count
     }
 
     /// Notes the most area lights a pixel of the last clustered frame held (an upper bound: its
@@ -512,6 +704,10 @@ impl LightSet {
         }
         self.lights.clear();
         self.lights.extend_from_slice(lights);
+        self.clustered_lights.clear();
+        for t in LightType::ALL.into_iter().filter(|t| t.is_clustered()) {
+            self.clustered_lights.extend(lights.iter().filter(|l| l.kind.light_type() == t));
+        }
         true
     }
 
@@ -526,9 +722,10 @@ impl LightSet {
         if refs > max {
             return Err(RenderError::ClusterOverflow { needed: refs, max });
         }
-        self.clusters = ClusterLists::new(device, refs.next_power_of_two().min(max));
-        (self.lighting_group, self.assign_group) =
-            bind(device, inputs, &self.buffer, &self.shapes, &self.batches, &self.clusters);
+        let clustered = self.clustered_lights.len() as u32;
+        self.clusters = ClusterLists::new(device, refs.next_power_of_two().min(max), clustered);
+        (self.lighting_group, self.assign_group, self.wide_group) =
+            bind(device, inputs, &self.buffer, &self.shapes, &self.batches, &self.clusters, &self.wide);
         Ok(())
     }
 
@@ -542,11 +739,13 @@ impl LightSet {
             max_per_cluster: s.max_count,
             overflowed: s.overflow != 0,
             capacity: s.capacity,
+            wide_lights: self.wide_light_count(),
         })
     }
 }
 
-/// The lighting pass's group 3 and the light assignment's group 0 over a light list.
+/// The lighting pass's group 3 and the light assignment's group 0 over a light list, and the
+/// lighting pass's group 3 over its wide lights.
 fn bind(
     device: &wgpu::Device,
     inputs: &FrameInputs,
@@ -554,7 +753,8 @@ fn bind(
     shapes: &wgpu::Buffer,
     batches: &wgpu::Buffer,
     c: &ClusterLists,
-) -> (wgpu::BindGroup, wgpu::BindGroup) {
+    wide: &WideBuffers,
+) -> (wgpu::BindGroup, wgpu::BindGroup, wgpu::BindGroup) {
     let window = |buffer, size| {
         wgpu::BindingResource::Buffer(wgpu::BufferBinding {
             buffer,
@@ -562,23 +762,25 @@ fn bind(
             size: wgpu::BufferSize::new(size),
         })
     };
-    let lighting = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("lighting lights"),
-        layout: &inputs.lights_layout,
-        entries: &[
-            wgpu::BindGroupEntry { binding: 0, resource: window(lights, BATCH_BYTES) },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: window(batches, std::mem::size_of::<BatchUniform>() as u64),
-            },
-            buffer_entry(2, &c.grid),
-            buffer_entry(3, lights),
-            buffer_entry(4, &c.counts),
-            buffer_entry(5, &c.offsets),
-            buffer_entry(6, &c.indices),
-            buffer_entry(7, shapes),
-        ],
-    });
+    let lighting = |label, lights, batches, shapes| {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(label),
+            layout: &inputs.lights_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: window(lights, BATCH_BYTES) },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: window(batches, std::mem::size_of::<BatchUniform>() as u64),
+                },
+                buffer_entry(2, &c.grid),
+                buffer_entry(3, lights),
+                buffer_entry(4, &c.counts),
+                buffer_entry(5, &c.offsets),
+                buffer_entry(6, &c.indices),
+                buffer_entry(7, shapes),
+            ],
+        })
+    };
     let assign = device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("light assignment"),
         layout: &inputs.assign_layout,
@@ -593,7 +795,11 @@ fn bind(
             buffer_entry(7, shapes),
         ],
     });
-    (lighting, assign)
+    (
+        lighting("lighting lights", lights, batches, shapes),
+        assign,
+        lighting("lighting wide lights", &wide.lights, &wide.batches, &wide.shapes),
+    )
 }
 
 /// The area lights' surfaces, in type order.

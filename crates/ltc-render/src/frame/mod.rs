@@ -17,6 +17,7 @@ mod light_set;
 mod readback;
 mod targets;
 mod uniforms;
+pub mod wide_lights;
 
 pub(crate) use bindings::{buffer_entry, storage_entry, texture_entry, uniform_entry};
 pub(crate) use light_set::{

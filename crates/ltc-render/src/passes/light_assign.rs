@@ -1,8 +1,5 @@
 use super::compute_pipeline;
-use crate::frame::{
-    cluster_map, slicing_near, FrameInputs, GridUniform, LightSet, Uploads, CLUSTERS_X, CLUSTERS_Y,
-    CLUSTERS_Z,
-};
+use crate::frame::{FrameInputs, GridUniform, LightSet, Uploads};
 use crate::shaders::Entry;
 use crate::{Camera, RenderError};
 
@@ -38,8 +35,9 @@ impl LightAssignPass {
         })
     }
 
-    /// Queues this frame's grid (camera, frame size, light count, list capacity) and cleared
-    /// statistics.
+    /// Queues this frame's grid (camera, frame size, light count, list capacity), cleared
+    /// statistics, and its wide lights ([`crate::frame::wide_lights`]): the bits that keep them
+    /// out of the lists and the batches the lighting pass shades them in.
     pub(crate) fn upload<'a>(
         &self,
         uploads: &mut Uploads<'a>,
@@ -47,24 +45,9 @@ impl LightAssignPass {
         size: (u32, u32),
         lights: &'a LightSet,
     ) {
-        let aspect = size.0 as f32 / size.1 as f32;
-        // NDC = P00 x / depth (perspective) or P00 x (orthographic), and likewise for y.
-        let (t, ortho) = match camera.projection {
-            crate::Projection::Perspective => ((0.5 * camera.fov_y).tan(), 0),
-            crate::Projection::Orthographic { ymag, .. } => (ymag, 1),
-        };
-        let near = slicing_near(camera);
         let capacity = lights.cluster_capacity();
-        let slicing = cluster_map(camera, size);
-        let grid = GridUniform {
-            dims: [CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z, lights.clustered_len()],
-            view: glam::Mat4::look_at_rh(camera.position, camera.target, glam::Vec3::Y).to_cols_array_2d(),
-            proj: [1.0 / (t * aspect), 1.0 / t, near, camera.far],
-            limits: [capacity, size.0, size.1, ortho],
-            slicing,
-            type_begin: lights.type_begin(),
-        };
-        uploads.write(&lights.clusters.grid, bytemuck::bytes_of(&grid));
+        let grid = GridUniform::new(camera, size, lights.clustered_len(), lights.type_begin(), capacity);
+        lights.upload_grid(uploads, &grid);
         let stats = crate::frame::ClusterStatsRaw { total: 0, max_count: 0, overflow: 0, capacity };
         uploads.write(&lights.clusters.stats, bytemuck::bytes_of(&stats));
     }

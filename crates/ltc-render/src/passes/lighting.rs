@@ -259,7 +259,8 @@ impl LightingPass {
 
     /// Clears the sums and adds the lights: one dispatch per batch for the brute-force loop, one
     /// for the clustered loop (whose cluster lists [`super::LightAssignPass::encode`] must have built
-    /// earlier in the same frame). In BRDF mode on a CPU adapter, a dispatch shades a window of each
+    /// earlier in the same frame), followed by one brute-force dispatch per batch of the frame's
+    /// wide lights ([`crate::frame::wide_lights`]). In BRDF mode on a CPU adapter, a dispatch shades a window of each
     /// pixel's area lights at a time, one after the other, so that no invocation runs more loop
     /// iterations than llvmpipe allows.
     pub fn encode(
@@ -297,6 +298,15 @@ impl LightingPass {
             LightLoop::Clustered => {
                 for record in lights.clustered_dispatches(windowed) {
                     pass.set_bind_group(3, &lights.lighting_group, &[0, record]);
+                    pass.dispatch_workgroups(groups.0, groups.1, 1);
+                }
+                // The lights that reach most of the view, at every pixel (frame::wide_lights).
+                let wide = lights.wide_dispatches(windowed);
+                if !wide.is_empty() {
+                    pass.set_pipeline(self.pipeline(mode, LightLoop::BruteForce, KernelTypes::of(lights)));
+                }
+                for (light_offset, record) in wide {
+                    pass.set_bind_group(3, &lights.wide_group, &[light_offset, record]);
                     pass.dispatch_workgroups(groups.0, groups.1, 1);
                 }
             }

@@ -46,7 +46,7 @@ pub fn assert_clustered_equals_brute_force(
     let brute = image(LightLoop::BruteForce);
     let culled = image(LightLoop::Clustered);
     let stats = r.cluster_stats().expect("stats");
-    assert!(!stats.overflowed && stats.total > 0, "{name} {mode:?}: {stats:?}");
+    assert!(!stats.overflowed && stats.total + stats.wide_lights > 0, "{name} {mode:?}: {stats:?}");
     assert!(brute.iter().any(|p| p[0] > 0.0), "{name} {mode:?}: black reference");
     let (e, i) = max_rel_diff(&culled, &brute);
     assert!(e <= 1e-4, "{name} {mode:?}: clustered differs from brute force by {e} at pixel {i}");
