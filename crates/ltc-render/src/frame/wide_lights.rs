@@ -22,7 +22,7 @@ use glam::{Vec3, Vec4Swizzles};
 /// use ltc_render::frame::wide_lights::WideLightShares;
 /// use ltc_render::LightType;
 /// let cpu = WideLightShares::for_device_type(ltc_render::wgpu::DeviceType::Cpu);
-/// assert_eq!(cpu.of(LightType::Point), 1.0 / 32.0);
+/// assert_eq!(cpu.of(LightType::Point), 0.04);
 /// assert_eq!(cpu.of(LightType::Rect), 0.25);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,10 +35,12 @@ pub struct WideLightShares {
 }
 
 impl WideLightShares {
-    /// On a CPU adapter (lavapipe): listing a point light costs about seven times what shading it
-    /// costs per pixel, since there each storage-buffer value is loaded lane by lane; measured in
-    /// the viewer and the sweep (docs/measurements.md, 2026-12-22).
-    pub const CPU: Self = Self { punctual: 1.0 / 32.0, area: 0.25 };
+    /// On a CPU adapter (lavapipe), where the clustered loop pays several times what brute force
+    /// pays per point light and pixel (each storage-buffer value is loaded lane by lane): the
+    /// punctual share chosen among 1/32, 1/25, 1/16, 1/8 and 1/4 by the viewer at 5000 lights and
+    /// the sweep at 2000 and 20,000, the area share by the sweep (docs/measurements.md,
+    /// 2026-12-22).
+    pub const CPU: Self = Self { punctual: 0.04, area: 0.25 };
     /// On a GPU the clustered loop's cost per point light is 1.03× brute force's (the ISA report's
     /// count on navi31), so listing a light is the cheaper way wherever it misses more than a few
     /// of the pixels: only lights that reach about the whole view are shaded at every pixel. Not
