@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | [`FrameInputs`] | the renderer | every bind group layout of the frame's resources, the frame and resolve uniforms |
 //! | [`FrameTargets`] | a frame size ([`crate::Renderer::resize`]) | G-buffer, per-pixel sums, radiance, display |
-//! | [`LightSet`] | a light list ([`crate::Renderer::set_lights`]) | lights, brute-force batches, cluster grid and lists |
+//! | [`LightSet`] | a light list ([`crate::Renderer::set_lights`]) | lights, brute-force batches, cluster grid and lists, the wide lights' batches ([`wide_lights`]) |
 //!
 //! The passes ([`crate::passes`]) build their pipelines on these layouts and take a [`Frame`]:
 //! the inputs, targets, light set and tables one frame is made of; nothing here knows the
