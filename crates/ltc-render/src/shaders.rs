@@ -328,10 +328,14 @@ mod tests {
         use Entry::{GBuffer, LightAssign, Lighting, Resolve};
         mirrors!(FrameUniform, Lighting, "Frame", [camera_pos, forward, right, up, size, cluster_map]);
         mirrors!(crate::lights::GpuLight, Lighting, "Light", [position_range, intensity]);
-        mirrors!(BatchUniform, Lighting, "Batch", [first, count, area_window, type_begin]);
+        mirrors!(BatchUniform, Lighting, "Batch", [first, count, area_window, type_begin, writes, counts]);
         mirrors!(GridUniform, Lighting, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
         mirrors!(GridUniform, LightAssign, "ClusterGrid", [dims, view, proj, limits, slicing, type_begin]);
         mirrors!(ClusterStatsRaw, LightAssign, "ClusterStats", [total, max_count, overflow, capacity]);
+        // The wide lights' bits right after the grid in its buffer (LightSet::upload_grid).
+        let (_, members) = wgsl_struct(LightAssign, "AssignGrid");
+        let grid = std::mem::size_of::<GridUniform>() as u32;
+        assert_eq!(members, [("grid".to_string(), 0), ("wide".to_string(), grid)]);
         // The tables' header, then the horizon table's cells (a runtime-sized array) right after it.
         let (_, members) = wgsl_struct(Lighting, "LtcTables");
         let header = std::mem::size_of::<crate::tables::LtcTablesHeader>() as u32;
