@@ -93,9 +93,11 @@ fn clustered_area_lights_equal_brute_force_and_are_culled_by_their_plane() {
         assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, "area lights");
     }
     let rect_refs = r.cluster_stats().expect("stats").total;
-    // The same lights as point lights of the same range reach the clusters behind the panels too.
+    // The same lights as small spheres of the same range (culled by their range spheres, and
+    // shaded at every pixel where the panels would be: the same wide-light share) reach the
+    // clusters behind the panels too.
     let as_points: Vec<Light> =
-        lights.iter().map(|l| Light::point(l.position, l.color, 1.0).with_range(l.range)).collect();
+        lights.iter().map(|l| Light::sphere(l.position, 0.01, l.color, 1.0).with_range(l.range)).collect();
     r.set_lights(&gpu.device, &as_points).expect("lights");
     r.render(
         &gpu.device,
@@ -106,7 +108,7 @@ fn clustered_area_lights_equal_brute_force_and_are_culled_by_their_plane() {
     )
     .expect("points");
     let point_refs = r.cluster_stats().expect("stats").total;
-    println!("{rect_refs} cluster references as area lights, {point_refs} as point lights");
+    println!("{rect_refs} cluster references as flat lights, {point_refs} as spheres");
     assert!(
         (rect_refs as f64) < 0.8 * point_refs as f64,
         "one-sided lights reach {rect_refs} clusters, spheres {point_refs}"
