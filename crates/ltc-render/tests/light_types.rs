@@ -128,8 +128,13 @@ fn clustered_spot_lights_equal_brute_force_and_are_culled_by_their_cone() {
         for &mode in ShadingMode::ALL {
             assert_clustered_equals_brute_force(&gpu, &mut r, &gs, &scene.camera, mode, name);
         }
-        // The cone test culls: the same lights as points of the same range reach more clusters.
-        let spots_total = r.cluster_stats().expect("stats").total;
+        // The cone test culls: the same lights as points of the same range reach more clusters
+        // (a light shaded at every pixel, outside the lists, counts as reaching every cluster).
+        let reach = |s: ltc_render::ClusterStats| {
+            use ltc_render::frame::{CLUSTERS_X, CLUSTERS_Y, CLUSTERS_Z};
+            u64::from(s.total) + u64::from(s.wide_lights) * u64::from(CLUSTERS_X * CLUSTERS_Y * CLUSTERS_Z)
+        };
+        let spots_total = reach(r.cluster_stats().expect("stats"));
         let as_points: Vec<Light> = lights
             .iter()
             .filter(|l| !l.is_directional())
@@ -144,7 +149,7 @@ fn clustered_spot_lights_equal_brute_force_and_are_culled_by_their_cone() {
             &settings(ShadingMode::Floor, LightLoop::Clustered),
         )
         .expect("points");
-        let points_total = r.cluster_stats().expect("stats").total;
+        let points_total = reach(r.cluster_stats().expect("stats"));
         println!("{name}: {spots_total} cluster references as spot lights, {points_total} as point lights");
         assert!(
             (spots_total as f64) < 0.7 * points_total as f64,

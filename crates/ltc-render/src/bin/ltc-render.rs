@@ -144,8 +144,8 @@ fn run(a: Args) -> Result<()> {
         ));
         if let Some(s) = r.cluster_stats() {
             eprintln!(
-                "clusters: {} light references, at most {} lights in one cluster (capacity {})",
-                s.total, s.max_per_cluster, s.capacity
+                "clusters: {} light references, at most {} lights in one cluster (capacity {}); {} lights shaded at every pixel (they reach most of the view)",
+                s.total, s.max_per_cluster, s.capacity, s.wide_lights
             );
         }
     }
