@@ -507,12 +507,7 @@ impl LightSet {
             contents: &record_bytes(&records, batch_stride),
             usage: wgpu::BufferUsages::UNIFORM,
         });
-        let clustered_lights: Vec<Light> = LightType::ALL
-            .into_iter()
-            .filter(|t| t.is_clustered())
-            .flat_map(|t| lights.iter().filter(move |l| l.kind.light_type() == t))
-            .copied()
-            .collect();
+        let clustered_lights = clustered_in_type_order(lights);
         let wide = WideBuffers::new(device, clustered_lights.len() as u32, windows, batch_stride);
         let capacity = cluster_capacity.clamp(1, Self::max_cluster_refs(device));
         let clusters = ClusterLists::new(device, capacity, clustered_lights.len() as u32);
@@ -704,10 +699,7 @@ impl LightSet {
         }
         self.lights.clear();
         self.lights.extend_from_slice(lights);
-        self.clustered_lights.clear();
-        for t in LightType::ALL.into_iter().filter(|t| t.is_clustered()) {
-            self.clustered_lights.extend(lights.iter().filter(|l| l.kind.light_type() == t));
-        }
+        self.clustered_lights = clustered_in_type_order(lights);
         true
     }
 
@@ -802,32 +794,55 @@ fn bind(
     )
 }
 
-/// The area lights' surfaces, in type order.
-fn gpu_emitters(lights: &[Light]) -> Vec<[[f32; 4]; 4]> {
-    LightType::ALL
-        .into_iter()
-        .flat_map(|t| lights.iter().filter(move |l| l.kind.light_type() == t))
-        .filter_map(crate::lights::gpu_emitter)
-        .collect()
+/// The lights in type order ([`LightType::ALL`]), each type in the order given: the light
+/// buffer's order, which every array the set builds from its lights follows.
+fn in_type_order(lights: &[Light]) -> impl Iterator<Item = &Light> {
+    LightType::ALL.into_iter().flat_map(move |t| lights.iter().filter(move |l| l.kind.light_type() == t))
 }
 
-/// The GPU records and their shape entries in type order, each type in the order given.
+/// The lights of the clustered types in type order: the first of the light buffer.
+fn clustered_in_type_order(lights: &[Light]) -> Vec<Light> {
+    in_type_order(lights).filter(|l| l.kind.light_type().is_clustered()).copied().collect()
+}
+
+/// The area lights' surfaces, in type order.
+fn gpu_emitters(lights: &[Light]) -> Vec<[[f32; 4]; 4]> {
+    in_type_order(lights).filter_map(crate::lights::gpu_emitter).collect()
+}
+
+/// The GPU records and their shape entries in type order.
 fn gpu_lights(lights: &[Light]) -> (Vec<GpuLight>, Vec<[[f32; 4]; 2]>) {
-    let mut raw = Vec::with_capacity(lights.len());
-    let mut shapes = Vec::with_capacity(lights.len());
-    for t in LightType::ALL {
-        for l in lights.iter().filter(|l| l.kind.light_type() == t) {
-            raw.push(GpuLight::from(l));
-            shapes.push(gpu_shape(l));
-        }
-    }
-    (raw, shapes)
+    in_type_order(lights).map(|l| (GpuLight::from(l), gpu_shape(l))).unzip()
 }
 
 #[cfg(test)]
 mod tests {
-    use super::AreaWindows;
+    use super::{clustered_in_type_order, in_type_order, AreaWindows};
+    use crate::lights::{Light, LightType};
+    use glam::Vec3;
     use wgpu::DeviceType::{Cpu, DiscreteGpu};
+
+    #[test]
+    fn lights_go_in_type_order_each_type_in_the_order_given_clustered_types_first() {
+        let at = |x: f32| Vec3::new(x, 0.0, 0.0);
+        let lights = [
+            Light::directional(Vec3::NEG_Y, Vec3::ONE, 1.0),
+            Light::sphere(at(1.0), 0.1, Vec3::ONE, 1.0),
+            Light::point(at(2.0), Vec3::ONE, 1.0),
+            Light::spot(at(3.0), Vec3::NEG_Y, Vec3::ONE, 1.0, 0.2, 0.4),
+            Light::point(at(4.0), Vec3::ONE, 1.0),
+        ];
+        let order: Vec<(LightType, f32)> =
+            in_type_order(&lights).map(|l| (l.kind.light_type(), l.position.x)).collect();
+        let mut expected: Vec<(LightType, f32)> =
+            lights.iter().map(|l| (l.kind.light_type(), l.position.x)).collect();
+        expected.sort_by_key(|&(t, _)| t);
+        assert_eq!(order, expected, "types in LightType::ALL's order, a stable sort");
+        let clustered = clustered_in_type_order(&lights);
+        assert!(clustered.iter().all(|l| l.kind.light_type().is_clustered()));
+        let prefix: Vec<Light> = in_type_order(&lights).take(clustered.len()).copied().collect();
+        assert_eq!(clustered, prefix, "the clustered types come first");
+    }
 
     #[test]
     fn area_windows_stay_under_llvmpipes_loop_limit_and_are_whole_on_a_gpu() {
