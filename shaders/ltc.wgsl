@@ -233,9 +233,16 @@ fn ltc_horizon_clipped(f: vec3<f32>) -> f32 {
 // that find F as a length along an axis (LtcAxis) pass them as they are.
 fn ltc_horizon_clipped_polar(length: f32, cos_theta: f32) -> f32 {
     let len = min(length, 1.0);
+    return ltc_horizon_table(len, 1.0 - sqrt(1.0 - len), cos_theta);
+}
+
+// ltc_horizon_clipped_polar for |F| = len <= 1 and its table coordinate depth = 1 - sqrt(1 - len)
+// (1 - cos(s) for the sphere of half angle s whose |F| is sin(s)^2): a cone (ltc_cone_axis) has it
+// without a square root.
+fn ltc_horizon_table(len: f32, depth: f32, cos_theta: f32) -> f32 {
     let n = LTC_HORIZON_NODES;
     let u = saturate(cos_theta * 0.5 + 0.5) * ltc_last_cell_end(n);
-    let v = saturate(1.0 - sqrt(1.0 - len)) * ltc_last_cell_end(n);
+    let v = saturate(depth) * ltc_last_cell_end(n);
     // The cell's index from the floors in f32 (exact below 2^24), one conversion.
     let iu = floor(u);
     let iv = floor(v);
@@ -251,6 +258,8 @@ struct LtcAxis {
     v: vec3<f32>,
     scale: f32,
     len: f32,
+    // 1 - sqrt(1 - len), the horizon table's coordinate of len (ltc_horizon_table).
+    depth: f32,
 }
 
 // F of an LtcAxis.
@@ -258,9 +267,9 @@ fn ltc_axis_vector(f: LtcAxis) -> vec3<f32> {
     return f.v * (f.scale * f.len);
 }
 
-// The horizon-clipped integral of an LtcAxis (ltc_horizon_clipped_polar).
+// The horizon-clipped integral of an LtcAxis (ltc_horizon_table).
 fn ltc_axis_clipped(f: LtcAxis) -> f32 {
-    return ltc_horizon_clipped_polar(f.len, f.v.z * f.scale);
+    return ltc_horizon_table(f.len, f.depth, f.v.z * f.scale);
 }
 
 // Where a table of n nodes per axis ends in node units: just short of node n - 1 (by 2^-20 of
@@ -483,7 +492,8 @@ fn ltc_conic_axis(d: vec3<f32>, o: vec3<f32>, tc: vec3<f32>, det_m: f32) -> LtcA
     let pm = select(product, other, small);
     // |F|^2, at most 1 (0 for an ellipse seen edge-on, det_m = 0), and F's direction v / |v|.
     let f2 = select(0.0, saturate(pm / max(pm - mu * sum + mu * mu, 1e-37)), mu < 0.0);
-    return LtcAxis(v, inverseSqrt(max(dot(v, v), 1e-37)), sqrt(f2));
+    let len = sqrt(f2);
+    return LtcAxis(v, inverseSqrt(max(dot(v, v), 1e-37)), len, 1.0 - sqrt(1.0 - len));
 }
 
 // A disk light's (specular, diffuse) weights at the pixel, for its centre and two orthogonal
@@ -550,7 +560,7 @@ fn ltc_cone_axis(m: vec4<f32>, w: vec3<f32>, k: f32) -> LtcAxis {
     let inv_len = inverseSqrt(dot(u, u));
     let det = m.x * m.w - m.y * m.z;
     let k2 = min(k * det * inv_len * inv_len * inv_len, 1.0);
-    return LtcAxis(u, inv_len, k2 * (2.0 - k2));
+    return LtcAxis(u, inv_len, k2 * (2.0 - k2), k2);
 }
 
 // The vector form factor of one lobe (M^-1 as LtcPixel holds it) over a sphere's cone, about the
@@ -575,7 +585,9 @@ fn ltc_sphere_axis(m: vec4<f32>, w: vec3<f32>, t2: f32) -> LtcAxis {
 // x / (1 - x)), the diffuse lobe's ltc_cone_axis's (1 - cos(s) = x / (1 + sqrt(1 - x)),
 // without cancellation for a small sphere). CPU twin: ltc_render::cpu::sphere_form_factors.
 fn ltc_sphere_form_factors(px: LtcPixel, local: vec3<f32>, r: f32) -> LtcFormFactors {
-    let inv_d = inverseSqrt(max(dot(local, local), 1e-30));
+    // d^2 written out as the light sample writes it (shading.wgsl's ltc_light_sample), so that a
+    // sphere's is the sample's.
+    let inv_d = inverseSqrt(max(local.x * local.x + local.y * local.y + local.z * local.z, 1e-30));
     let w = local * inv_d;
     let x = min(r * r * (inv_d * inv_d), 1.0);
     let y = max(1.0 - x, 1e-30);

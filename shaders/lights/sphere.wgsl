@@ -7,12 +7,17 @@
 #define_import_path ltc_render::lights::sphere
 
 #import ltc_render::lights::{Light, LightShape, LightSample, Sums}
-#import ltc_render::shading::{ShadingPoint, shade_sphere_area}
-#import ltc_render::lights::capsule::capsule_light_sample
+#import ltc_render::shading::{ShadingPoint, position_sample, shade_sphere_area}
+#import ltc_render::lights::capsule::capsule_light_window
 
-// The light at the shading point (capsule_light_sample, of length 0).
+// The light at the shading point: capsule_light_sample's of length 0, whose segment is its
+// centre, so that its squared distance to the segment is the sample's (in the pixel's local frame
+// in LTC mode: no second one in world space).
 fn sphere_light_sample(px: ShadingPoint, light: Light, shape: LightShape) -> LightSample {
-    return capsule_light_sample(px, light, vec3<f32>(0.0), 0.0, shape.a.w);
+    let c = light.position_range.xyz;
+    let s = position_sample(px, c);
+    let r = shape.a.w;
+    return capsule_light_window(px, s, c - px.position, s.dist_sq, r, r);
 }
 
 // The term of a light that reaches the point, with its window.

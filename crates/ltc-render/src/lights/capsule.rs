@@ -32,7 +32,7 @@ pub struct CapsuleLight {
 impl CapsuleLight {
     /// Tells whether the light can light a point `p` of normal `n`: `p` is outside it (by more
     /// than 1e-3 of its radius) and some of it is above `p`'s tangent plane (the twin of
-    /// `capsule_light_sample`'s test).
+    /// `capsule_light_window`'s test).
     pub fn can_light(&self, p: DVec3, n: DVec3) -> bool {
         let to_light = self.centre - p;
         let h = self.half_axis;
