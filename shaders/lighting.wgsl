@@ -188,6 +188,27 @@ fn light_records(i: u32, kind: u32) -> LightRecords {
     return LightRecords(light_record(index), light_shape(index, kind));
 }
 
+// The record and shape of entry `i` of a range of area lights of type `kind`. Where the lanes that
+// shade walk the range together (`together`, lanes_walk_together) one lane loads them and hands
+// them to the others: llvmpipe loads a storage buffer's value lane by lane at whatever index,
+// which for an area light's shape (and in the clustered loop its index and record) cost more than
+// its term's arithmetic in the floor mode.
+fn area_light_records(i: u32, kind: u32, together: bool) -> LightRecords {
+#ifdef LIGHT_LANES
+    if together {
+        var r = LightRecords(Light(vec4<f32>(0.0), vec4<f32>(0.0)), LightShape(vec4<f32>(0.0), vec4<f32>(0.0)));
+        if lane_index == subgroupBroadcastFirst(lane_index) {
+            r = light_records(i, kind);
+        }
+        return LightRecords(
+            Light(subgroupBroadcastFirst(r.light.position_range), subgroupBroadcastFirst(r.light.intensity)),
+            LightShape(subgroupBroadcastFirst(r.shape.a), subgroupBroadcastFirst(r.shape.b)),
+        );
+    }
+#endif
+    return light_records(i, kind);
+}
+
 // Gets entry `i` of a range of punctual lights of type `kind` and tests it.
 fn get_punctual_light(px: ShadingPoint, i: u32, kind: u32) -> LightAtPoint {
     let r = light_records(i, kind);
@@ -300,8 +321,9 @@ fn shade_area_lights(px: ShadingPoint, lights: IndexRange, area_first: u32, kind
         first = area_first + lo;
         end = area_first + clamp(batch.area_window.y, lo, stop);
     }
+    let together = lanes_walk_together(first, end);
     for (var i = first; i < end; i++) {
-        let r = light_records(i, kind);
+        let r = area_light_records(i, kind, together);
         let s = area_light_at_point(kind, px, r.light, r.shape);
         if area_light_reaches(s, r.light) {
             var w = s;
@@ -343,6 +365,19 @@ fn lanes_all(b: bool) -> bool {
         return b;
     }
     return subgroupAll(b);
+}
+
+// Whether the lanes that shade (the others have returned) walk the same range of lights, from
+// `first` to `end` in each: always in brute force; in the clustered loop, where their pixels share
+// a cluster (lanes_cluster), as most neighbours do.
+fn lanes_walk_together(first: u32, end: u32) -> bool {
+    if !lanes_fetch() {
+        return false;
+    }
+    if LIGHT_LOOP == LOOP_BRUTE_FORCE {
+        return true;
+    }
+    return subgroupAll(first == subgroupBroadcastFirst(first) && end == subgroupBroadcastFirst(end));
 }
 
 // This lane's own cluster (the clustered loop), which shade_punctual_lights walks with the others'.
@@ -441,6 +476,10 @@ fn lanes_wanted(covered: bool) -> bool {
 
 fn lanes_all(b: bool) -> bool {
     return b;
+}
+
+fn lanes_walk_together(first: u32, end: u32) -> bool {
+    return false;
 }
 
 @compute @workgroup_size(8, 8, 1)

@@ -55,6 +55,8 @@ fn the_lane_fetch_gives_the_image_of_the_uniform_fetch() {
                 .with(LightType::Spot, 21)
                 .with(LightType::Rect, 3)
                 .with(LightType::Disk, 2)
+                .with(LightType::Sphere, 2)
+                .with(LightType::Tube, 2)
                 .with(LightType::Directional, 3),
         )
         .into_iter()
