@@ -4,15 +4,18 @@
 // naga_oil as `ltc_render::ltc` (ltc_render::composable). CPU twins: LtcTable::lookup in
 // ltc-fit/src/table.rs and ltc_render::cpu.
 //
-// The tables: a storage buffer, a header and the horizon-clipped sphere of area lights, one vec4
-// per cell (ltc_horizon_clipped); and a texture array of both tables' N_R x N_T nodes in
-// interpolation form, the node of roughness a and angle t at texel (a, t), four layers: the
+// The tables: a storage buffer, their header; and a texture array of both tables' N_R x N_T nodes
+// in interpolation form, the node of roughness a and angle t at texel (a, t), four layers: the
 // specular (m00, m02, m20', m22'), its (magnitude, fresnel, 0, 0), the diffuse table's two (from
 // LTC_DIFFUSE_LAYER); row 2 of the specular M^-1 is divided by alpha at the node (alpha-factored
-// form). f32 texels, loaded without a sampler (a texel load is what a CPU adapter vectorizes; a
-// storage buffer's per-lane loads took lavapipe's one-light LTC pass from 7-8 to 14-16 ms). Their
-// group and bindings are the caller's: the shader defs LTC_TABLES_GROUP, LTC_TABLES_BINDING and
-// LTC_NODES_BINDING (ltc_render::TableSlot: the binding after the tables').
+// form); then the horizon-clipped sphere of area lights, one texel per cell (LTC_HORIZON_LAYER,
+// ltc_horizon_table). The array is at least the horizon table's cells wide and high, so the
+// nodes' counts are the header's, not the texture's size. f32 texels, loaded without a sampler
+// (a texel load is what a CPU adapter vectorizes, where it loads a storage buffer's value lane by
+// lane: lavapipe's LTC pass at one light and over area lights takes about half the time;
+// docs/measurements.md). Their group and bindings are the caller's: the shader defs
+// LTC_TABLES_GROUP, LTC_TABLES_BINDING and LTC_NODES_BINDING (ltc_render::TableSlot: the binding
+// after the tables').
 #define_import_path ltc_render::ltc
 
 struct LtcTables {
@@ -20,10 +23,10 @@ struct LtcTables {
     dims: vec4<u32>,
     // alpha_min of the specular table, 0, 0, 0
     params: vec4<f32>,
-    // the horizon-clipped sphere's table (area lights, ltc_horizon_clipped): its first cell,
-    // its nodes per axis (for other readers: the shader takes LTC_HORIZON_NODES), 0, 0
+    // the horizon-clipped sphere's table (area lights, ltc_horizon_table): its layer of ltc_nodes,
+    // its nodes per axis (for other readers: the shader takes LTC_HORIZON_LAYER and
+    // LTC_HORIZON_NODES), 0, 0
     form_factor: vec4<u32>,
-    cells: array<vec4<f32>>,
 }
 
 @group(#{LTC_TABLES_GROUP}) @binding(#{LTC_TABLES_BINDING}) var<storage, read> ltc_tables: LtcTables;
@@ -36,8 +39,10 @@ const LTC_PI: f32 = 3.14159265358979;
 const LTC_DIFFUSE_LAYER: u32 = 2u;
 
 // The horizon-clipped sphere's nodes per axis (ltc_fit::form_factor::FORM_FACTOR_TABLE_SIZE, the
-// table the renderer uploads; tested in ltc_render::tables).
+// table the renderer uploads) and its layer in ltc_nodes (the header's form_factor.x; both tested
+// in ltc_render::tables).
 const LTC_HORIZON_NODES: u32 = 32u;
+const LTC_HORIZON_LAYER: u32 = 4u;
 
 // The least height above the tangent plane at which a light is shaded: n.L in metres for a
 // light at a position, the cosine for a direction. A light nearer the plane adds nothing
@@ -53,12 +58,10 @@ struct LtcSample {
 }
 
 // Bilinear lookup of one table (layer: the layer of its M^-1 nodes, its magnitudes and Fresnel
-// terms the next), at roughness r and view cosine c. Its size is the texture's (the header's dims
-// say the same to other readers).
+// terms the next), at roughness r and view cosine c. Its size is the header's.
 fn ltc_lookup(layer: u32, roughness: f32, cos_theta: f32, alpha_factored: bool) -> LtcSample {
-    let size = textureDimensions(ltc_nodes);
-    let nr = size.x;
-    let nt = size.y;
+    let nr = ltc_tables.dims.x;
+    let nt = ltc_tables.dims.y;
     let r = clamp(roughness, 0.0, 1.0);
     let c = clamp(cos_theta, 0.0, 1.0);
     let u = clamp(r * f32(nr - 1u), 0.0, f32(nr - 1u));
@@ -243,10 +246,10 @@ fn ltc_horizon_table(len: f32, depth: f32, cos_theta: f32) -> f32 {
     let n = LTC_HORIZON_NODES;
     let u = saturate(cos_theta * 0.5 + 0.5) * ltc_last_cell_end(n);
     let v = saturate(depth) * ltc_last_cell_end(n);
-    // The cell's index from the floors in f32 (exact below 2^24), one conversion.
+    // The cell's texel from the floors.
     let iu = floor(u);
     let iv = floor(v);
-    let c = ltc_tables.cells[ltc_tables.form_factor.x + u32(fma(iv, f32(n - 1u), iu))];
+    let c = textureLoad(ltc_nodes, vec2<u32>(u32(iu), u32(iv)), LTC_HORIZON_LAYER, 0);
     let fu = u - iu;
     return len * mix(mix(c.x, c.y, fu), mix(c.z, c.w, fu), v - iv);
 }

@@ -336,9 +336,9 @@ mod tests {
         let (_, members) = wgsl_struct(LightAssign, "AssignGrid");
         let grid = std::mem::size_of::<GridUniform>() as u32;
         assert_eq!(members, [("grid".to_string(), 0), ("wide".to_string(), grid)]);
-        // The tables' header, then the horizon table's cells (a runtime-sized array) right after it.
-        let (_, members) = wgsl_struct(Lighting, "LtcTables");
-        let header = std::mem::size_of::<crate::tables::LtcTablesHeader>() as u32;
+        // The tables' header.
+        let (size, members) = wgsl_struct(Lighting, "LtcTables");
+        assert_eq!(size as usize, std::mem::size_of::<crate::tables::LtcTablesHeader>());
         assert_eq!(
             members,
             [
@@ -348,7 +348,6 @@ mod tests {
                     "form_factor".to_string(),
                     std::mem::offset_of!(crate::tables::LtcTablesHeader, form_factor) as u32
                 ),
-                ("cells".to_string(), header),
             ]
         );
         mirrors!(ResolveUniform, Resolve, "Resolve", [flags, params]);

@@ -1,12 +1,12 @@
 //! The LTC tables on the GPU, bound at a [`TableSlot`] of the caller's choosing: a storage buffer
-//! holding a header and the horizon-clipped sphere's table of area lights
-//! ([`ltc_fit::form_factor::FormFactorTable`]) (`LtcTables` in `shaders/ltc.wgsl`) at the slot's
-//! binding, and both tables' nodes in interpolation form as a texture array (`ltc_nodes`) at the
-//! binding after it. The nodes are texels, not storage-buffer entries, because a texel load is
-//! what a CPU adapter vectorizes: on lavapipe the brute-force LTC pass with one light took
-//! 13.8–16.0 ms with them in the buffer and 7.1–8.0 ms as texels (`docs/measurements.md`,
-//! 2026-12-22); on a GPU they cost about alike (the ISA report's set-up per pixel: navi31 227 →
-//! 223 VALU-cycles, vega10 235 → 253).
+//! holding their header (`LtcTables` in `shaders/ltc.wgsl`) at the slot's binding, and as a
+//! texture array (`ltc_nodes`) at the binding after it both tables' nodes in interpolation form
+//! and the horizon-clipped sphere's table of area lights
+//! ([`ltc_fit::form_factor::FormFactorTable`]). Nodes and cells are texels, not storage-buffer
+//! entries, because a texel load is what a CPU adapter vectorizes: on lavapipe the brute-force LTC
+//! pass with one light took 13.8–16.0 ms with the nodes in the buffer and 7.1–8.0 ms as texels, and
+//! over 1000 area lights about half the time with the cells as texels (`docs/measurements.md`,
+//! 2026-12-22); on a GPU they cost about alike (the ISA report).
 
 use ltc_fit::form_factor::FormFactorTable;
 use ltc_fit::{Interpolation, LtcTable};
@@ -18,8 +18,8 @@ use wgpu::util::DeviceExt;
 pub(crate) struct LtcTablesHeader {
     pub(crate) dims: [u32; 4],
     pub(crate) params: [f32; 4],
-    /// The horizon-clipped sphere's table (area lights): its first vec4 among the cells (0), its
-    /// nodes per axis, 0, 0.
+    /// The horizon-clipped sphere's table (area lights): its layer of the nodes' texture array
+    /// ([`HORIZON_LAYER`]), its nodes per axis, 0, 0.
     pub(crate) form_factor: [u32; 4],
 }
 
@@ -156,8 +156,7 @@ impl LtcGpuTables {
             ty: wgpu::BindingType::Buffer {
                 ty: wgpu::BufferBindingType::Storage { read_only: true },
                 has_dynamic_offset: false,
-                // The header and at least one cell.
-                min_binding_size: wgpu::BufferSize::new((std::mem::size_of::<LtcTablesHeader>() + 16) as u64),
+                min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<LtcTablesHeader>() as u64),
             },
             count: None,
         }
@@ -222,13 +221,11 @@ fn upload(
             DIFFUSE_LAYER,
         ],
         params: [specular.alpha_min() as f32, 0.0, 0.0, 0.0],
-        form_factor: [0, form_factor.size() as u32, 0, 0],
+        form_factor: [HORIZON_LAYER, form_factor.size() as u32, 0, 0],
     };
-    let mut contents: Vec<f32> = bytemuck::cast_slice(bytemuck::bytes_of(&header)).to_vec();
-    contents.extend(form_factor.cells().iter().flatten());
     Ok(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("ltc tables"),
-        contents: bytemuck::cast_slice(&contents),
+        contents: bytemuck::bytes_of(&header),
         usage: wgpu::BufferUsages::STORAGE,
     }))
 }
@@ -256,31 +253,49 @@ fn bind(
 /// The first layer of the diffuse table's nodes (`LTC_DIFFUSE_LAYER` in `ltc.wgsl`).
 const DIFFUSE_LAYER: u32 = 2;
 
-/// The nodes of both tables as a texture array of N_R × N_T texels (the texel of roughness node a
-/// and angle node t at (a, t)), four layers: the specular table's M⁻¹ entries (m00, m02, m20′,
-/// m22′), its magnitude and Fresnel (n_D, f_D, 0, 0), then the diffuse table's two. f32 texels,
-/// read without a sampler: the shader interpolates, as the CPU twin does.
+/// The horizon-clipped sphere's layer in the nodes' texture array (`LTC_HORIZON_LAYER` in
+/// `ltc.wgsl`).
+const HORIZON_LAYER: u32 = 4;
+
+/// The nodes of both tables and the horizon-clipped sphere's cells as a texture array, five
+/// layers: the specular table's M⁻¹ entries (m00, m02, m20′, m22′), its magnitude and Fresnel
+/// (n_D, f_D, 0, 0), then the diffuse table's two, each node of roughness node a and angle node t
+/// at texel (a, t); then the horizon table, cell (u, v) at texel (u, v) (its four corners, as
+/// [`FormFactorTable::cells`] holds them). The array is as wide and high as the larger of the two
+/// (a coarse fitted table can be smaller than the horizon table), the rest of a layer zero. f32
+/// texels, read without a sampler: the shader interpolates, as the CPU twin does.
 fn upload_nodes(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     specular: &LtcTable,
     diffuse: &LtcTable,
 ) -> wgpu::TextureView {
-    let (nr, nt) = (specular.n_roughness() as u32, specular.n_theta() as u32);
-    let mut texels: Vec<f32> = Vec::new();
-    for table in [specular, diffuse] {
-        let nodes = table.interpolation_form();
-        for half in 0..2 {
-            for n in &nodes {
-                texels.extend_from_slice(&n[4 * half..4 * half + 4]);
+    let (nr, nt) = (specular.n_roughness(), specular.n_theta());
+    let horizon = FormFactorTable::renderer();
+    let cells = horizon.size() - 1;
+    let (width, height) = (nr.max(cells), nt.max(cells));
+    let layer = width * height;
+    let mut texels = vec![[0.0f32; 4]; layer * (HORIZON_LAYER as usize + 1)];
+    for (k, table) in [specular, diffuse].into_iter().enumerate() {
+        for (i, n) in table.interpolation_form().iter().enumerate() {
+            let at = i % nr + width * (i / nr);
+            for half in 0..2 {
+                texels[(2 * k + half) * layer + at].copy_from_slice(&n[4 * half..4 * half + 4]);
             }
         }
+    }
+    for (i, c) in horizon.cells().iter().enumerate() {
+        texels[HORIZON_LAYER as usize * layer + i % cells + width * (i / cells)] = *c;
     }
     let texture = device.create_texture_with_data(
         queue,
         &wgpu::TextureDescriptor {
             label: Some("ltc table nodes"),
-            size: wgpu::Extent3d { width: nr, height: nt, depth_or_array_layers: 4 },
+            size: wgpu::Extent3d {
+                width: width as u32,
+                height: height as u32,
+                depth_or_array_layers: HORIZON_LAYER + 1,
+            },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -302,14 +317,15 @@ mod tests {
     use super::*;
 
     /// `ltc.wgsl` addresses the horizon-clipped sphere's table and the diffuse table's layers by
-    /// constants of its own (`LTC_HORIZON_NODES`, `LTC_DIFFUSE_LAYER`): they must be what the
-    /// renderer uploads.
+    /// constants of its own (`LTC_HORIZON_NODES`, `LTC_HORIZON_LAYER`, `LTC_DIFFUSE_LAYER`): they
+    /// must be what the renderer uploads.
     #[test]
     fn the_shaders_table_constants_are_the_uploaded_tables() {
         let source = include_str!("../shaders/ltc.wgsl");
         for constant in [
             format!("const LTC_HORIZON_NODES: u32 = {}u;", FormFactorTable::renderer().size()),
             format!("const LTC_DIFFUSE_LAYER: u32 = {DIFFUSE_LAYER}u;"),
+            format!("const LTC_HORIZON_LAYER: u32 = {HORIZON_LAYER}u;"),
         ] {
             assert!(source.contains(&constant), "ltc.wgsl lacks `{constant}`");
         }

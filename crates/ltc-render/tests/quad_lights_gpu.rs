@@ -79,13 +79,14 @@ fn dispatch(gpu: &GpuContext, source: &str, cases: &[u8], count: usize, per_case
     });
     let tables = (source.contains("ltc_pixel") || source.contains("ltc_quad_integral")).then(|| {
         let g = ltc_render::LtcGpuTables::embedded(&gpu.device, &gpu.queue);
-        // The derived layout holds the nodes (binding 1) only where the shader looks the LTCs up.
-        let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: g.buffer().as_entire_binding() }];
+        // The derived layout holds the header (binding 0) only where the shader looks the LTCs up;
+        // the nodes and the horizon table (binding 1) in both.
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: 1,
+            resource: wgpu::BindingResource::TextureView(g.nodes()),
+        }];
         if source.contains("ltc_pixel") {
-            entries.push(wgpu::BindGroupEntry {
-                binding: 1,
-                resource: wgpu::BindingResource::TextureView(g.nodes()),
-            });
+            entries.push(wgpu::BindGroupEntry { binding: 0, resource: g.buffer().as_entire_binding() });
         }
         gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("tables"),
