@@ -54,9 +54,9 @@ impl TableSlot {
     }
 }
 
-/// Both LTC tables uploaded once, a storage buffer (header, horizon table) and a texture array
-/// (the nodes), with a bind group layout and bind group that hold them alone at a binding and
-/// the one after it.
+/// Both LTC tables uploaded once, a storage buffer (their header) and a texture array (their
+/// nodes and the horizon table), with a bind group layout and bind group that hold them alone at
+/// a binding and the one after it.
 ///
 /// To add the tables to a bind group of your own instead, put [`LtcGpuTables::layout_entries`]
 /// in its layout and [`LtcGpuTables::buffer`] and [`LtcGpuTables::nodes`] in the group.
@@ -175,14 +175,14 @@ impl LtcGpuTables {
         }
     }
 
-    /// Returns the storage buffer holding the tables' header and horizon table, for a bind
-    /// group of your own (at the slot's binding).
+    /// Returns the storage buffer holding the tables' header, for a bind group of your own (at
+    /// the slot's binding).
     pub fn buffer(&self) -> &wgpu::Buffer {
         &self.buffer
     }
 
-    /// Returns the view of the tables' nodes, for a bind group of your own (at the slot's
-    /// binding + 1).
+    /// Returns the view of the tables' nodes and the horizon table, for a bind group of your own
+    /// (at the slot's binding + 1).
     pub fn nodes(&self) -> &wgpu::TextureView {
         &self.nodes
     }
