@@ -5,6 +5,10 @@
 //! - Table 1: BRDF, LTC and the floor kernel, brute force, at 100, 500, 1000, 5000 unbounded lights.
 //! - Culling: lights of range 0.35 m (each reaches a small part of the view), LTC brute force
 //!   against LTC and BRDF with clustered culling; the light-assignment pass is timed apart.
+//!
+//! The cases of Table 1 at one light count, and those of the culling sweep, take their frames in
+//! turn (one frame of each, then the next of each), so that a change of the machine's speed during
+//! a run weighs on them alike and their ratios hold.
 //! - Light types: the lighting pass at 1000 lights (or the sweep's largest count below it) of
 //!   one type each — point, spot (aimed at the scene), rectangle, disk, sphere, tube (100 of an
 //!   area type), directional — in every mode, brute force.
@@ -222,21 +226,40 @@ fn csv_row(section: &str, lights: usize, case: &str, t: &PassTimes) -> String {
 
 /// Median pass times of `frames` frames after one warm-up frame.
 fn measure(s: &mut Setup, case: &Case, frames: usize, timestamps: &mut bool) -> PassTimes {
-    frame(s, case);
-    let t: Vec<PassTimes> = (0..frames)
-        .map(|_| {
-            let (t, ok) = frame(s, case);
-            *timestamps &= ok;
-            t
-        })
-        .collect();
-    let m = |f: fn(&PassTimes) -> f64| median(t.iter().map(f).collect());
-    PassTimes {
-        gbuffer: m(|t| t.gbuffer),
-        assign: m(|t| t.assign),
-        lighting: m(|t| t.lighting),
-        resolve: m(|t| t.resolve),
+    measure_interleaved(s, &[case], frames, timestamps)[0]
+}
+
+/// Median pass times of each case over `frames` frames after one warm-up frame each, the cases'
+/// frames taken in turn (case 0, case 1, ..., case 0, ...), so that a change of the machine's
+/// speed during the run weighs on every case alike and their ratios hold.
+fn measure_interleaved(
+    s: &mut Setup,
+    cases: &[&Case],
+    frames: usize,
+    timestamps: &mut bool,
+) -> Vec<PassTimes> {
+    for case in cases {
+        frame(s, case);
     }
+    let mut t: Vec<Vec<PassTimes>> = vec![Vec::with_capacity(frames); cases.len()];
+    for _ in 0..frames {
+        for (k, case) in cases.iter().enumerate() {
+            let (pt, ok) = frame(s, case);
+            *timestamps &= ok;
+            t[k].push(pt);
+        }
+    }
+    t.iter()
+        .map(|t| {
+            let m = |f: fn(&PassTimes) -> f64| median(t.iter().map(f).collect());
+            PassTimes {
+                gbuffer: m(|t| t.gbuffer),
+                assign: m(|t| t.assign),
+                lighting: m(|t| t.lighting),
+                resolve: m(|t| t.resolve),
+            }
+        })
+        .collect()
 }
 
 fn report() {
@@ -252,11 +275,11 @@ fn report() {
         for kind in [Lights::Unbounded, Lights::Local] {
             let lights = light_set(&s, kind, n);
             s.renderer.set_lights(&s.gpu.device, &lights).unwrap_or_else(|e| panic!("{e}"));
-            for case in TABLE1.iter().chain(&CULLING).filter(|c| c.lights == kind) {
-                row.push(measure(&mut s, case, frames, &mut timestamps));
-                if case.light_loop == LightLoop::Clustered && case.mode == ShadingMode::Ltc {
-                    refs.push(s.renderer.cluster_stats().unwrap_or_default());
-                }
+            // The cases of one light set, their frames in turn (measure_interleaved).
+            let cases: Vec<&Case> = TABLE1.iter().chain(&CULLING).filter(|c| c.lights == kind).collect();
+            row.extend(measure_interleaved(&mut s, &cases, frames, &mut timestamps));
+            if cases.iter().any(|c| c.light_loop == LightLoop::Clustered) {
+                refs.push(s.renderer.cluster_stats().unwrap_or_default());
             }
         }
         rows.push(row);

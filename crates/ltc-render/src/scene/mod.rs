@@ -479,7 +479,8 @@ pub const SPHERE_GRID_LIGHT_INTENSITY: f32 = 50.0;
 pub const GRID_METALLIC: [f32; 4] = [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0];
 
 impl Scene {
-    /// Makes the built-in scene: a 12 m × 8 m grey ground plane and 7 × 4 spheres of radius 0.4 m,
+    /// Makes the built-in scene: a 12 m × 8 m grey ground plane (double-sided) and 7 × 4 spheres
+    /// of radius 0.4 m (single-sided: closed solids, whose back faces the G-buffer culls),
     /// roughness 0 → 1 along x and metallic 0 → 1 along z, framed by the default camera.
     pub fn sphere_grid() -> Self {
         let mut materials = vec![Material::from_factors(Vec3::splat(0.5), 0.0, 0.6)];
@@ -494,7 +495,12 @@ impl Scene {
                     transform: Mat4::from_translation(pos) * Mat4::from_scale(Vec3::splat(0.4)),
                     material: materials.len(),
                 });
-                materials.push(Material::from_factors(base, metallic, roughness));
+                // A sphere is a closed solid seen from outside: single-sided, so that the G-buffer
+                // culls its back faces (half its triangles) and draws the same pixels.
+                materials.push(Material {
+                    double_sided: false,
+                    ..Material::from_factors(base, metallic, roughness)
+                });
             }
         }
         Scene {
