@@ -5,10 +5,6 @@
 //! - Table 1: BRDF, LTC and the floor kernel, brute force, at 100, 500, 1000, 5000 unbounded lights.
 //! - Culling: lights of range 0.35 m (each reaches a small part of the view), LTC brute force
 //!   against LTC and BRDF with clustered culling; the light-assignment pass is timed apart.
-//!
-//! The cases of Table 1 at one light count, and those of the culling sweep, take their frames in
-//! turn (one frame of each, then the next of each), so that a change of the machine's speed during
-//! a run weighs on them alike and their ratios hold.
 //! - Light types: the lighting pass at 1000 lights (or the sweep's largest count below it) of
 //!   one type each — point, spot (aimed at the scene), rectangle, disk, sphere, tube (100 of an
 //!   area type), directional — in every mode, brute force.
@@ -17,6 +13,10 @@
 //! - Clustered area lights: 2000 and 20,000 lights of derived range, the four area shapes alike
 //!   against as many point lights, LTC; each pass, how each grows with the count, and how many
 //!   lights reach so much of the view that every pixel shades them (`ClusterStats::wide_lights`).
+//!
+//! The cases of Table 1 at one light count, and those of the culling sweep, take their frames in
+//! turn (one frame of each, then the next of each), so that a change of the machine's speed during
+//! a run weighs on them alike and their ratios hold.
 //!
 //! Environment: `LTC_SWEEP_RES=1280x720` (default 256x256), `LTC_SWEEP_LIGHTS=100,500,1000,5000`,
 //! `LTC_SWEEP_FRAMES=9` (frames per point of the report, median taken), `LTC_SWEEP_SCENE=file.glb`
