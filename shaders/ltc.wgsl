@@ -323,7 +323,9 @@ fn ltc_edge_weight(aa: f32, bb: f32, ab: f32) -> f32 {
 // x' x y' (the edge (c + x + y) -> (c - x + y) has (c + x + y) x (-2 x) = 2 (x x y - c x x)), so
 // F = 2 [(w2 - w0) c' x x' + (w3 - w1) c' x y' + (w0 + w1 + w2 + w3) x' x y'] for the edge
 // weights w. No corner is formed and no cross product of two nearly parallel corners, so the
-// term of a small or distant light keeps f32's relative precision.
+// term of a small or distant light keeps f32's relative precision. The cross products of the
+// transformed vectors are those of c, hx, hy mapped by M^-1's cofactor matrix (ltc_cofactor), so
+// the three cross products are of the untransformed vectors, the same for both lobes.
 fn ltc_quad_form_factor(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>) -> vec3<f32> {
     let tc = ltc_transform(m, c);
     let x = ltc_transform(m, hx);
@@ -349,8 +351,14 @@ fn ltc_quad_form_factor(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>
     let w1 = ltc_edge_weight(n1, n2, q - 2.0 * cx);
     let w2 = ltc_edge_weight(n2, n3, p - 2.0 * cy);
     let w3 = ltc_edge_weight(n3, n0, q + 2.0 * cx);
-    let f = cross(tc, x) * (w2 - w0) + cross(tc, y) * (w3 - w1) + cross(x, y) * (w0 + w1 + w2 + w3);
-    return 2.0 * f;
+    let g = cross(c, hx) * (w2 - w0) + cross(c, hy) * (w3 - w1) + cross(hx, hy) * (w0 + w1 + w2 + w3);
+    return 2.0 * ltc_cofactor(m, g);
+}
+
+// The cofactor matrix of M^-1 (rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]), |M^-1| M^-T, times g:
+// (M^-1 a) x (M^-1 b) = cof(M^-1) (a x b).
+fn ltc_cofactor(m: vec4<f32>, g: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(m.w * g.x - m.z * g.z, (m.x * m.w - m.y * m.z) * g.y, m.x * g.z - m.y * g.x);
 }
 
 // The integral of one LTC lobe over a rectangle (ltc_quad_form_factor's arguments): its vector
