@@ -288,6 +288,12 @@ fn ltc_transform(m: vec4<f32>, v: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(m.x * v.x + m.y * v.z, v.y, m.z * v.x + m.w * v.z);
 }
 
+// a.b for two vectors transformed by M^-1, its y term first and on its own: M^-1 keeps y, so where
+// both lobes transform the same vectors that product is the same in both, and computed once.
+fn ltc_transformed_dot(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    return fma(a.z, b.z, fma(a.x, b.x, a.y * b.y));
+}
+
 // theta / (2 pi sin theta) of an edge whose ends make the angle theta, from x = cos(theta), by
 // the half angle phi = theta / 2: theta / sin(theta) = (phi / sin(phi)) / cos(phi), and
 // phi / sin(phi) is smooth in t = cos(phi) = sqrt((1 + x) / 2) on [0, 1], a polynomial of degree 5
@@ -330,12 +336,12 @@ fn ltc_quad_form_factor(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>
     let tc = ltc_transform(m, c);
     let x = ltc_transform(m, hx);
     let y = ltc_transform(m, hy);
-    let cc = dot(tc, tc);
-    let xx = dot(x, x);
-    let yy = dot(y, y);
-    let cx = dot(tc, x);
-    let cy = dot(tc, y);
-    let xy = dot(x, y);
+    let cc = ltc_transformed_dot(tc, tc);
+    let xx = ltc_transformed_dot(x, x);
+    let yy = ltc_transformed_dot(y, y);
+    let cx = ltc_transformed_dot(tc, x);
+    let cy = ltc_transformed_dot(tc, y);
+    let xy = ltc_transformed_dot(x, y);
     // The corners' squared lengths, |c' + x' + y'|^2, |c' - x' + y'|^2, |c' - x' - y'|^2,
     // |c' + x' - y'|^2, and their neighbours' dot products (corner 0 with 1, 1 with 2, ...).
     let s = cc + xx + yy;
