@@ -99,7 +99,12 @@ fn ltc_diffuse(roughness: f32, cos_theta: f32) -> LtcSample {
 
 // |M^-1| of an interpolated LTC.
 fn ltc_det(s: LtcSample) -> f32 {
-    return s.m.x * s.m.w - s.m.y * s.m.z;
+    return ltc_matrix_det(s.m);
+}
+
+// |M^-1| for M^-1 rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]] (as LtcSample and LtcPixel hold it).
+fn ltc_matrix_det(m: vec4<f32>) -> f32 {
+    return m.x * m.w - m.y * m.z;
 }
 
 // n.v as every shading path uses it: clamped away from 0, so grazing views and normals facing
@@ -364,7 +369,7 @@ fn ltc_quad_form_factor(m: vec4<f32>, c: vec3<f32>, hx: vec3<f32>, hy: vec3<f32>
 // The cofactor matrix of M^-1 (rows [[m.x, 0, m.y], [0, 1, 0], [m.z, 0, m.w]]), |M^-1| M^-T, times g:
 // (M^-1 a) x (M^-1 b) = cof(M^-1) (a x b).
 fn ltc_cofactor(m: vec4<f32>, g: vec3<f32>) -> vec3<f32> {
-    return vec3<f32>(m.w * g.x - m.z * g.z, (m.x * m.w - m.y * m.z) * g.y, m.x * g.z - m.y * g.x);
+    return vec3<f32>(m.w * g.x - m.z * g.z, ltc_matrix_det(m) * g.y, m.x * g.z - m.y * g.x);
 }
 
 // The integral of one LTC lobe over a rectangle (ltc_quad_form_factor's arguments): its vector
@@ -477,7 +482,7 @@ fn ltc_disk_axis(m: vec4<f32>, c: vec3<f32>, a: vec3<f32>, b: vec3<f32>) -> LtcA
         - vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
     // a'.(b' x c') = |M^-1| a.(b x c): the triple product of the untransformed vectors is the
     // same for both lobes (computed once where both are inlined).
-    return ltc_conic_axis(d, o, tc, (m.x * m.w - m.y * m.z) * dot(a, cross(b, c)));
+    return ltc_conic_axis(d, o, tc, ltc_matrix_det(m) * dot(a, cross(b, c)));
 }
 
 // The integral of one LTC lobe over an ellipse (ltc_disk_form_factor's arguments): its vector
@@ -575,7 +580,7 @@ struct LtcFormFactors {
 fn ltc_cone_axis(m: vec4<f32>, w: vec3<f32>, k: f32) -> LtcAxis {
     let u = ltc_transform(m, w);
     let inv_len = inverseSqrt(dot(u, u));
-    let det = m.x * m.w - m.y * m.z;
+    let det = ltc_matrix_det(m);
     let k2 = min(k * det * inv_len * inv_len * inv_len, 1.0);
     return LtcAxis(u, inv_len, k2 * (2.0 - k2), k2);
 }
@@ -593,7 +598,7 @@ fn ltc_sphere_axis(m: vec4<f32>, w: vec3<f32>, t2: f32) -> LtcAxis {
     let k = 1.0 + t2;
     let d = t2 * vec3<f32>(m.x * m.x + m.y * m.y, 1.0, m.z * m.z + m.w * m.w) - k * (tc * tc);
     let o = vec3<f32>(0.0, t2 * (m.x * m.z + m.y * m.w), 0.0) - k * vec3<f32>(tc.x * tc.y, tc.x * tc.z, tc.y * tc.z);
-    return ltc_conic_axis(d, o, tc, (m.x * m.w - m.y * m.z) * t2);
+    return ltc_conic_axis(d, o, tc, ltc_matrix_det(m) * t2);
 }
 
 // A sphere light's vector form factors for its centre `local` in the pixel's local frame and its
